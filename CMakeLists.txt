@@ -1,0 +1,91 @@
+cmake_minimum_required(VERSION 3.10)
+project(footpath_nav)
+
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+find_package(catkin REQUIRED COMPONENTS
+  roscpp nodelet pluginlib sensor_msgs std_msgs geometry_msgs message_filters image_transport cv_bridge
+  tf2 tf2_ros tf2_eigen tf2_sensor_msgs)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc dnn imgcodecs)
+find_package(Eigen3 REQUIRED)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES footpath_nav_perception footpath_nav_nodelets
+  CATKIN_DEPENDS roscpp nodelet sensor_msgs message_filters image_transport cv_bridge tf2_ros
+  DEPENDS OpenCV)
+
+include_directories(include ${catkin_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR})
+
+# ROS-free cores: plain C++17 with OpenCV and Eigen.
+add_library(footpath_nav_perception
+  src/perception/segmentation_io.cpp
+  src/perception/segmenter.cpp
+  src/perception/mask_cloud_splitter.cpp
+  src/perception/scan_flattener.cpp)
+target_link_libraries(footpath_nav_perception ${OpenCV_LIBS})
+
+# Thin nodelet wrappers: params, topics, tf, logging.
+add_library(footpath_nav_nodelets
+  src/nodelets/point_cloud2_view.cpp
+  src/nodelets/segmentation_nodelet.cpp
+  src/nodelets/mask_to_cloud_nodelet.cpp
+  src/nodelets/cloud_to_scan_nodelet.cpp)
+target_link_libraries(footpath_nav_nodelets footpath_nav_perception ${catkin_LIBRARIES})
+add_dependencies(footpath_nav_nodelets ${catkin_EXPORTED_TARGETS})
+
+# Test-only nodelet (exported in test/test_nodelet_plugins.xml): proves zero-copy inside a manager.
+add_library(footpath_nav_test_nodelets test/nodelets/zero_copy_probe.cpp)
+target_link_libraries(footpath_nav_test_nodelets ${catkin_LIBRARIES})
+
+install(TARGETS footpath_nav_perception footpath_nav_nodelets footpath_nav_test_nodelets
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(FILES test/test_nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/test)
+install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(PROGRAMS scripts/perception_demo_report.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+# Benchmarks (`make bench`): our cores against a straightforward PCL path in the same run.
+find_package(PCL QUIET COMPONENTS common)
+find_package(pcl_conversions QUIET)
+if(PCL_FOUND AND pcl_conversions_FOUND)
+  add_executable(perception_bench bench/perception_bench.cpp)
+  target_include_directories(perception_bench PRIVATE ${PCL_INCLUDE_DIRS} ${pcl_conversions_INCLUDE_DIRS})
+  target_link_libraries(perception_bench footpath_nav_nodelets footpath_nav_perception ${PCL_LIBRARIES}
+                        ${catkin_LIBRARIES})
+  target_compile_definitions(perception_bench PRIVATE
+    FOOTPATH_NAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
+
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  set(TEST_DATA_DEFS FOOTPATH_NAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+  catkin_add_gtest(test_segmentation_io test/unit/test_segmentation_io.cpp)
+  target_link_libraries(test_segmentation_io gtest_main footpath_nav_perception)
+
+  catkin_add_gtest(test_segmenter test/unit/test_segmenter.cpp)
+  target_link_libraries(test_segmenter gtest_main footpath_nav_perception)
+  target_compile_definitions(test_segmenter PRIVATE ${TEST_DATA_DEFS})
+
+  catkin_add_gtest(test_mask_cloud_splitter test/unit/test_mask_cloud_splitter.cpp)
+  target_link_libraries(test_mask_cloud_splitter gtest_main footpath_nav_perception)
+
+  catkin_add_gtest(test_scan_flattener test/unit/test_scan_flattener.cpp)
+  target_link_libraries(test_scan_flattener gtest_main footpath_nav_perception)
+
+  catkin_add_gtest(test_point_cloud2_view test/unit/test_point_cloud2_view.cpp)
+  target_link_libraries(test_point_cloud2_view gtest_main footpath_nav_nodelets)
+
+  add_rostest(test/rostest/perception_chain.test)
+  add_rostest(test/rostest/lazy_subscription.test)
+  add_rostest(test/rostest/bad_input.test)
+endif()

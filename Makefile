@@ -1,0 +1,46 @@
+# footpath_nav: `make demo` and `make test` are all a fresh Debian 12 machine needs.
+SHELL := /bin/bash
+.SHELLFLAGS := -eo pipefail -c
+# A pyenv python3 may shadow Debian's; ROS 1 here is Debian's and needs /usr/bin/python3.
+export PATH := /usr/bin:$(PATH)
+export PYTHONDONTWRITEBYTECODE := 1
+
+COLCON_BUILD_ARGS := --base-paths . --event-handlers console_direct+ \
+  --cmake-args -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3
+ROS_ENV := source install/setup.bash
+BAG := rosbags/footpath_scene.bag
+DEMO_OUT ?= output/perception_demo
+
+.PHONY: setup build testdata test demo bench models clean
+
+setup:
+	bash scripts/setup_system.sh
+
+build: setup
+	colcon build $(COLCON_BUILD_ARGS)
+
+# The procedural RealSense bag (a few MB, regenerated rather than committed).
+$(BAG): scripts/make_test_bag.py scripts/footpath_scene.py
+	/usr/bin/python3 scripts/make_test_bag.py --output $@
+
+testdata: setup
+	$(MAKE) --no-print-directory $(BAG)
+
+# The tiny stand-in ONNX models in models/test are committed; this remakes them byte for byte.
+models: setup
+	/usr/bin/python3 scripts/make_test_models.py --output-dir models/test
+
+test: build testdata
+	rm -rf build/footpath_nav/test_results
+	colcon test --base-paths . --event-handlers console_direct+ --return-code-on-test-failure
+	colcon test-result --verbose --test-result-base build/footpath_nav/test_results | tee build/test-summary.txt
+	@grep -Eq '^Summary: [1-9][0-9]* tests' build/test-summary.txt || { echo "make test: no test ran"; exit 1; }
+
+demo: build testdata
+	$(ROS_ENV) && bash scripts/run_perception_demo.sh $(BAG) $(DEMO_OUT)
+
+bench: build
+	$(ROS_ENV) && install/lib/footpath_nav/perception_bench
+
+clean:
+	rm -rf build install log output $(BAG)

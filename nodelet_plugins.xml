@@ -1,0 +1,14 @@
+<library path="lib/libfootpath_nav_nodelets">
+  <class name="footpath_nav/Segmentation" type="footpath_nav::SegmentationNodelet"
+         base_class_type="nodelet::Nodelet">
+    <description>Camera image -> footpath mask (mono8, 255 = footpath) with an ONNX U-Net run by OpenCV DNN; tinted overlay for rviz while subscribed.</description>
+  </class>
+  <class name="footpath_nav/MaskToCloud" type="footpath_nav::MaskToCloudNodelet"
+         base_class_type="nodelet::Nodelet">
+    <description>Footpath mask + pixel-registered organized cloud -> obstacle_points (background pixels) and footpath_points (footpath pixels).</description>
+  </class>
+  <class name="footpath_nav/CloudToScan" type="footpath_nav::CloudToScanNodelet"
+         base_class_type="nodelet::Nodelet">
+    <description>PointCloud2 -> LaserScan with pointcloud_to_laserscan's parameters, transforming points on the fly.</description>
+  </class>
+</library>

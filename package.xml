@@ -1,0 +1,48 @@
+<?xml version="1.0"?>
+<package format="3">
+  <name>footpath_nav</name>
+  <version>0.1.0</version>
+  <description>
+    Map-less urban navigation that keeps a Jackal on the footpath: a U-Net footpath segmentation
+    turns the registered RGB-D cloud into an obstacle cloud and a LaserScan of the footpath's
+    edges, fused with the Velodyne in a move_base-style local costmap. All stages are nodelets
+    that pass boost::shared_ptr messages in one manager.
+  </description>
+  <maintainer email="maintainers@footpath-nav.dev">footpath_nav maintainers</maintainer>
+  <license>BSD-3-Clause</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+
+  <depend>roscpp</depend>
+  <depend>nodelet</depend>
+  <depend>pluginlib</depend>
+  <depend>sensor_msgs</depend>
+  <depend>std_msgs</depend>
+  <depend>geometry_msgs</depend>
+  <depend>message_filters</depend>
+  <depend>image_transport</depend>
+  <depend>cv_bridge</depend>
+  <depend>tf2</depend>
+  <depend>tf2_ros</depend>
+  <depend>tf2_eigen</depend>
+  <depend>tf2_sensor_msgs</depend>
+  <depend>eigen</depend>
+  <depend>libopencv-dev</depend>
+
+  <exec_depend>rosbag</exec_depend>
+  <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-opencv</exec_depend>
+
+  <test_depend>rostest</test_depend>
+  <test_depend>rosunit</test_depend>
+  <test_depend>gtest</test_depend>
+  <test_depend>rospy</test_depend>
+  <test_depend>python3-onnx</test_depend>
+  <test_depend>pcl_ros</test_depend>
+  <test_depend>pcl_conversions</test_depend>
+
+  <export>
+    <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
+    <nodelet plugin="${prefix}/test/test_nodelet_plugins.xml"/>
+  </export>
+</package>

@@ -1,0 +1,146 @@
+// footpath_nav/CloudToScan: PointCloud2 -> LaserScan, pointcloud_to_laserscan's interface.
+#include <mutex>
+#include <thread>
+
+#include <message_filters/subscriber.h>
+#include <nodelet/nodelet.h>
+#include <ros/ros.h>
+#include <pluginlib/class_list_macros.hpp>
+#include <sensor_msgs/LaserScan.h>
+#include <sensor_msgs/PointCloud2.h>
+#include <tf2_eigen/tf2_eigen.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/message_filter.h>
+#include <tf2_ros/transform_listener.h>
+
+#include "footpath_nav/perception/scan_flattener.h"
+#include "footpath_nav/ros/point_cloud2_view.h"
+
+namespace footpath_nav {
+
+using sensor_msgs::PointCloud2;
+
+class CloudToScanNodelet : public nodelet::Nodelet {
+ private:
+  void onInit() override {
+    ros::NodeHandle& pnh = getPrivateNodeHandle();
+    ScanConfig config;
+    pnh.param<std::string>("target_frame", target_frame_, "");
+    pnh.param("transform_tolerance", tolerance_, 0.01);
+    pnh.param("min_height", config.min_height, config.min_height);
+    pnh.param("max_height", config.max_height, config.max_height);
+    pnh.param("angle_min", config.angle_min, config.angle_min);
+    pnh.param("angle_max", config.angle_max, config.angle_max);
+    pnh.param("angle_increment", config.angle_increment, config.angle_increment);
+    pnh.param("scan_time", scan_time_, 1.0 / 30.0);
+    pnh.param("range_min", config.range_min, config.range_min);
+    pnh.param("range_max", config.range_max, config.range_max);
+    pnh.param("use_inf", config.use_inf, config.use_inf);
+    pnh.param("inf_epsilon", config.inf_epsilon, config.inf_epsilon);
+    int concurrency_level = 1;
+    pnh.param("concurrency_level", concurrency_level, 1);
+    try {
+      flattener_ = std::make_unique<ScanFlattener>(config);
+    } catch (const std::exception& e) {
+      NODELET_FATAL("CloudToScan: bad parameter: %s (in %s); no scan will be published", e.what(),
+                    pnh.getNamespace().c_str());
+      return;
+    }
+
+    // As pointcloud_to_laserscan: 1 = single-threaded, else the manager's thread pool with one
+    // queued cloud per thread (0 = one per core).
+    nh_ = concurrency_level == 1 ? getNodeHandle() : getMTNodeHandle();
+    queue_size_ = concurrency_level > 0 ? concurrency_level : int(std::max(1u, std::thread::hardware_concurrency()));
+
+    if (!target_frame_.empty()) {
+      tf_buffer_ = std::make_shared<tf2_ros::Buffer>();
+      tf_listener_ = std::make_shared<tf2_ros::TransformListener>(*tf_buffer_);
+      tf_filter_ = std::make_unique<tf2_ros::MessageFilter<PointCloud2>>(cloud_sub_, *tf_buffer_, target_frame_,
+                                                                          queue_size_, nh_);
+      tf_filter_->setTolerance(ros::Duration(tolerance_));
+      tf_filter_->registerCallback(boost::bind(&CloudToScanNodelet::cloudCb, this, boost::placeholders::_1));
+      tf_filter_->registerFailureCallback(
+          boost::bind(&CloudToScanNodelet::failureCb, this, boost::placeholders::_1, boost::placeholders::_2));
+    } else {
+      cloud_sub_.registerCallback(boost::bind(&CloudToScanNodelet::cloudCb, this, boost::placeholders::_1));
+    }
+
+    std::lock_guard<std::mutex> lock(connect_mutex_);
+    auto connect = [this](const ros::SingleSubscriberPublisher&) { connectCb(); };
+    scan_pub_ = nh_.advertise<sensor_msgs::LaserScan>("scan", 10, connect, connect);
+    NODELET_INFO("CloudToScan: %zu beams from %.3f to %.3f rad, heights [%g, %g], frame '%s'",
+                 flattener_->beamCount(), config.angle_min, flattener_->lastBeamAngle(), config.min_height,
+                 config.max_height, target_frame_.empty() ? "(the cloud's)" : target_frame_.c_str());
+  }
+
+  void connectCb() {
+    std::lock_guard<std::mutex> lock(connect_mutex_);
+    if (scan_pub_.getNumSubscribers() == 0) {
+      cloud_sub_.unsubscribe();
+    } else if (!cloud_sub_.getSubscriber()) {
+      cloud_sub_.subscribe(nh_, "cloud_in", queue_size_);
+    }
+  }
+
+  void failureCb(const PointCloud2::ConstPtr& cloud, tf2_ros::filter_failure_reasons::FilterFailureReason reason) {
+    static const char* reasons[] = {"no transform yet", "the cloud is older than the tf buffer",
+                                    "the cloud has an empty frame_id"};
+    NODELET_ERROR_THROTTLE(5.0,
+                           "CloudToScan: no transform from '%s' to target_frame '%s' at t=%.3f (%s); dropping "
+                           "clouds. Check that tf publishes that chain (rosrun tf2_tools view_frames.py), or leave "
+                           "target_frame empty to scan in the cloud's frame",
+                           cloud->header.frame_id.c_str(), target_frame_.c_str(), cloud->header.stamp.toSec(),
+                           reason < 3 ? reasons[reason] : "unknown");
+  }
+
+  void cloudCb(const PointCloud2::ConstPtr& cloud) {
+    PointCloudView view;
+    try {
+      view = viewOf(*cloud);
+    } catch (const std::exception& e) {
+      NODELET_ERROR_THROTTLE(5.0, "CloudToScan: %s; dropping clouds", e.what());
+      return;
+    }
+    Eigen::Isometry3f to_scan = Eigen::Isometry3f::Identity();
+    if (!target_frame_.empty() && target_frame_ != cloud->header.frame_id) {
+      try {
+        to_scan = tf2::transformToEigen(
+                      tf_buffer_->lookupTransform(target_frame_, cloud->header.frame_id, cloud->header.stamp))
+                      .cast<float>();
+      } catch (const tf2::TransformException& e) {
+        NODELET_ERROR_THROTTLE(5.0, "CloudToScan: %s; dropping clouds", e.what());
+        return;
+      }
+    }
+
+    auto scan = boost::make_shared<sensor_msgs::LaserScan>();
+    scan->header = cloud->header;
+    if (!target_frame_.empty()) scan->header.frame_id = target_frame_;
+    const ScanConfig& c = flattener_->config();
+    scan->angle_min = float(c.angle_min);
+    scan->angle_max = float(flattener_->lastBeamAngle());
+    scan->angle_increment = float(c.angle_increment);
+    scan->time_increment = 0.f;
+    scan->scan_time = float(scan_time_);
+    scan->range_min = float(c.range_min);
+    scan->range_max = float(std::min(c.range_max, double(std::numeric_limits<float>::max())));
+    flattener_->flatten(view, to_scan, scan->ranges);
+    scan_pub_.publish(scan);
+  }
+
+  std::unique_ptr<ScanFlattener> flattener_;
+  ros::NodeHandle nh_;
+  std::string target_frame_;
+  double tolerance_ = 0.01, scan_time_ = 1.0 / 30.0;
+  int queue_size_ = 1;
+  message_filters::Subscriber<PointCloud2> cloud_sub_;
+  std::shared_ptr<tf2_ros::Buffer> tf_buffer_;
+  std::shared_ptr<tf2_ros::TransformListener> tf_listener_;
+  std::unique_ptr<tf2_ros::MessageFilter<PointCloud2>> tf_filter_;
+  ros::Publisher scan_pub_;
+  std::mutex connect_mutex_;
+};
+
+}  // namespace footpath_nav
+
+PLUGINLIB_EXPORT_CLASS(footpath_nav::CloudToScanNodelet, nodelet::Nodelet)
