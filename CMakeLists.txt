@@ -50,8 +50,9 @@ install(TARGETS footpath_nav_perception footpath_nav_nodelets footpath_nav_test_
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES test/test_nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/test)
-install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-install(PROGRAMS scripts/perception_demo_report.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY launch config models DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+catkin_install_python(PROGRAMS scripts/perception_demo_report.py
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # Benchmarks (`make bench`): our cores against a straightforward PCL path in the same run.
 find_package(PCL QUIET COMPONENTS common)
@@ -85,6 +86,9 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_point_cloud2_view test/unit/test_point_cloud2_view.cpp)
   target_link_libraries(test_point_cloud2_view gtest_main footpath_nav_nodelets)
 
+  # rostest looks test nodes up in the package's lib folder.
+  catkin_install_python(PROGRAMS test/rostest/test_perception_chain.py test/rostest/test_lazy_subscription.py
+    test/rostest/test_bad_input.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   add_rostest(test/rostest/perception_chain.test)
   add_rostest(test/rostest/lazy_subscription.test)
   add_rostest(test/rostest/bad_input.test)

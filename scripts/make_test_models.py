@@ -32,7 +32,7 @@ from onnx import TensorProto, helper, numpy_helper
 MEAN = np.array([0.485, 0.456, 0.406], np.float32)
 STD = np.array([0.229, 0.224, 0.225], np.float32)
 THRESHOLD = 0.12   # chroma threshold T (0..1 colour units)
-GAIN = 40.0        # logit gain K
+GAIN = 60.0        # logit gain K: +-K*T = +-7.2 at full confidence
 OPSET = 11
 IR_VERSION = 6     # IR version matching opset 11
 
@@ -51,16 +51,25 @@ def _first_conv():
     return w, b
 
 
+def _clip_conv():
+    """Conv 1x1: sat = 0.5 * sum of the relu'd differences -> (sat, sat - 2T). After a Relu,
+    relu(sat) - relu(sat - 2T) - T is sat - T clipped to [-T, T]: pavement and lawn then score
+    equally strongly, so the smoothing below does not shift their boundary towards either."""
+    w = np.zeros((2, len(DIFF_PAIRS), 1, 1), np.float32)
+    w[:, :, 0, 0] = 0.5
+    b = np.array([0.0, -2.0 * THRESHOLD], np.float32)
+    return w, b
+
+
 def _second_conv(channels):
-    """Conv 3x3 stride 2: smoothed chroma -> logits. channels: list of +1 (bg) / -1 (fp)."""
+    """Conv 3x3 stride 2: smoothed, clipped chroma -> logits. channels: +1 (bg) / -1 (fp)."""
     k1 = np.array([1.0, 2.0, 1.0], np.float32)
     smooth = np.outer(k1, k1) / 16.0
-    n_in = len(DIFF_PAIRS)
-    w = np.zeros((len(channels), n_in, 3, 3), np.float32)
+    w = np.zeros((len(channels), 2, 3, 3), np.float32)
     b = np.zeros((len(channels),), np.float32)
     for o, sign in enumerate(channels):
-        # sat = 0.5 * sum of relu channels
-        w[o, :, :, :] = sign * GAIN * 0.5 * smooth[None, :, :]
+        w[o, 0, :, :] = sign * GAIN * smooth
+        w[o, 1, :, :] = -sign * GAIN * smooth
         b[o] = -sign * GAIN * THRESHOLD
     return w.astype(np.float32), b.astype(np.float32)
 
@@ -68,12 +77,14 @@ def _second_conv(channels):
 def build_model(height, width, out_channels=(1.0, -1.0), flatten=False, name="grey_vs_green"):
     """out_channels: sign per output channel (+1 background logit, -1 footpath logit)."""
     w1, b1 = _first_conv()
+    wc, bc = _clip_conv()
     w2, b2 = _second_conv(list(out_channels))
     oh = (height + 2 - 3) // 2 + 1
     ow = (width + 2 - 3) // 2 + 1
     nc = len(out_channels)
     inits = [
         numpy_helper.from_array(w1, "conv1_w"), numpy_helper.from_array(b1, "conv1_b"),
+        numpy_helper.from_array(wc, "clip_w"), numpy_helper.from_array(bc, "clip_b"),
         numpy_helper.from_array(w2, "conv2_w"), numpy_helper.from_array(b2, "conv2_b"),
     ]
     conv2_out = "conv2_out" if flatten else "logits"
@@ -81,7 +92,10 @@ def build_model(height, width, out_channels=(1.0, -1.0), flatten=False, name="gr
         helper.make_node("Conv", ["input", "conv1_w", "conv1_b"], ["diff"], name="conv1",
                          kernel_shape=[1, 1], strides=[1, 1], pads=[0, 0, 0, 0]),
         helper.make_node("Relu", ["diff"], ["diff_relu"], name="relu1"),
-        helper.make_node("Conv", ["diff_relu", "conv2_w", "conv2_b"], [conv2_out], name="conv2",
+        helper.make_node("Conv", ["diff_relu", "clip_w", "clip_b"], ["sat"], name="clip",
+                         kernel_shape=[1, 1], strides=[1, 1], pads=[0, 0, 0, 0]),
+        helper.make_node("Relu", ["sat"], ["sat_relu"], name="relu2"),
+        helper.make_node("Conv", ["sat_relu", "conv2_w", "conv2_b"], [conv2_out], name="conv2",
                          kernel_shape=[3, 3], strides=[2, 2], pads=[1, 1, 1, 1]),
     ]
     if flatten:

@@ -42,6 +42,7 @@ class ZeroCopyProbeNodelet : public nodelet::Nodelet {
   template <class M>
   void watch(const std::string& topic) {
     const std::string resolved = getNodeHandle().resolveName(topic);
+    counts_[resolved];  // reported from the start, so the test knows the probe is subscribed
     boost::function<boost::shared_ptr<M>()> factory = [this]() {
       std::lock_guard<std::mutex> lock(mutex_);
       M* raw = new M;
