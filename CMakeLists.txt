@@ -64,6 +64,7 @@ if(PCL_FOUND AND pcl_conversions_FOUND)
                         ${catkin_LIBRARIES})
   target_compile_definitions(perception_bench PRIVATE
     FOOTPATH_NAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  install(TARGETS perception_bench RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endif()
 
 if(CATKIN_ENABLE_TESTING)

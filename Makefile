@@ -40,7 +40,7 @@ demo: build testdata
 	$(ROS_ENV) && bash scripts/run_perception_demo.sh $(BAG) $(DEMO_OUT)
 
 bench: build
-	$(ROS_ENV) && install/lib/footpath_nav/perception_bench
+	$(ROS_ENV) && rosrun footpath_nav perception_bench
 
 clean:
 	rm -rf build install log output $(BAG)

@@ -37,7 +37,6 @@
   <test_depend>rosunit</test_depend>
   <test_depend>gtest</test_depend>
   <test_depend>rospy</test_depend>
-  <test_depend>python3-onnx</test_depend>
   <test_depend>pcl_ros</test_depend>
   <test_depend>pcl_conversions</test_depend>
 

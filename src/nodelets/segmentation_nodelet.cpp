@@ -94,6 +94,16 @@ class SegmentationNodelet : public nodelet::Nodelet {
                              image->encoding.c_str(), image_sub_.getTopic().c_str());
       return;
     }
+    const std::size_t channels = (order == PixelOrder::RGBA || order == PixelOrder::BGRA) ? 4 : 3;
+    if (image->width == 0 || image->height == 0 || image->step < image->width * channels ||
+        image->data.size() < std::size_t(image->step) * image->height) {
+      NODELET_ERROR_THROTTLE(5.0,
+                             "Segmentation: malformed %ux%u image on %s (step %u, %zu bytes of data); dropping "
+                             "frames. The publisher is broken",
+                             image->width, image->height, image_sub_.getTopic().c_str(), image->step,
+                             image->data.size());
+      return;
+    }
     cv_bridge::CvImageConstPtr in;
     try {
       in = cv_bridge::toCvShare(image);  // a header over the message's buffer, no copy

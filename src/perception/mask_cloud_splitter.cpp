@@ -50,10 +50,16 @@ MaskCloudSplitter::Counts MaskCloudSplitter::split(const cv::Mat& mask, const Po
     lut_cloud_w_ = int(cloud.width), lut_cloud_h_ = int(cloud.height);
   }
 
-  // Size for the worst case, trim at the end: one allocation, no per-point growth checks.
-  const std::size_t worst = cloud.size() * kPointStep;
-  if (obstacle) obstacle->resize(worst);
-  if (footpath) footpath->resize(worst);
+  // Size each output for its worst case and trim at the end: one allocation, no per-point growth
+  // checks. A same-size mask bounds each side by its pixel count (cheap to count), which halves
+  // what resize() zero-fills.
+  std::size_t footpath_bound = cloud.size(), obstacle_bound = cloud.size();
+  if (mask.cols == int(cloud.width) && mask.rows == int(cloud.height)) {
+    footpath_bound = std::size_t(cv::countNonZero(mask));
+    obstacle_bound = cloud.size() - footpath_bound;
+  }
+  if (obstacle) obstacle->resize(obstacle_bound * kPointStep);
+  if (footpath) footpath->resize(footpath_bound * kPointStep);
   std::uint8_t* out[2] = {obstacle ? obstacle->data() : nullptr, footpath ? footpath->data() : nullptr};
   std::size_t written[2] = {0, 0};
   Counts counts;

@@ -1,5 +1,6 @@
 #include "footpath_nav/perception/scan_flattener.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -9,6 +10,20 @@ namespace {
 
 void require(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument(what);
+}
+
+// atan2 in float, |error| < kFastAtanError rad: a minimax polynomial for atan on [0, 1] and
+// octant folding. About 4x cheaper than libm's double atan2.
+constexpr float kFastAtanError = 2e-5f;
+inline float fastAtan2(float y, float x) {
+  const float ax = std::fabs(x), ay = std::fabs(y);
+  const float hi = std::max(ax, ay), lo = std::min(ax, ay);
+  const float t = hi > 0.f ? lo / hi : 0.f;
+  const float s = t * t;
+  float a = t * (0.99997726f + s * (-0.33262347f + s * (0.19354346f + s * (-0.11643287f + s * (0.05265332f + s * -0.01172120f)))));
+  if (ay > ax) a = float(M_PI / 2) - a;
+  if (x < 0.f) a = float(M_PI) - a;
+  return y < 0.f ? -a : a;
 }
 
 }  // namespace
@@ -44,7 +59,9 @@ long ScanFlattener::beamIndex(double angle) const {
 
 std::size_t ScanFlattener::flatten(const PointCloudView& cloud, const Eigen::Isometry3f& to_scan_frame,
                                    std::vector<float>& ranges) const {
-  ranges.assign(beams_, no_return_);
+  // Squared ranges while scanning (one sqrt per beam, not per point), ranges at the end.
+  constexpr float kNone = std::numeric_limits<float>::infinity();
+  ranges.assign(beams_, kNone);
   const Eigen::Matrix3f R = to_scan_frame.linear();
   const Eigen::Vector3f t = to_scan_frame.translation();
   const float zmin = float(std::max(config_.min_height, double(std::numeric_limits<float>::lowest())));
@@ -53,6 +70,10 @@ std::size_t ScanFlattener::flatten(const PointCloudView& cloud, const Eigen::Iso
   const double rmax = std::min(config_.range_max, 1e18);
   const float r2min = float(config_.range_min * config_.range_min), r2max = float(rmax * rmax);
   std::size_t used = 0;
+  const float amin_f = float(config_.angle_min), amax_f = float(config_.angle_max);
+  const float inv_inc = float(1.0 / config_.angle_increment);
+  const float guard = 4.f * kFastAtanError;         // rad, covers the float rounding too
+  const float guard_beams = guard * inv_inc + 1e-4f;  // the same in beams, plus f's rounding
 
   for (std::uint32_t v = 0; v < cloud.height; ++v) {
     const std::uint8_t* p = cloud.point(v, 0);
@@ -67,13 +88,26 @@ std::size_t ScanFlattener::flatten(const PointCloudView& cloud, const Eigen::Iso
       if (z < zmin || z > zmax) continue;
       const float r2 = x * x + y * y;
       if (r2 < r2min || r2 > r2max) continue;
-      const long i = beamIndex(std::atan2(double(y), double(x)));
-      if (i < 0) continue;
-      const float r = std::sqrt(r2);
-      if (r < ranges[i]) ranges[i] = r;
+      // Fast path: the float angle decides the beam unless it lies within its error of a beam
+      // edge or of angle_min/angle_max; then the exact double atan2 decides, as before.
+      long i = -1;
+      const float a = fastAtan2(y, x);
+      if (a > amin_f + guard && a < amax_f - guard) {
+        const float g = (a - amin_f) * inv_inc + 0.5f;  // > 0; beam i takes g in [i, i + 1)
+        const int k = int(g);  // 32-bit conversions: cheaper than long <-> float
+        const float frac = g - float(k);
+        if (frac > guard_beams && frac < 1.f - guard_beams)
+          i = k < long(beams_) ? k : (full_circle_ ? k % long(beams_) : long(beams_) - 1);
+      }
+      if (i < 0) {
+        i = beamIndex(std::atan2(double(y), double(x)));
+        if (i < 0) continue;
+      }
+      if (r2 < ranges[i]) ranges[i] = r2;
       ++used;
     }
   }
+  for (float& r : ranges) r = r == kNone ? no_return_ : std::sqrt(r);
   return used;
 }
 
