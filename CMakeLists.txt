@@ -51,8 +51,6 @@ install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES test/test_nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/test)
 install(DIRECTORY launch config models DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-catkin_install_python(PROGRAMS scripts/perception_demo_report.py
-  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # Benchmarks (`make bench`): our cores against a straightforward PCL path in the same run.
 find_package(PCL QUIET COMPONENTS common)

@@ -71,8 +71,19 @@ class MaskToCloudNodelet : public nodelet::Nodelet {
   }
 
   void checkPairing(const ros::WallTimerEvent&) {
-    if (!subscribed_ || masks_ == 0 || clouds_ == 0) return;
+    if (!subscribed_ || (masks_ == 0 && clouds_ == 0)) return;
     if ((ros::WallTime::now() - last_pair_wall_).toSec() < unmatched_warning_time_) return;
+    if (masks_ == 0 || clouds_ == 0) {
+      // Only one input arrives: almost always a remap pointing at the wrong topic.
+      const std::string mask_topic = mask_sub_.getTopic(), points_topic = points_sub_.getTopic();
+      NODELET_ERROR_THROTTLE(10.0, "MaskToCloud: %s arrive on %s but nothing on %s for %.0f s; nothing is published. "
+                                   "Check that topic (remap %s)",
+                             masks_ ? "masks" : "clouds", (masks_ ? mask_topic : points_topic).c_str(),
+                             (masks_ ? points_topic : mask_topic).c_str(), unmatched_warning_time_,
+                             masks_ ? "points:=, e.g. the launch arg points" : "mask:=");
+      masks_ = clouds_ = 0;
+      return;
+    }
     NODELET_ERROR_THROTTLE(10.0,
                            "MaskToCloud: %u masks and %u clouds arrived in the last %.0f s but no pair matched in "
                            "time (last mask stamp %.3f, last cloud stamp %.3f; sync %s); nothing is published. The "

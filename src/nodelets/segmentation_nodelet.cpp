@@ -34,6 +34,7 @@ class SegmentationNodelet : public nodelet::Nodelet {
     pnh.param("threads", config.threads, config.threads);
     pnh.param("queue_size", queue_size_, 1);
     pnh.param("overlay_alpha", overlay_alpha_, 0.5);
+    readTriple(pnh, "overlay_color", overlay_rgb_);
 
       segmenter_ = std::make_unique<Segmenter>(config);
     } catch (const std::exception& e) {
@@ -144,18 +145,17 @@ class SegmentationNodelet : public nodelet::Nodelet {
     overlay->data.resize(std::size_t(overlay->step) * overlay->height);
     cv::Mat out(pixels.rows, pixels.cols, pixels.type(), overlay->data.data());
     pixels.copyTo(out);
-    const int green = 1;
-    const int red = (order == PixelOrder::RGB || order == PixelOrder::RGBA) ? 0 : 2;
-    const int blue = 2 - red;
+    // Tint towards overlay_color (RGB); cyan by default, so footpath never looks like lawn.
+    const bool rgb_order = (order == PixelOrder::RGB || order == PixelOrder::RGBA);
     const float a = float(overlay_alpha_);
+    float tint[3];
+    for (int c = 0; c < 3; ++c) tint[c] = a * overlay_rgb_[rgb_order ? c : 2 - c];
     for (int y = 0; y < out.rows; ++y) {
       std::uint8_t* px = out.ptr<std::uint8_t>(y);
       const std::uint8_t* m = mask.ptr<std::uint8_t>(y);
       for (int x = 0; x < out.cols; ++x, px += out.channels()) {
         if (!m[x]) continue;
-        px[green] = std::uint8_t(px[green] * (1.f - a) + 255.f * a);
-        px[red] = std::uint8_t(px[red] * (1.f - a));
-        px[blue] = std::uint8_t(px[blue] * (1.f - a));
+        for (int c = 0; c < 3; ++c) px[c] = std::uint8_t(px[c] * (1.f - a) + tint[c]);
       }
     }
     return overlay;
@@ -168,6 +168,7 @@ class SegmentationNodelet : public nodelet::Nodelet {
   std::mutex connect_mutex_;
   int queue_size_ = 1;
   double overlay_alpha_ = 0.5;
+  std::array<float, 3> overlay_rgb_{{0.f, 220.f, 255.f}};
   std::string error_;
   ros::WallTimer reminder_;
 };

@@ -124,6 +124,12 @@ class BadInput(unittest.TestCase):
         self.assertIn('approximate_sync:=true', msg)
         self.assertEqual(self.obstacles.count(), 0)
 
+    def test_masks_without_clouds(self):
+        # The usual remap mistake: the cloud topic is wrong, so only masks arrive.
+        self.send(self.masks, lambda: image('mono8', w=8, h=6, channels=1), n=35)
+        self.expect_one_error('masks arrive on /bad/mask but nothing on /bad/points')
+        self.assertEqual(self.obstacles.count(), 0)
+
     def test_missing_tf(self):
         self.send(self.clouds, lambda: cloud(8, 6, rospy.Time.now(), frame='nowhere'))
         msg = self.expect_one_error("no transform from 'nowhere' to target_frame 'base_link'")
