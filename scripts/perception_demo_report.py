@@ -535,7 +535,7 @@ def report(args, data, duplicates, expected, n_expected, reason, out_dir):
     if ov:
         p = os.path.join(out_dir, 'overlay.png')
         cv2.imwrite(p, image_to_bgr(ov[1]))
-        files.append((p, 'camera image with the footpath mask tinted green, t=%.2f s' % ov[1].header.stamp.to_sec()))
+        files.append((p, 'camera image with the footpath mask tinted cyan, t=%.2f s' % ov[1].header.stamp.to_sec()))
     mk = pick(masks)
     if mk:
         p = os.path.join(out_dir, 'mask.png')

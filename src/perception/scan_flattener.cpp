@@ -70,6 +70,8 @@ std::size_t ScanFlattener::flatten(const PointCloudView& cloud, const Eigen::Iso
   const double rmax = std::min(config_.range_max, 1e18);
   const float r2min = float(config_.range_min * config_.range_min), r2max = float(rmax * rmax);
   std::size_t used = 0;
+  long run_beam = -1;
+  float run_min = kNone;
   const float amin_f = float(config_.angle_min), amax_f = float(config_.angle_max);
   const float inv_inc = float(1.0 / config_.angle_increment);
   const float guard = 4.f * kFastAtanError;         // rad, covers the float rounding too
@@ -103,10 +105,19 @@ std::size_t ScanFlattener::flatten(const PointCloudView& cloud, const Eigen::Iso
         i = beamIndex(std::atan2(double(y), double(x)));
         if (i < 0) continue;
       }
-      if (r2 < ranges[i]) ranges[i] = r2;
+      // Neighbouring points mostly fall in the same beam: keep that beam's minimum in a register
+      // rather than read back the value just stored (a store-to-load stall per point).
+      if (i != run_beam) {
+        if (run_beam >= 0 && run_min < ranges[run_beam]) ranges[run_beam] = run_min;
+        run_beam = i;
+        run_min = r2;
+      } else if (r2 < run_min) {
+        run_min = r2;
+      }
       ++used;
     }
   }
+  if (run_beam >= 0 && run_min < ranges[run_beam]) ranges[run_beam] = run_min;
   for (float& r : ranges) r = r == kNone ? no_return_ : std::sqrt(r);
   return used;
 }

@@ -91,6 +91,27 @@ TEST(ScanFlattener, MatchesBruteForceOverManyConfigs) {
   }
 }
 
+TEST(ScanFlattener, PointsNextToBeamEdgesGoToTheNearestBeam) {
+  // The fast float angle is only trusted away from beam edges; right next to an edge the exact
+  // angle decides. Both sides of many edges, from 1e-6 to 1e-3 rad away, must match the definition.
+  ScanConfig c;
+  c.angle_min = -0.8, c.angle_max = 0.8, c.angle_increment = 0.0087266;
+  ScanFlattener f(c);
+  std::vector<Point3> pts;
+  double range = 0.5;
+  for (std::size_t b = 0; b + 1 < f.beamCount(); b += 7) {
+    const double edge = c.angle_min + (double(b) + 0.5) * c.angle_increment;
+    for (double off : {1e-6, 1e-5, 5e-5, 1e-4, 1e-3}) {
+      pts.push_back(polar(edge - off, range += 0.01, 0.0));
+      pts.push_back(polar(edge + off, range += 0.01, 0.0));
+    }
+  }
+  auto cloud = cloudOf(pts);
+  std::vector<float> ranges;
+  f.flatten(cloud.view(), Eigen::Isometry3f::Identity(), ranges);
+  expectSameScan(ranges, bruteForce(f, pts));
+}
+
 TEST(ScanFlattener, PointAtAngleMaxLandsInTheLastBeam) {
   // pointcloud_to_laserscan sizes this scan ceil(2 / 0.5) = 4 and indexes a point at angle_max
   // as 4: one past the end. Here the beams are -1, -0.5, 0, 0.5, 1.
