@@ -39,6 +39,17 @@ add_library(footpath_nav_nodelets
 target_link_libraries(footpath_nav_nodelets footpath_nav_perception ${catkin_LIBRARIES})
 add_dependencies(footpath_nav_nodelets ${catkin_EXPORTED_TARGETS})
 
+# Each nodelet also as a standalone node.
+foreach(node segmentation:Segmentation mask_to_cloud:MaskToCloud cloud_to_scan:CloudToScan)
+  string(REPLACE ":" ";" parts ${node})
+  list(GET parts 0 name)
+  list(GET parts 1 type)
+  add_executable(${name}_node src/nodes/nodelet_node.cpp)
+  target_compile_definitions(${name}_node PRIVATE NODE_NAME="${name}" NODELET_TYPE="footpath_nav/${type}")
+  target_link_libraries(${name}_node ${catkin_LIBRARIES})
+  install(TARGETS ${name}_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+endforeach()
+
 # Test-only nodelet (exported in test/test_nodelet_plugins.xml): proves zero-copy inside a manager.
 add_library(footpath_nav_test_nodelets test/nodelets/zero_copy_probe.cpp)
 target_link_libraries(footpath_nav_test_nodelets ${catkin_LIBRARIES})
@@ -89,6 +100,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_install_python(PROGRAMS test/rostest/test_perception_chain.py test/rostest/test_lazy_subscription.py
     test/rostest/test_bad_input.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   add_rostest(test/rostest/perception_chain.test)
+  add_rostest(test/rostest/perception_nodes.test)
   add_rostest(test/rostest/lazy_subscription.test)
   add_rostest(test/rostest/bad_input.test)
 endif()

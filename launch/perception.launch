@@ -19,16 +19,19 @@
   <arg name="min_height" default="-0.2" doc="height band of the scan in scan_frame, metres"/>
   <arg name="max_height" default="1.0"/>
   <arg name="range_max" default="8.0"/>
+  <arg name="standalone" default="false"
+       doc="run each stage as its own node (serialized between processes) instead of as nodelets"/>
 
-  <arg name="own_manager" value="$(eval arg('manager') == '')"/>
+  <arg name="own_manager" value="$(eval arg('manager') == '' and not arg('standalone'))"/>
   <arg name="manager_name" value="$(eval '/perception_manager' if arg('manager') == '' else arg('manager'))"/>
 
   <node if="$(arg own_manager)" pkg="nodelet" type="nodelet" name="perception_manager" args="manager"
         output="screen"/>
 
   <group ns="footpath">
-    <node pkg="nodelet" type="nodelet" name="segmentation"
-          args="load footpath_nav/Segmentation $(arg manager_name)" output="screen">
+    <node pkg="$(eval 'footpath_nav' if arg('standalone') else 'nodelet')" name="segmentation"
+          type="$(eval 'segmentation_node' if arg('standalone') else 'nodelet')"
+          args="$(eval '' if arg('standalone') else 'load footpath_nav/Segmentation ' + arg('manager_name'))" output="screen">
       <remap from="image" to="$(arg image)"/>
       <rosparam command="load" file="$(find footpath_nav)/config/segmentation.yaml"/>
       <param name="model" value="$(arg model)"/>
@@ -41,15 +44,17 @@
       <param name="threads" value="$(arg threads)"/>
     </node>
 
-    <node pkg="nodelet" type="nodelet" name="mask_to_cloud"
-          args="load footpath_nav/MaskToCloud $(arg manager_name)" output="screen">
+    <node pkg="$(eval 'footpath_nav' if arg('standalone') else 'nodelet')" name="mask_to_cloud"
+          type="$(eval 'mask_to_cloud_node' if arg('standalone') else 'nodelet')"
+          args="$(eval '' if arg('standalone') else 'load footpath_nav/MaskToCloud ' + arg('manager_name'))" output="screen">
       <remap from="points" to="$(arg points)"/>
       <param name="approximate_sync" value="$(arg approximate_sync)"/>
       <param name="queue_size" value="5"/>
     </node>
 
-    <node pkg="nodelet" type="nodelet" name="cloud_to_scan"
-          args="load footpath_nav/CloudToScan $(arg manager_name)" output="screen">
+    <node pkg="$(eval 'footpath_nav' if arg('standalone') else 'nodelet')" name="cloud_to_scan"
+          type="$(eval 'cloud_to_scan_node' if arg('standalone') else 'nodelet')"
+          args="$(eval '' if arg('standalone') else 'load footpath_nav/CloudToScan ' + arg('manager_name'))" output="screen">
       <remap from="cloud_in" to="obstacle_points"/>
       <rosparam command="load" file="$(find footpath_nav)/config/cloud_to_scan.yaml"/>
       <param name="target_frame" value="$(arg scan_frame)"/>

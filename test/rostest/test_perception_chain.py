@@ -20,6 +20,7 @@ import footpath_scene as scene  # noqa: E402
 
 CELL = 0.05  # a costmap cell: the tolerance the scan must meet
 NETWORK_OUTPUT_ROWS = 128  # the stand-in model's output: 1x2x128x160 for a 320x256 input
+STANDALONE = '--standalone' in sys.argv  # each stage its own node: no manager, no zero-copy probe
 PROBED = ['/footpath/mask', '/footpath/overlay', '/footpath/obstacle_points', '/footpath/footpath_points',
           '/footpath/scan']
 
@@ -48,8 +49,12 @@ class PerceptionChain(unittest.TestCase):
         rospy.init_node('perception_test')
         # The probe must subscribe before anything else (see zero_copy_probe.cpp): wait for it.
         cls.report = {}
-        rospy.Subscriber('/zero_copy_probe/report', String, cls._on_report)
-        tools.wait_for(lambda: len(cls.report) >= len(PROBED), 60, 'the zero-copy probe')
+        if STANDALONE:
+            tools.wait_for(lambda: '/footpath/scan' in [t for t, _ in rospy.get_published_topics()], 60,
+                           'the perception nodes')
+        else:
+            rospy.Subscriber('/zero_copy_probe/report', String, cls._on_report)
+            tools.wait_for(lambda: len(cls.report) >= len(PROBED), 60, 'the zero-copy probe')
         cls.images = tools.Collector('/camera/color/image_raw', Image)
         cls.masks = tools.Collector('/footpath/mask', Image)
         cls.obstacles = tools.Collector('/footpath/obstacle_points', PointCloud2)
@@ -169,6 +174,7 @@ class PerceptionChain(unittest.TestCase):
         self.assertTrue(all(math.isinf(want[i]) for i in ahead))
         self.assertTrue(ahead and all(math.isinf(ranges[i]) for i in ahead))
 
+    @unittest.skipIf(STANDALONE, 'nodes in separate processes always serialize')
     def test_nothing_inside_the_manager_is_copied(self):
         for topic in PROBED:
             zero, serialized = self.report[topic]
