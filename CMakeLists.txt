@@ -30,6 +30,21 @@ add_library(footpath_nav_perception
   src/perception/scan_flattener.cpp)
 target_link_libraries(footpath_nav_perception ${OpenCV_LIBS})
 
+# The local costmap (costmap_2d's layers, ROS-free) and the planners on it.
+add_library(footpath_nav_costmap
+  src/costmap/costmap_grid.cpp
+  src/costmap/footprint.cpp
+  src/costmap/obstacle_layer.cpp
+  src/costmap/inflation_layer.cpp)
+target_link_libraries(footpath_nav_costmap ${OpenCV_LIBS})
+
+if(EXISTS ${PROJECT_SOURCE_DIR}/src/planning/global_planner.cpp)  # planning lands in steps
+  add_library(footpath_nav_planning
+    src/planning/global_planner.cpp
+    src/planning/trajectory_rollout.cpp)
+  target_link_libraries(footpath_nav_planning footpath_nav_costmap)
+endif()
+
 # Thin nodelet wrappers: params, topics, tf, logging.
 add_library(footpath_nav_nodelets
   src/nodelets/point_cloud2_view.cpp
@@ -92,6 +107,15 @@ if(CATKIN_ENABLE_TESTING)
 
   catkin_add_gtest(test_scan_flattener test/unit/test_scan_flattener.cpp)
   target_link_libraries(test_scan_flattener gtest_main footpath_nav_perception)
+
+  catkin_add_gtest(test_costmap test/unit/test_costmap_grid.cpp test/unit/test_footprint.cpp
+    test/unit/test_obstacle_layer.cpp test/unit/test_inflation_layer.cpp)
+  target_link_libraries(test_costmap gtest_main footpath_nav_costmap)
+
+  if(TARGET footpath_nav_planning)
+    catkin_add_gtest(test_planning test/unit/test_global_planner.cpp test/unit/test_trajectory_rollout.cpp)
+    target_link_libraries(test_planning gtest_main footpath_nav_planning)
+  endif()
 
   catkin_add_gtest(test_point_cloud2_view test/unit/test_point_cloud2_view.cpp)
   target_link_libraries(test_point_cloud2_view gtest_main footpath_nav_nodelets)

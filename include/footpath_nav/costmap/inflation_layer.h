@@ -1,0 +1,37 @@
+// costmap_2d's inflation layer: costs fall off with the distance to the nearest lethal cell,
+// 254 on it, 253 within the footprint's inscribed radius, 252 * exp(-k (d - r_inscribed)) out to
+// inflation_radius, 0 beyond.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "footpath_nav/costmap/costmap_grid.h"
+
+namespace footpath_nav {
+namespace costmap {
+
+struct InflationConfig {
+  double inflation_radius = 0.55;  // m
+  double cost_scaling_factor = 10.0;
+  double inscribed_radius = 0.2;   // m, from the footprint
+  bool inflate_unknown = false;    // as costmap_2d: unknown cells take only inscribed/lethal costs
+};
+
+class InflationLayer {
+ public:
+  explicit InflationLayer(const InflationConfig& config);  // throws std::invalid_argument
+
+  // The cost at `distance` metres from the nearest lethal cell.
+  std::uint8_t costAt(double distance) const;
+  // master = the obstacles with inflation around every lethal cell (same geometry as obstacles).
+  void apply(const CostmapGrid& obstacles, CostmapGrid& master) const;
+
+  const InflationConfig& config() const { return config_; }
+
+ private:
+  InflationConfig config_;
+};
+
+}  // namespace costmap
+}  // namespace footpath_nav

@@ -1,0 +1,100 @@
+// The local controller: base_local_planner's trajectory rollout with DWA sampling. Samples (v, w)
+// in the window the accelerations reach in one control period, simulates each for sim_time,
+// drops those whose footprint touches a lethal cell (or whose centre is on an inscribed one) and
+// keeps the cheapest by base_local_planner's cost. When the path lies far to the side or behind,
+// it turns in place first, so the camera looks where the robot is about to drive.
+#pragma once
+
+#include <vector>
+
+#include "footpath_nav/costmap/costmap_grid.h"
+#include "footpath_nav/costmap/footprint.h"
+#include "footpath_nav/planning/global_planner.h"
+
+namespace footpath_nav {
+namespace planning {
+
+// A base velocity: forward m/s along base_link x, and rad/s about z (counter-clockwise positive).
+struct Twist2 {
+  double linear = 0.0, angular = 0.0;
+};
+
+// base_local_planner's parameter names. Velocities after jackal_navigation's
+// base_local_planner_params.yaml, except where footpath following asks for less: no reversing
+// (the camera looks forward) and rotation capped at 1 rad/s so the segmentation keeps up.
+struct TrajectoryRolloutConfig {
+  double max_vel_x = 0.5;                 // m/s (Jackal)
+  double min_vel_x = 0.0;                 // m/s; 0 = never reverse
+  double max_vel_theta = 1.0;             // rad/s, either way
+  double min_in_place_vel_theta = 0.314;  // rad/s: slower turns in place do not overcome friction (Jackal)
+  double acc_lim_x = 10.0;                // m/s^2 (Jackal: the base's own controller limits harder)
+  double acc_lim_theta = 20.0;            // rad/s^2 (Jackal)
+  double sim_time = 1.5;                  // s simulated per sample
+  double sim_granularity = 0.05;          // m between checked poses along a trajectory
+  double angular_sim_granularity = 0.1;   // rad between checked poses while turning
+  int vx_samples = 8;
+  int vtheta_samples = 20;
+  double controller_frequency = 10.0;     // Hz: one period is the dynamic window's reach
+  // cost = path_distance_bias * (m from the trajectory's end to the path)
+  //      + goal_distance_bias * (m from its end to the local goal)
+  //      + occdist_scale * (highest cell cost under the footprint along it)
+  double path_distance_bias = 32.0;
+  double goal_distance_bias = 24.0;
+  double occdist_scale = 0.02;
+  double xy_goal_tolerance = 0.25;        // m
+  double yaw_goal_tolerance = M_PI;       // rad; pi (the default) or more = any yaw
+  double rotate_to_path_angle = M_PI / 3; // turn in place when the path's heading is this far off
+  double heading_lookahead = 0.5;         // m along the path to the point whose heading counts
+  bool unknown_is_lethal = false;         // false: unseen cells (255) do not block a trajectory
+};
+
+struct Command {
+  enum class Status {
+    kFollowing,          // driving along the path
+    kRotatingToPath,     // turning in place towards the path's heading
+    kRotatingToGoalYaw,  // at the goal position, turning to the goal's yaw
+    kGoalReached,        // within tolerance: the velocity is zero
+    kNoValidTrajectory,  // every sample collides or leaves the costmap: the velocity is zero
+    kEmptyPath,          // nothing to follow: the velocity is zero
+  };
+  Status status = Status::kEmptyPath;
+  Twist2 velocity;
+  Path trajectory;     // the chosen trajectory's poses, from the current pose (for ~local_plan)
+  double score = 0.0;  // its cost (lower is better); for rotations, the heading error plus occdist
+
+  bool moving() const { return status == Status::kFollowing || status == Status::kRotatingToPath ||
+                               status == Status::kRotatingToGoalYaw; }
+};
+
+const char* statusName(Command::Status status);
+
+class TrajectoryRollout {
+ public:
+  // Throws std::invalid_argument naming the bad parameter.
+  explicit TrajectoryRollout(const TrajectoryRolloutConfig& config = {});
+
+  const TrajectoryRolloutConfig& config() const { return config_; }
+
+  // The velocity to command now. `global_path` is in the costmap's frame; the part used runs from
+  // the point nearest the robot to the last point before it leaves the costmap (the local goal).
+  Command compute(const costmap::CostmapGrid& costs, const costmap::Polygon& footprint, const Pose2& pose,
+                  const Twist2& current_velocity, const Path& global_path) const;
+
+  // Within xy_goal_tolerance of the goal, and within yaw_goal_tolerance of its yaw.
+  bool goalReached(const Pose2& pose, const Pose2& goal) const;
+
+  // The poses of (v, w) held for sim_time from `pose`, the first being `pose` itself.
+  Path simulate(const Pose2& pose, const Twist2& velocity) const;
+
+  // Highest cell cost under the footprint along the trajectory, or -1 when a pose collides
+  // (footprint on a lethal cell, centre on an inscribed one, centre outside the costmap, or an
+  // unknown cell with unknown_is_lethal).
+  double trajectoryCost(const costmap::CostmapGrid& costs, const costmap::Polygon& footprint,
+                        const Path& trajectory) const;
+
+ private:
+  TrajectoryRolloutConfig config_;
+};
+
+}  // namespace planning
+}  // namespace footpath_nav

@@ -1,0 +1,174 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "footpath_nav/costmap/cost_values.h"
+#include "footpath_nav/costmap/obstacle_layer.h"
+
+using namespace footpath_nav::costmap;
+using Eigen::Vector3f;
+
+namespace {
+
+// A 10 m x 10 m window at 0.05 m centred on the origin, as the robot's local costmap.
+ObstacleLayer window() { return ObstacleLayer(200, 200, 0.05, -5.0, -5.0); }
+
+std::uint8_t at(const ObstacleLayer& layer, double x, double y) {
+  unsigned mx, my;
+  EXPECT_TRUE(layer.grid().worldToMap(x, y, mx, my));
+  return layer.grid().cost(mx, my);
+}
+
+ObservationSourceConfig lidar() {
+  ObservationSourceConfig s;
+  s.name = "velodyne", s.marking = true, s.clearing = true, s.obstacle_range = 4.0, s.raytrace_range = 5.0;
+  s.min_obstacle_height = 0.05, s.max_obstacle_height = 1.0;
+  return s;
+}
+
+Observation reading(const ObservationSourceConfig& s, std::vector<Vector3f> pts, Vector3f origin = {0.02f, 0.02f, 0.4f}) {
+  Observation o;
+  o.origin = origin;
+  o.points = std::move(pts);
+  o.source = &s;
+  return o;
+}
+
+}  // namespace
+
+TEST(ObstacleLayer, MarksThePointAndClearsTheRayToIt) {
+  auto layer = window();
+  const auto s = lidar();
+  // Along an axis and a diagonal, where the ray's cells are exact.
+  layer.update({reading(s, {{2.02f, 0.02f, 0.3f}, {-1.48f, 1.52f, 0.3f}})}, 1.0);
+  EXPECT_EQ(at(layer, 2.02, 0.02), LETHAL_OBSTACLE);
+  EXPECT_EQ(at(layer, -1.48, 1.52), LETHAL_OBSTACLE);
+  // The sensor is in cell (100, 100); the ends in (140, 100) and (70, 130).
+  for (unsigned k = 0; k < 40; ++k) EXPECT_EQ(layer.grid().cost(100 + k, 100), FREE_SPACE) << k;
+  for (unsigned k = 0; k < 30; ++k) EXPECT_EQ(layer.grid().cost(100 - k, 100 + k), FREE_SPACE) << k;
+  EXPECT_EQ(at(layer, 2.5, 0.02), NO_INFORMATION) << "behind the obstacle stays unknown";
+  EXPECT_EQ(at(layer, 0.02, -1.0), NO_INFORMATION);
+  // A slanted ray clears a connected line of cells up to the obstacle.
+  layer.update({reading(s, {{2.0f, 1.0f, 0.3f}})}, 1.0);
+  EXPECT_EQ(at(layer, 2.0, 1.0), LETHAL_OBSTACLE);
+  EXPECT_EQ(at(layer, 1.0, 0.5), FREE_SPACE);
+}
+
+TEST(ObstacleLayer, ObstacleAndRaytraceRanges) {
+  auto layer = window();
+  auto s = lidar();  // obstacle_range 4, raytrace_range 5
+  layer.update({reading(s, {{4.5f, 0.0f, 0.4f}})}, 1.0);
+  EXPECT_EQ(at(layer, 4.5, 0.0), NO_INFORMATION) << "beyond obstacle_range: no mark, end cell untouched";
+  EXPECT_EQ(at(layer, 4.4, 0.0), FREE_SPACE) << "within raytrace_range: cleared";
+  layer.update({reading(s, {{-1.0f, 0.0f, 0.4f}, {0.0f, 4.9f, 0.4f}})}, 1.0);
+  // A point beyond raytrace_range clears only up to it.
+  s.raytrace_range = 2.0;
+  auto layer2 = window();
+  layer2.update({reading(s, {{3.0f, 0.0f, 0.4f}})}, 1.0);
+  EXPECT_EQ(at(layer2, 1.9, 0.0), FREE_SPACE);
+  EXPECT_EQ(at(layer2, 2.2, 0.0), NO_INFORMATION);
+  EXPECT_EQ(at(layer2, 3.0, 0.0), LETHAL_OBSTACLE) << "still within obstacle_range: marked";
+}
+
+TEST(ObstacleLayer, HeightLimits) {
+  auto layer = window();
+  const auto s = lidar();  // 0.05 .. 1.0 m
+  layer.update({reading(s, {{1.0f, 0.0f, 0.02f}, {1.0f, 1.0f, 1.2f}, {1.0f, -1.0f, 0.06f}})}, 1.0);
+  EXPECT_EQ(at(layer, 1.0, 0.0), NO_INFORMATION) << "ground return: neither marks nor clears";
+  EXPECT_EQ(at(layer, 0.5, 0.0), NO_INFORMATION);
+  EXPECT_EQ(at(layer, 1.0, 1.0), NO_INFORMATION) << "above the robot";
+  EXPECT_EQ(at(layer, 1.0, -1.0), LETHAL_OBSTACLE);
+}
+
+TEST(ObstacleLayer, ClearOnlyRaysClearWithoutMarking) {
+  // A scan's no-return beams with inf_is_valid: the nodelet turns them into clear-only points at
+  // raytrace_range.
+  auto layer = window();
+  const auto s = lidar();
+  layer.update({reading(s, {{2.0f, 0.02f, 0.4f}})}, 1.0);
+  ASSERT_EQ(at(layer, 2.0, 0.02), LETHAL_OBSTACLE);
+  Observation o = reading(s, {});
+  o.clear_only = {{4.0f, 0.02f, 0.4f}};
+  layer.update({o}, 2.0);
+  EXPECT_EQ(at(layer, 2.0, 0.02), FREE_SPACE) << "the obstacle went away";
+  EXPECT_EQ(at(layer, 3.9, 0.02), FREE_SPACE);
+  EXPECT_EQ(at(layer, 4.0, 0.02), NO_INFORMATION) << "clear-only rays leave the end cell";
+}
+
+TEST(ObstacleLayer, MarkingWinsOverAnotherSourcesClearing) {
+  auto layer = window();
+  const auto s = lidar();
+  // Camera sees the lawn edge at (2, 0.75); LiDAR's ray to (3, 1.125) passes over that cell.
+  ObservationSourceConfig camera = s;
+  camera.name = "footpath_scan", camera.min_obstacle_height = -0.5;
+  layer.update({reading(camera, {{2.0f, 0.75f, 0.0f}}), reading(s, {{3.0f, 1.125f, 0.4f}})}, 1.0);
+  EXPECT_EQ(at(layer, 2.0, 0.75), LETHAL_OBSTACLE);
+  EXPECT_EQ(at(layer, 3.0, 1.125), LETHAL_OBSTACLE);
+}
+
+TEST(ObstacleLayer, FootpathPointsClearTheirOwnCells) {
+  // A shadow was taken for background and marked; now the camera sees footpath there.
+  auto layer = window();
+  auto scan = lidar();
+  scan.min_obstacle_height = -0.5;
+  layer.update({reading(scan, {{2.0f, 0.0f, 0.0f}})}, 1.0);
+  ASSERT_EQ(at(layer, 2.0, 0.0), LETHAL_OBSTACLE);
+  ObservationSourceConfig footpath;
+  footpath.name = "footpath_points", footpath.marking = false, footpath.clearing = true;
+  footpath.raytrace_range = 5.0, footpath.min_obstacle_height = -0.5, footpath.clear_endpoints = true;
+  layer.update({reading(footpath, {{2.0f, 0.0f, 0.0f}, {2.02f, 0.01f, 0.0f}})}, 2.0);
+  EXPECT_EQ(at(layer, 2.0, 0.0), FREE_SPACE);
+  // Without clear_endpoints (costmap_2d's behaviour) the mark would stay.
+  layer.update({reading(scan, {{2.0f, 0.0f, 0.0f}})}, 3.0);
+  footpath.clear_endpoints = false;
+  layer.update({reading(footpath, {{2.0f, 0.0f, 0.0f}})}, 4.0);
+  EXPECT_EQ(at(layer, 2.0, 0.0), LETHAL_OBSTACLE);
+}
+
+TEST(ObstacleLayer, MarksDecayWhenTheSourceSaysSo) {
+  auto layer = window();
+  auto s = lidar();
+  s.decay_time = 2.0;
+  layer.update({reading(s, {{1.0f, 1.0f, 0.3f}})}, 10.0);
+  layer.decay(11.5);
+  EXPECT_EQ(at(layer, 1.0, 1.0), LETHAL_OBSTACLE);
+  layer.decay(12.5);
+  EXPECT_EQ(at(layer, 1.0, 1.0), FREE_SPACE);
+  s.decay_time = 0.0;  // costmap_2d: marks stay until cleared by a ray
+  layer.update({reading(s, {{1.0f, 1.0f, 0.3f}})}, 20.0);
+  layer.decay(1000.0);
+  EXPECT_EQ(at(layer, 1.0, 1.0), LETHAL_OBSTACLE);
+}
+
+TEST(ObstacleLayer, RollingKeepsMarksAndTheirAges) {
+  auto layer = window();
+  auto s = lidar();
+  s.decay_time = 5.0;
+  layer.update({reading(s, {{1.0f, 1.0f, 0.3f}})}, 0.5);
+  layer.roll(-5.0 + 3.0, -5.0 - 2.0);  // robot moved to (3, -2)
+  EXPECT_EQ(at(layer, 1.0, 1.0), LETHAL_OBSTACLE);
+  layer.decay(4.0);
+  EXPECT_EQ(at(layer, 1.0, 1.0), LETHAL_OBSTACLE);
+  layer.decay(6.0);
+  EXPECT_EQ(at(layer, 1.0, 1.0), FREE_SPACE) << "the mark's age moved with it";
+}
+
+TEST(ObstacleLayer, ClearBeyondAndClear) {
+  auto layer = window();
+  const auto s = lidar();
+  layer.update({reading(s, {{1.0f, 0.0f, 0.3f}, {3.0f, 0.0f, 0.3f}})}, 1.0);
+  layer.clearBeyond(0.0, 0.0, 2.0);
+  EXPECT_EQ(at(layer, 1.0, 0.0), LETHAL_OBSTACLE);
+  EXPECT_EQ(at(layer, 3.0, 0.0), NO_INFORMATION);
+  layer.clear();
+  EXPECT_EQ(at(layer, 1.0, 0.0), NO_INFORMATION);
+}
+
+TEST(ObstacleLayer, RaysLeavingTheWindowAreClipped) {
+  auto layer = window();
+  auto s = lidar();
+  s.raytrace_range = 20.0, s.obstacle_range = 20.0;
+  layer.update({reading(s, {{12.0f, 0.02f, 0.3f}})}, 1.0);
+  EXPECT_EQ(at(layer, 4.9, 0.02), FREE_SPACE);
+  EXPECT_EQ(at(layer, 4.97, 0.02), NO_INFORMATION) << "the clipped end cell is left alone, as costmap_2d";
+}
