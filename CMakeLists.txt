@@ -10,13 +10,13 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
 find_package(catkin REQUIRED COMPONENTS
   roscpp nodelet pluginlib sensor_msgs std_msgs geometry_msgs message_filters image_transport cv_bridge
-  tf2 tf2_ros tf2_eigen tf2_sensor_msgs)
+  tf2 tf2_ros tf2_eigen tf2_sensor_msgs nav_msgs std_srvs diagnostic_msgs)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc dnn imgcodecs)
 find_package(Eigen3 REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES footpath_nav_perception footpath_nav_nodelets
+  LIBRARIES footpath_nav_perception footpath_nav_costmap footpath_nav_nodelets
   CATKIN_DEPENDS roscpp nodelet sensor_msgs message_filters image_transport cv_bridge tf2_ros
   DEPENDS OpenCV)
 
@@ -50,8 +50,11 @@ add_library(footpath_nav_nodelets
   src/nodelets/point_cloud2_view.cpp
   src/nodelets/segmentation_nodelet.cpp
   src/nodelets/mask_to_cloud_nodelet.cpp
-  src/nodelets/cloud_to_scan_nodelet.cpp)
-target_link_libraries(footpath_nav_nodelets footpath_nav_perception ${catkin_LIBRARIES})
+  src/nodelets/cloud_to_scan_nodelet.cpp
+  src/nodelets/observations.cpp
+  src/nodelets/footprint_param.cpp
+  src/nodelets/costmap_nodelet.cpp)
+target_link_libraries(footpath_nav_nodelets footpath_nav_perception footpath_nav_costmap ${catkin_LIBRARIES})
 add_dependencies(footpath_nav_nodelets ${catkin_EXPORTED_TARGETS})
 
 # Each nodelet also as a standalone node.
@@ -69,7 +72,7 @@ endforeach()
 add_library(footpath_nav_test_nodelets test/nodelets/zero_copy_probe.cpp)
 target_link_libraries(footpath_nav_test_nodelets ${catkin_LIBRARIES})
 
-install(TARGETS footpath_nav_perception footpath_nav_nodelets footpath_nav_test_nodelets
+install(TARGETS footpath_nav_perception footpath_nav_costmap footpath_nav_nodelets footpath_nav_test_nodelets
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -112,7 +115,7 @@ if(CATKIN_ENABLE_TESTING)
     test/unit/test_obstacle_layer.cpp test/unit/test_inflation_layer.cpp)
   target_link_libraries(test_costmap gtest_main footpath_nav_costmap)
 
-  if(TARGET footpath_nav_planning)
+  if(TARGET footpath_nav_planning AND EXISTS ${PROJECT_SOURCE_DIR}/test/unit/test_trajectory_rollout.cpp)
     catkin_add_gtest(test_planning test/unit/test_global_planner.cpp test/unit/test_trajectory_rollout.cpp)
     target_link_libraries(test_planning gtest_main footpath_nav_planning)
   endif()
@@ -122,9 +125,11 @@ if(CATKIN_ENABLE_TESTING)
 
   # rostest looks test nodes up in the package's lib folder.
   catkin_install_python(PROGRAMS test/rostest/test_perception_chain.py test/rostest/test_lazy_subscription.py
-    test/rostest/test_bad_input.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+    test/rostest/test_bad_input.py test/rostest/test_costmap.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   add_rostest(test/rostest/perception_chain.test)
   add_rostest(test/rostest/perception_nodes.test)
   add_rostest(test/rostest/lazy_subscription.test)
   add_rostest(test/rostest/bad_input.test)
+  add_rostest(test/rostest/costmap_fused.test)
+  add_rostest(test/rostest/costmap_lidar_only.test)
 endif()

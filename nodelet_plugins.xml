@@ -11,4 +11,7 @@
          base_class_type="nodelet::Nodelet">
     <description>PointCloud2 -> LaserScan with pointcloud_to_laserscan's parameters, transforming points on the fly.</description>
   </class>
+  <class name="footpath_nav/Costmap" type="footpath_nav::CostmapNodelet" base_class_type="nodelet::Nodelet">
+    <description>Rolling-window local costmap (costmap_2d's obstacle and inflation layers and parameters) from LaserScan and PointCloud2 sources; ~costmap, ~footprint, ~status, ~clear.</description>
+  </class>
 </library>

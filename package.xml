@@ -26,6 +26,9 @@
   <depend>tf2_ros</depend>
   <depend>tf2_eigen</depend>
   <depend>tf2_sensor_msgs</depend>
+  <depend>nav_msgs</depend>
+  <depend>std_srvs</depend>
+  <depend>diagnostic_msgs</depend>
   <depend>eigen</depend>
   <depend>libopencv-dev</depend>
 

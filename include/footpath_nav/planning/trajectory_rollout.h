@@ -5,6 +5,7 @@
 // it turns in place first, so the camera looks where the robot is about to drive.
 #pragma once
 
+#include <cmath>
 #include <vector>
 
 #include "footpath_nav/costmap/costmap_grid.h"
@@ -60,7 +61,8 @@ struct Command {
   Status status = Status::kEmptyPath;
   Twist2 velocity;
   Path trajectory;     // the chosen trajectory's poses, from the current pose (for ~local_plan)
-  double score = 0.0;  // its cost (lower is better); for rotations, the heading error plus occdist
+  double score = 0.0;  // its cost (lower is better); for turns in place, the heading error (rad) left
+                       // at its end; 0 when stopped
 
   bool moving() const { return status == Status::kFollowing || status == Status::kRotatingToPath ||
                                status == Status::kRotatingToGoalYaw; }

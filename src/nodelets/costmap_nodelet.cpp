@@ -1,0 +1,326 @@
+// footpath_nav/Costmap: a rolling-window local costmap (costmap_2d's obstacle and inflation
+// layers, parameter names and values) from LaserScan and PointCloud2 sources.
+#include <deque>
+#include <memory>
+#include <mutex>
+#include <sstream>
+
+#include <diagnostic_msgs/DiagnosticStatus.h>
+#include <geometry_msgs/PolygonStamped.h>
+#include <message_filters/subscriber.h>
+#include <nav_msgs/OccupancyGrid.h>
+#include <nodelet/nodelet.h>
+#include <pluginlib/class_list_macros.hpp>
+#include <ros/ros.h>
+#include <std_srvs/Empty.h>
+#include <tf2_eigen/tf2_eigen.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/message_filter.h>
+#include <tf2_ros/transform_listener.h>
+
+#include "footpath_nav/costmap/cost_values.h"
+#include "footpath_nav/costmap/footprint.h"
+#include "footpath_nav/costmap/inflation_layer.h"
+#include "footpath_nav/costmap/obstacle_layer.h"
+#include "footpath_nav/ros/footprint_param.h"
+#include "footpath_nav/ros/observations.h"
+
+namespace footpath_nav {
+
+using namespace costmap;
+
+class CostmapNodelet : public nodelet::Nodelet {
+ private:
+  // One observation source: its config, subscription and latest readings.
+  struct Source {
+    ObservationSourceConfig config;
+    std::string topic, data_type, sensor_frame;
+    bool inf_is_valid = false;
+    double persistence = 0.0, expected_update_rate = 0.0;
+    std::unique_ptr<message_filters::SubscriberBase> sub;
+    std::unique_ptr<tf2_ros::MessageFilterBase> filter;
+    std::deque<std::pair<ros::Time, Observation>> readings;
+    ros::Time last_received;
+  };
+
+  void onInit() override {
+    ros::NodeHandle& nh = getNodeHandle();
+    ros::NodeHandle& pnh = getPrivateNodeHandle();
+    try {
+      readParams(pnh);
+    } catch (const std::exception& e) {
+      NODELET_FATAL("Costmap: bad configuration in %s: %s; the costmap is disabled", pnh.getNamespace().c_str(),
+                    e.what());
+      return;
+    }
+    tf_ = std::make_shared<tf2_ros::Buffer>();
+    listener_ = std::make_shared<tf2_ros::TransformListener>(*tf_);
+    for (auto& s : sources_) subscribe(nh, *s);
+
+    costmap_pub_ = pnh.advertise<nav_msgs::OccupancyGrid>("costmap", 1, true);
+    footprint_pub_ = pnh.advertise<geometry_msgs::PolygonStamped>("footprint", 1);
+    status_pub_ = pnh.advertise<diagnostic_msgs::DiagnosticStatus>("status", 1, true);
+    clear_srv_ = pnh.advertiseService("clear", &CostmapNodelet::clearCb, this);
+    update_timer_ = nh.createTimer(ros::Duration(1.0 / update_frequency_), &CostmapNodelet::update, this);
+    NODELET_INFO("Costmap: %.1f x %.1f m at %.3f m in %s around %s, sources: %s", width_, height_, resolution_,
+                 global_frame_.c_str(), robot_frame_.c_str(), source_names_.c_str());
+  }
+
+  template <class T>
+  static T require(ros::NodeHandle& nh, const std::string& name, T fallback, bool positive = false) {
+    T v;
+    nh.param(name, v, fallback);
+    if (positive && !(v > T(0)))
+      throw std::invalid_argument("param " + nh.resolveName(name) + " must be > 0");
+    return v;
+  }
+
+  void readParams(ros::NodeHandle& pnh) {
+    pnh.param<std::string>("global_frame", global_frame_, "odom");
+    pnh.param<std::string>("robot_base_frame", robot_frame_, "base_link");
+    width_ = require(pnh, "width", 10.0, true);
+    height_ = require(pnh, "height", 10.0, true);
+    resolution_ = require(pnh, "resolution", 0.05, true);
+    update_frequency_ = require(pnh, "update_frequency", 5.0, true);
+    publish_frequency_ = require(pnh, "publish_frequency", 2.0, true);
+    pnh.param("rolling_window", rolling_, true);
+    transform_tolerance_ = require(pnh, "transform_tolerance", 0.3, true);
+    footprint_ = readFootprint(pnh);
+    inscribed_radius_ = inscribedRadius(footprint_);
+
+    InflationConfig inflation;
+    ros::NodeHandle inh(pnh, "inflation");
+    inh.param("inflation_radius", inflation.inflation_radius, 0.55);
+    inh.param("cost_scaling_factor", inflation.cost_scaling_factor, 10.0);
+    inh.param("inflate_unknown", inflation.inflate_unknown, false);
+    inflation.inscribed_radius = inscribed_radius_;
+    inflation_ = std::make_unique<InflationLayer>(inflation);
+
+    ros::NodeHandle onh(pnh, "obstacles");
+    onh.param<std::string>("observation_sources", source_names_, "");
+    std::istringstream names(source_names_);
+    for (std::string name; names >> name;) {
+      ros::NodeHandle snh(onh, name);
+      auto s = std::make_unique<Source>();
+      s->config.name = name;
+      snh.param<std::string>("topic", s->topic, name);
+      snh.param<std::string>("data_type", s->data_type, "PointCloud2");
+      if (s->data_type != "LaserScan" && s->data_type != "PointCloud2")
+        throw std::invalid_argument("source '" + name + "': data_type must be LaserScan or PointCloud2, not '" +
+                                    s->data_type + "'");
+      snh.param<std::string>("sensor_frame", s->sensor_frame, "");
+      snh.param("marking", s->config.marking, true);
+      snh.param("clearing", s->config.clearing, false);
+      snh.param("obstacle_range", s->config.obstacle_range, 2.5);
+      snh.param("raytrace_range", s->config.raytrace_range, 3.0);
+      snh.param("min_obstacle_height", s->config.min_obstacle_height, 0.0);
+      snh.param("max_obstacle_height", s->config.max_obstacle_height, 2.0);
+      snh.param("inf_is_valid", s->inf_is_valid, false);
+      snh.param("observation_persistence", s->persistence, 0.0);
+      snh.param("expected_update_rate", s->expected_update_rate, 0.0);
+      snh.param("clear_endpoints", s->config.clear_endpoints, false);
+      snh.param("decay_time", s->config.decay_time, 0.0);
+      if (s->config.max_obstacle_height < s->config.min_obstacle_height)
+        throw std::invalid_argument("source '" + name + "': max_obstacle_height < min_obstacle_height");
+      sources_.push_back(std::move(s));
+    }
+    if (sources_.empty())
+      throw std::invalid_argument("obstacles/observation_sources is empty: name at least one sensor");
+
+    const unsigned cells_x = unsigned(std::lround(width_ / resolution_)), cells_y = unsigned(std::lround(height_ / resolution_));
+    layer_ = std::make_unique<ObstacleLayer>(cells_x, cells_y, resolution_, -width_ / 2, -height_ / 2);
+  }
+
+  void subscribe(ros::NodeHandle& nh, Source& s) {
+    if (s.data_type == "LaserScan") {
+      auto sub = std::make_unique<message_filters::Subscriber<sensor_msgs::LaserScan>>(nh, s.topic, 5);
+      auto filter = std::make_unique<tf2_ros::MessageFilter<sensor_msgs::LaserScan>>(*sub, *tf_, global_frame_, 5, nh);
+      filter->setTolerance(ros::Duration(transform_tolerance_));
+      filter->registerCallback([this, &s](const sensor_msgs::LaserScan::ConstPtr& m) { received(s, *m); });
+      filter->registerFailureCallback(
+          [this, &s](const sensor_msgs::LaserScan::ConstPtr& m, tf2_ros::filter_failure_reasons::FilterFailureReason) {
+            tfFailure(s, m->header);
+          });
+      s.sub = std::move(sub);
+      s.filter = std::move(filter);
+    } else {
+      auto sub = std::make_unique<message_filters::Subscriber<sensor_msgs::PointCloud2>>(nh, s.topic, 5);
+      auto filter = std::make_unique<tf2_ros::MessageFilter<sensor_msgs::PointCloud2>>(*sub, *tf_, global_frame_, 5, nh);
+      filter->setTolerance(ros::Duration(transform_tolerance_));
+      filter->registerCallback([this, &s](const sensor_msgs::PointCloud2::ConstPtr& m) { received(s, *m); });
+      filter->registerFailureCallback(
+          [this, &s](const sensor_msgs::PointCloud2::ConstPtr& m, tf2_ros::filter_failure_reasons::FilterFailureReason) {
+            tfFailure(s, m->header);
+          });
+      s.sub = std::move(sub);
+      s.filter = std::move(filter);
+    }
+  }
+
+  void tfFailure(const Source& s, const std_msgs::Header& h) {
+    NODELET_ERROR_THROTTLE(5.0,
+                           "Costmap: source '%s' (%s): no transform from '%s' to '%s' at t=%.3f; dropping its "
+                           "readings. Check tf (rosrun tf2_tools view_frames.py)",
+                           s.config.name.c_str(), s.topic.c_str(), h.frame_id.c_str(), global_frame_.c_str(),
+                           h.stamp.toSec());
+  }
+
+  bool sensorPose(const Source& s, const std_msgs::Header& h, Eigen::Isometry3f& global_from_sensor,
+                  Eigen::Vector3f& origin) {
+    try {
+      global_from_sensor = tf2::transformToEigen(tf_->lookupTransform(global_frame_, h.frame_id, h.stamp)).cast<float>();
+      origin = global_from_sensor.translation();
+      if (!s.sensor_frame.empty())
+        origin = tf2::transformToEigen(tf_->lookupTransform(global_frame_, s.sensor_frame, h.stamp)).cast<float>().translation();
+      return true;
+    } catch (const tf2::TransformException& e) {
+      NODELET_ERROR_THROTTLE(5.0, "Costmap: source '%s': %s; dropping its readings", s.config.name.c_str(), e.what());
+      return false;
+    }
+  }
+
+  template <class M>
+  void received(Source& s, const M& msg) {
+    Eigen::Isometry3f global_from_sensor;
+    Eigen::Vector3f origin;
+    if (!sensorPose(s, msg.header, global_from_sensor, origin)) return;
+    Observation obs;
+    obs.source = &s.config;
+    try {
+      convert(s, msg, global_from_sensor, obs);
+    } catch (const std::exception& e) {
+      NODELET_ERROR_THROTTLE(5.0, "Costmap: source '%s' (%s): %s; dropping its readings", s.config.name.c_str(),
+                             s.topic.c_str(), e.what());
+      return;
+    }
+    obs.origin = origin;
+    std::lock_guard<std::mutex> lock(mutex_);
+    s.last_received = ros::Time::now();
+    s.readings.emplace_back(msg.header.stamp, std::move(obs));
+    // Persistence 0 keeps only the latest reading, as costmap_2d.
+    while (s.readings.size() > 1 && (s.persistence <= 0.0 || (s.readings.back().first - s.readings.front().first).toSec() > s.persistence))
+      s.readings.pop_front();
+  }
+
+  void convert(const Source& s, const sensor_msgs::LaserScan& scan, const Eigen::Isometry3f& T, Observation& o) {
+    scanToObservation(scan, T, s.inf_is_valid, s.config.raytrace_range, o);
+  }
+  void convert(const Source&, const sensor_msgs::PointCloud2& cloud, const Eigen::Isometry3f& T, Observation& o) {
+    cloudToObservation(cloud, T, o);
+  }
+
+  void update(const ros::TimerEvent&) {
+    geometry_msgs::TransformStamped robot;
+    try {
+      robot = tf_->lookupTransform(global_frame_, robot_frame_, ros::Time(0), ros::Duration(0.0));
+    } catch (const tf2::TransformException& e) {
+      NODELET_ERROR_THROTTLE(5.0, "Costmap: no pose of '%s' in '%s' (%s); the costmap is not updated",
+                             robot_frame_.c_str(), global_frame_.c_str(), e.what());
+      return;
+    }
+    const double rx = robot.transform.translation.x, ry = robot.transform.translation.y;
+    const ros::Time now = ros::Time::now();
+    std::string stale;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (rolling_) layer_->roll(rx - width_ / 2, ry - height_ / 2);
+      else if (!origin_set_) layer_->roll(rx - width_ / 2, ry - height_ / 2);
+      origin_set_ = true;
+      std::vector<Observation> observations;
+      for (auto& s : sources_) {
+        for (const auto& r : s->readings) observations.push_back(r.second);
+        if (s->expected_update_rate > 0.0 && s->config.marking &&
+            (s->last_received.isZero() || (now - s->last_received).toSec() > 1.0 / s->expected_update_rate))
+          stale += (stale.empty() ? "" : ", ") + s->config.name;
+      }
+      layer_->update(observations, now.toSec());
+      layer_->decay(now.toSec());
+      inflation_->apply(layer_->grid(), master_);
+    }
+    publishStatus(stale, now);
+    if ((now - last_publish_).toSec() >= 1.0 / publish_frequency_ - 1e-3) {
+      last_publish_ = now;
+      publishCostmap(now);
+      publishFootprint(robot, now);
+    }
+  }
+
+  void publishStatus(const std::string& stale, const ros::Time& now) {
+    auto status = boost::make_shared<diagnostic_msgs::DiagnosticStatus>();
+    status->name = getName();
+    status->hardware_id = global_frame_;
+    if (stale.empty()) {
+      status->level = diagnostic_msgs::DiagnosticStatus::OK;
+      status->message = "current";
+    } else {
+      status->level = diagnostic_msgs::DiagnosticStatus::ERROR;
+      status->message = "stale sources: " + stale;
+      NODELET_WARN_THROTTLE(5.0, "Costmap: %s have not sent data within 1/expected_update_rate; check them",
+                            stale.c_str());
+    }
+    diagnostic_msgs::KeyValue stamp;
+    stamp.key = "stamp";
+    stamp.value = std::to_string(now.toSec());
+    status->values.push_back(stamp);
+    status_pub_.publish(status);
+  }
+
+  void publishCostmap(const ros::Time& now) {
+    auto grid = boost::make_shared<nav_msgs::OccupancyGrid>();
+    grid->header.stamp = now;
+    grid->header.frame_id = global_frame_;
+    grid->info.map_load_time = now;
+    grid->info.resolution = float(master_.resolution());
+    grid->info.width = master_.sizeX();
+    grid->info.height = master_.sizeY();
+    grid->info.origin.position.x = master_.originX();
+    grid->info.origin.position.y = master_.originY();
+    grid->info.origin.orientation.w = 1.0;
+    grid->data.resize(master_.cells().size());
+    for (std::size_t i = 0; i < grid->data.size(); ++i) grid->data[i] = occupancyOf(master_.cells()[i]);
+    costmap_pub_.publish(grid);
+  }
+
+  void publishFootprint(const geometry_msgs::TransformStamped& robot, const ros::Time& now) {
+    const auto& q = robot.transform.rotation;
+    const double yaw = std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
+    auto fp = boost::make_shared<geometry_msgs::PolygonStamped>();
+    fp->header.stamp = now;
+    fp->header.frame_id = global_frame_;
+    for (const auto& p : placeFootprint(footprint_, robot.transform.translation.x, robot.transform.translation.y, yaw)) {
+      geometry_msgs::Point32 pt;
+      pt.x = float(p.x), pt.y = float(p.y);
+      fp->polygon.points.push_back(pt);
+    }
+    footprint_pub_.publish(fp);
+  }
+
+  bool clearCb(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    layer_->clear();
+    for (auto& s : sources_) s->readings.clear();
+    NODELET_INFO("Costmap: obstacles cleared on request");
+    return true;
+  }
+
+  std::string global_frame_, robot_frame_, source_names_;
+  double width_ = 10, height_ = 10, resolution_ = 0.05, update_frequency_ = 5, publish_frequency_ = 2;
+  double transform_tolerance_ = 0.3, inscribed_radius_ = 0.2;
+  bool rolling_ = true, origin_set_ = false;
+  Polygon footprint_;
+  std::vector<std::unique_ptr<Source>> sources_;
+  std::unique_ptr<ObstacleLayer> layer_;
+  std::unique_ptr<InflationLayer> inflation_;
+  CostmapGrid master_;
+  std::mutex mutex_;
+  std::shared_ptr<tf2_ros::Buffer> tf_;
+  std::shared_ptr<tf2_ros::TransformListener> listener_;
+  ros::Publisher costmap_pub_, footprint_pub_, status_pub_;
+  ros::ServiceServer clear_srv_;
+  ros::Timer update_timer_;
+  ros::Time last_publish_;
+};
+
+}  // namespace footpath_nav
+
+PLUGINLIB_EXPORT_CLASS(footpath_nav::CostmapNodelet, nodelet::Nodelet)

@@ -1,0 +1,257 @@
+#include "footpath_nav/planning/trajectory_rollout.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "footpath_nav/costmap/cost_values.h"
+
+namespace footpath_nav {
+namespace planning {
+
+namespace {
+
+void require(bool ok, const std::string& what) {
+  if (!ok) throw std::invalid_argument("trajectory rollout: " + what);
+}
+
+double normalizeAngle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
+
+double distanceToSegment(double px, double py, const Pose2& a, const Pose2& b) {
+  const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
+  const double t = len2 > 0.0 ? std::clamp(((px - a.x) * dx + (py - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
+  return std::hypot(px - (a.x + t * dx), py - (a.y + t * dy));
+}
+
+// The velocities one control period of acceleration reaches, within the limits. A current
+// velocity beyond a limit gives the limit (odometry overshoots a little).
+struct Window {
+  double lo, hi;
+};
+Window window(double current, double acc, double dt, double min, double max) {
+  return {std::clamp(current - acc * dt, min, max), std::clamp(current + acc * dt, min, max)};
+}
+
+// `count` values evenly from lo to hi (just hi when count is 1).
+double sample(const Window& w, int i, int count) {
+  return count == 1 ? w.hi : w.lo + (w.hi - w.lo) * double(i) / double(count - 1);
+}
+
+}  // namespace
+
+const char* statusName(Command::Status status) {
+  switch (status) {
+    case Command::Status::kFollowing: return "following the path";
+    case Command::Status::kRotatingToPath: return "turning in place towards the path";
+    case Command::Status::kRotatingToGoalYaw: return "turning in place to the goal's yaw";
+    case Command::Status::kGoalReached: return "goal reached";
+    case Command::Status::kNoValidTrajectory: return "no valid trajectory: every sample collides or leaves the costmap";
+    case Command::Status::kEmptyPath: return "empty path";
+  }
+  return "unknown status";
+}
+
+TrajectoryRollout::TrajectoryRollout(const TrajectoryRolloutConfig& c) : config_(c) {
+  require(c.max_vel_x > 0.0, "max_vel_x must be > 0");
+  require(c.min_vel_x <= c.max_vel_x, "min_vel_x must be <= max_vel_x");
+  require(c.max_vel_theta > 0.0, "max_vel_theta must be > 0");
+  require(c.min_in_place_vel_theta >= 0.0 && c.min_in_place_vel_theta <= c.max_vel_theta,
+          "min_in_place_vel_theta must be in [0, max_vel_theta]");
+  require(c.acc_lim_x > 0.0, "acc_lim_x must be > 0");
+  require(c.acc_lim_theta > 0.0, "acc_lim_theta must be > 0");
+  require(c.sim_time > 0.0, "sim_time must be > 0");
+  require(c.sim_granularity > 0.0, "sim_granularity must be > 0");
+  require(c.angular_sim_granularity > 0.0, "angular_sim_granularity must be > 0");
+  require(c.vx_samples >= 1, "vx_samples must be >= 1");
+  require(c.vtheta_samples >= 1, "vtheta_samples must be >= 1");
+  require(c.controller_frequency > 0.0, "controller_frequency must be > 0");
+  require(c.path_distance_bias >= 0.0, "path_distance_bias must be >= 0");
+  require(c.goal_distance_bias >= 0.0, "goal_distance_bias must be >= 0");
+  require(c.occdist_scale >= 0.0, "occdist_scale must be >= 0");
+  require(c.xy_goal_tolerance >= 0.0, "xy_goal_tolerance must be >= 0");
+  require(c.yaw_goal_tolerance >= 0.0, "yaw_goal_tolerance must be >= 0");
+  require(c.rotate_to_path_angle > 0.0, "rotate_to_path_angle must be > 0");
+  require(c.heading_lookahead >= 0.0, "heading_lookahead must be >= 0");
+}
+
+bool TrajectoryRollout::goalReached(const Pose2& pose, const Pose2& goal) const {
+  return std::hypot(goal.x - pose.x, goal.y - pose.y) <= config_.xy_goal_tolerance &&
+         std::abs(normalizeAngle(goal.yaw - pose.yaw)) <= config_.yaw_goal_tolerance;
+}
+
+Path TrajectoryRollout::simulate(const Pose2& pose, const Twist2& velocity) const {
+  const double v = velocity.linear, w = velocity.angular, t = config_.sim_time;
+  const int steps = std::max({1, int(std::ceil(std::abs(v) * t / config_.sim_granularity)),
+                              int(std::ceil(std::abs(w) * t / config_.angular_sim_granularity))});
+  const double dt = t / steps;
+  Path poses;
+  poses.reserve(std::size_t(steps) + 1);
+  poses.push_back(pose);
+  Pose2 p = pose;
+  for (int i = 0; i < steps; ++i) {
+    // Exact arcs, so the checked poses lie on the path the base really drives.
+    if (std::abs(w) > 1e-9) {
+      const double yaw_next = p.yaw + w * dt;
+      p.x += v / w * (std::sin(yaw_next) - std::sin(p.yaw));
+      p.y -= v / w * (std::cos(yaw_next) - std::cos(p.yaw));
+      p.yaw = yaw_next;
+    } else {
+      p.x += v * dt * std::cos(p.yaw);
+      p.y += v * dt * std::sin(p.yaw);
+    }
+    poses.push_back({p.x, p.y, normalizeAngle(p.yaw)});
+  }
+  return poses;
+}
+
+double TrajectoryRollout::trajectoryCost(const costmap::CostmapGrid& costs, const costmap::Polygon& footprint,
+                                         const Path& trajectory) const {
+  const auto blocks = [&](std::uint8_t c) {
+    return c == costmap::LETHAL_OBSTACLE || (c == costmap::NO_INFORMATION && config_.unknown_is_lethal);
+  };
+  double highest = 0.0;
+  for (const Pose2& p : trajectory) {
+    unsigned mx, my;
+    if (!costs.worldToMap(p.x, p.y, mx, my)) return -1.0;
+    const std::uint8_t centre = costs.cost(mx, my);
+    if (blocks(centre) || centre == costmap::INSCRIBED_INFLATED_OBSTACLE) return -1.0;
+    for (const auto& cell : costmap::footprintCells(costs, costmap::placeFootprint(footprint, p.x, p.y, p.yaw))) {
+      const std::uint8_t c = costs.cost(cell.first, cell.second);
+      if (blocks(c)) return -1.0;
+      if (c != costmap::NO_INFORMATION) highest = std::max(highest, double(c));
+    }
+  }
+  return highest;
+}
+
+namespace {
+
+// Turns in place (at the lowest reachable speed) towards `target_yaw`: the sample leaving the
+// least heading error after sim_time, so the turn slows as it nears the heading.
+Command rotateTowards(const TrajectoryRollout& rollout, const costmap::CostmapGrid& costs,
+                      const costmap::Polygon& footprint, const Pose2& pose, const Twist2& current,
+                      double target_yaw, Command::Status status) {
+  const TrajectoryRolloutConfig& c = rollout.config();
+  const double dt = 1.0 / c.controller_frequency;
+  const Window v = window(current.linear, c.acc_lim_x, dt, c.min_vel_x, c.max_vel_x);
+  const Window w = window(current.angular, c.acc_lim_theta, dt, -c.max_vel_theta, c.max_vel_theta);
+  double error = normalizeAngle(target_yaw - pose.yaw);
+  // Nearly behind: keep turning the way the base already turns rather than flip on noise.
+  if (std::abs(error) > 0.9 * M_PI && current.angular != 0.0) error = std::copysign(std::abs(error), current.angular);
+  const double direction = error > 0.0 ? 1.0 : -1.0;
+
+  std::vector<double> turns;
+  for (int i = 0; i < c.vtheta_samples; ++i) {
+    const double s = sample(w, i, c.vtheta_samples);
+    if (s * direction >= c.min_in_place_vel_theta) turns.push_back(s);
+  }
+  // The window may not reach a useful turn yet (turning the other way): go as far as it allows.
+  if (turns.empty()) turns.push_back(direction > 0.0 ? w.hi : w.lo);
+
+  Command best;
+  best.status = Command::Status::kNoValidTrajectory;
+  double best_score = std::numeric_limits<double>::infinity();
+  for (double turn : turns) {
+    const Twist2 velocity{v.lo, turn};
+    Path trajectory = rollout.simulate(pose, velocity);
+    if (rollout.trajectoryCost(costs, footprint, trajectory) < 0.0) continue;
+    const double score = std::abs(normalizeAngle(target_yaw - trajectory.back().yaw));
+    if (score < best_score) {
+      best_score = score;
+      best.status = status;
+      best.velocity = velocity;
+      best.trajectory = std::move(trajectory);
+      best.score = score;
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+Command TrajectoryRollout::compute(const costmap::CostmapGrid& costs, const costmap::Polygon& footprint,
+                                   const Pose2& pose, const Twist2& current_velocity,
+                                   const Path& global_path) const {
+  Command result;
+  if (global_path.empty()) return result;  // kEmptyPath
+
+  const Pose2& goal = global_path.back();
+  if (std::hypot(goal.x - pose.x, goal.y - pose.y) <= config_.xy_goal_tolerance) {
+    if (goalReached(pose, goal)) {
+      result.status = Command::Status::kGoalReached;
+      result.trajectory = {pose};
+      return result;
+    }
+    return rotateTowards(*this, costs, footprint, pose, current_velocity, goal.yaw,
+                         Command::Status::kRotatingToGoalYaw);
+  }
+
+  // The part of the path in use: from the point nearest the robot to the local goal, the last
+  // point before the path leaves the costmap.
+  std::size_t nearest = 0;
+  double nearest_distance = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < global_path.size(); ++i) {
+    const double d = std::hypot(global_path[i].x - pose.x, global_path[i].y - pose.y);
+    if (d < nearest_distance) nearest_distance = d, nearest = i;
+  }
+  std::size_t local_goal = nearest;
+  unsigned mx, my;
+  while (local_goal + 1 < global_path.size() &&
+         costs.worldToMap(global_path[local_goal + 1].x, global_path[local_goal + 1].y, mx, my))
+    ++local_goal;
+
+  // Where the path heads: towards its first point heading_lookahead away (or the local goal).
+  std::size_t ahead = nearest;
+  while (ahead < local_goal &&
+         std::hypot(global_path[ahead].x - pose.x, global_path[ahead].y - pose.y) < config_.heading_lookahead)
+    ++ahead;
+  const double path_heading = std::atan2(global_path[ahead].y - pose.y, global_path[ahead].x - pose.x);
+  if (std::abs(normalizeAngle(path_heading - pose.yaw)) > config_.rotate_to_path_angle) {
+    Command turn = rotateTowards(*this, costs, footprint, pose, current_velocity, path_heading,
+                                 Command::Status::kRotatingToPath);
+    if (turn.status != Command::Status::kNoValidTrajectory) return turn;
+    // Cannot turn here: whatever else is valid beats standing still.
+  }
+
+  const double dt = 1.0 / config_.controller_frequency;
+  const Window v = window(current_velocity.linear, config_.acc_lim_x, dt, config_.min_vel_x, config_.max_vel_x);
+  const Window w = window(current_velocity.angular, config_.acc_lim_theta, dt, -config_.max_vel_theta,
+                          config_.max_vel_theta);
+  std::vector<double> turns;
+  for (int j = 0; j < config_.vtheta_samples; ++j) turns.push_back(sample(w, j, config_.vtheta_samples));
+  if (w.lo < 0.0 && w.hi > 0.0) turns.push_back(0.0);  // straight ahead, always worth a try
+
+  result.status = Command::Status::kNoValidTrajectory;
+  double best_score = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < config_.vx_samples; ++i) {
+    const double speed = sample(v, i, config_.vx_samples);
+    for (double turn : turns) {
+      // Standing still or turning in place too slowly to move the base is no trajectory.
+      if (std::abs(speed) < 1e-9 && std::abs(turn) < std::max(config_.min_in_place_vel_theta, 1e-9)) continue;
+      Path trajectory = simulate(pose, {speed, turn});
+      const double occupancy = trajectoryCost(costs, footprint, trajectory);
+      if (occupancy < 0.0) continue;
+      const Pose2& end = trajectory.back();
+      double path_distance = std::hypot(end.x - global_path[nearest].x, end.y - global_path[nearest].y);
+      for (std::size_t k = nearest; k < local_goal; ++k)
+        path_distance = std::min(path_distance, distanceToSegment(end.x, end.y, global_path[k], global_path[k + 1]));
+      const double goal_distance = std::hypot(end.x - global_path[local_goal].x, end.y - global_path[local_goal].y);
+      const double score = config_.path_distance_bias * path_distance + config_.goal_distance_bias * goal_distance +
+                           config_.occdist_scale * occupancy;
+      if (score < best_score) {
+        best_score = score;
+        result.status = Command::Status::kFollowing;
+        result.velocity = {speed, turn};
+        result.trajectory = std::move(trajectory);
+        result.score = score;
+      }
+    }
+  }
+  if (result.status == Command::Status::kNoValidTrajectory) result.trajectory.clear();
+  return result;
+}
+
+}  // namespace planning
+}  // namespace footpath_nav

@@ -1,0 +1,144 @@
+#!/usr/bin/env python3
+"""The Costmap nodelet on synthetic sensor data: the lethal cells sit where the geometry puts
+them, in fused mode a footpath edge seen only by the camera is lethal while in lidar_only mode it
+is not, empty camera rays clear, and bad input is reported without stopping the costmap."""
+import math
+import os
+import struct
+import sys
+import unittest
+
+import rospy
+import rostest
+from diagnostic_msgs.msg import DiagnosticStatus
+from nav_msgs.msg import OccupancyGrid
+from sensor_msgs.msg import LaserScan, PointCloud2, PointField
+from std_srvs.srv import Empty
+
+sys.path.insert(0, os.path.join(sys.argv[sys.argv.index('--source-dir') + 1], 'test', 'rostest'))
+import perception_test_tools as tools  # noqa: E402
+
+MODE = sys.argv[sys.argv.index('--mode') + 1]
+EDGE = 0.75            # the footpath's lawn edges, y = +-0.75 m (seen only by the camera)
+POLE = (2.0, -0.3)     # a pole both sensors see
+
+
+def footpath_scan(stamp, frame='base_link', edge=EDGE, nan_beams=False):
+    """What CloudToScan gives for a straight path: returns on the lawn edges, inf straight ahead."""
+    scan = LaserScan(angle_min=-0.8, angle_max=0.8, angle_increment=0.01, range_min=0.1, range_max=8.0)
+    scan.header.stamp, scan.header.frame_id = stamp, frame
+    n = int(round((scan.angle_max - scan.angle_min) / scan.angle_increment)) + 1
+    for i in range(n):
+        a = scan.angle_min + i * scan.angle_increment
+        r = edge / abs(math.sin(a)) if abs(math.sin(a)) > 1e-6 else float('inf')
+        pole = math.atan2(POLE[1], POLE[0])
+        if abs(a - pole) < 0.04:
+            r = min(r, math.hypot(*POLE))
+        scan.ranges.append(r if r <= 4.0 else float('inf'))
+        if nan_beams and i % 5 == 0:
+            scan.ranges[-1] = float('nan')
+    return scan
+
+
+def velodyne_cloud(stamp, frame='velodyne'):
+    """The pole as LiDAR points (the sensor 0.4 m up), plus ground returns the height band drops."""
+    pts = [(POLE[0] + dx, POLE[1] + dy, z - 0.4) for z in (0.2, 0.5, 0.8) for dx in (-0.02, 0.02)
+           for dy in (-0.02, 0.02)]
+    pts += [(x * 0.5, y * 0.5, -0.4) for x in range(1, 8) for y in range(-4, 5)]  # ground, z = 0
+    cloud = PointCloud2(height=1, width=len(pts), point_step=12, row_step=12 * len(pts), is_dense=True)
+    cloud.header.stamp, cloud.header.frame_id = stamp, frame
+    cloud.fields = [PointField(name=n, offset=4 * i, datatype=PointField.FLOAT32, count=1) for i, n in enumerate('xyz')]
+    cloud.data = b''.join(struct.pack('<3f', *p) for p in pts)
+    return cloud
+
+
+class CostmapTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node('costmap_test')
+        cls.rosout = tools.RosoutWatcher()
+        cls.grids = tools.Collector('/costmap/costmap', OccupancyGrid)
+        cls.status = tools.Collector('/costmap/status', DiagnosticStatus)
+        cls.scan_pub = rospy.Publisher('/footpath/scan', LaserScan, queue_size=5)
+        cls.cloud_pub = rospy.Publisher('/velodyne_points', PointCloud2, queue_size=5)
+        tools.wait_for(lambda: cls.grids.count() > 0, 60, 'the costmap')
+
+    def feed(self, seconds=1.5, **scan_args):
+        end = rospy.Time.now() + rospy.Duration(seconds)
+        while rospy.Time.now() < end:
+            stamp = rospy.Time.now()
+            self.scan_pub.publish(footpath_scan(stamp, **scan_args))
+            self.cloud_pub.publish(velodyne_cloud(stamp))
+            rospy.sleep(0.1)
+        n = self.grids.count()
+        tools.wait_for(lambda: self.grids.count() > n, 5, 'a new costmap')
+        return self.grids.messages[-1]
+
+    @classmethod
+    def near(cls, grid, x, y):
+        """The highest cost within a cell of (x, y): a point on a cell boundary may land either side."""
+        r = grid.info.resolution
+        return max(cls.cell(grid, x + dx * r, y + dy * r) for dx in (-1, 0, 1) for dy in (-1, 0, 1))
+
+    @staticmethod
+    def cell(grid, x, y):
+        mx = int(math.floor((x - grid.info.origin.position.x) / grid.info.resolution))
+        my = int(math.floor((y - grid.info.origin.position.y) / grid.info.resolution))
+        return grid.data[my * grid.info.width + mx]
+
+    def test_a_lethal_cells_where_the_geometry_puts_them(self):
+        grid = self.feed()
+        self.assertEqual((grid.header.frame_id, grid.info.width, grid.info.height), ('odom', 200, 200))
+        self.assertAlmostEqual(grid.info.resolution, 0.05, places=6)
+        pole = self.cell(grid, *POLE)
+        if MODE == 'ss_only':
+            self.assertEqual(pole, 100, 'the camera sees the pole too')
+        else:
+            self.assertEqual(pole, 100)
+        # Inflation: inscribed (99) next to the pole, decaying further out, free far away.
+        self.assertEqual(self.cell(grid, POLE[0] - 0.15, POLE[1]), 99)
+        far = self.cell(grid, POLE[0] - 0.45, POLE[1])
+        self.assertTrue(0 <= far < 99 or (MODE == 'lidar_only' and far == -1), far)
+
+    def test_b_camera_only_edge_is_lethal_in_fused_mode_only(self):
+        grid = self.feed()
+        edge_cells = [self.near(grid, x, side * EDGE) for x in (1.5, 2.5, 3.0) for side in (1, -1)
+                      if not (side < 0 and x > 1.9)]  # the pole hides the right edge beyond it
+        if MODE == 'lidar_only':
+            self.assertTrue(all(c < 99 for c in edge_cells), 'LiDAR alone must not see the lawn: %s' % edge_cells)
+        else:
+            self.assertTrue(all(c == 100 for c in edge_cells), edge_cells)
+        # The footpath between the edges is free in every mode that sees it.
+        centre = self.cell(grid, 3.0, 0.2)
+        self.assertIn(centre, (0,) if MODE != 'lidar_only' else (0, -1))
+
+    def test_c_empty_rays_clear_and_clear_service(self):
+        if MODE == 'lidar_only':
+            self.skipTest('no camera scan in lidar_only')
+        self.feed()
+        # The edge moves out (a wider path): rays with no return now clear the old edge cells.
+        grid = self.feed(edge=1.5)
+        self.assertLess(self.near(grid, 2.5, EDGE), 99)
+        self.assertEqual(self.near(grid, 2.5, 1.5), 100)
+        rospy.ServiceProxy('/costmap/clear', Empty)()
+        n = self.grids.count()
+        tools.wait_for(lambda: self.grids.count() > n + 1, 5, 'a costmap after clearing')
+
+    def test_d_status_says_current(self):
+        self.feed(0.5)
+        self.assertEqual(self.status.messages[-1].level, DiagnosticStatus.OK, self.status.messages[-1].message)
+
+    def test_e_nan_ranges_and_unknown_frames_do_not_stop_it(self):
+        if MODE == 'lidar_only':
+            self.skipTest('no camera scan in lidar_only')
+        self.feed(nan_beams=True)
+        for _ in range(8):  # past the tf filter's queue, which drops (and reports) the oldest
+            self.scan_pub.publish(footpath_scan(rospy.Time.now(), frame='nowhere'))
+            rospy.sleep(0.1)
+        tools.wait_for(lambda: self.rosout.matching("no transform from 'nowhere' to 'odom'"), 10, 'the tf error')
+        grid = self.feed()
+        self.assertEqual(self.near(grid, 2.5, EDGE), 100, 'still updating')
+
+
+if __name__ == '__main__':
+    rostest.rosrun('footpath_nav', 'costmap_' + MODE, CostmapTest)

@@ -1,0 +1,420 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "footpath_nav/costmap/cost_values.h"
+#include "footpath_nav/costmap/costmap_grid.h"
+#include "footpath_nav/costmap/footprint.h"
+#include "footpath_nav/planning/global_planner.h"
+#include "footpath_nav/planning/trajectory_rollout.h"
+
+using footpath_nav::costmap::CostmapGrid;
+using footpath_nav::costmap::Polygon;
+using footpath_nav::planning::Command;
+using footpath_nav::planning::GlobalPlanner;
+using footpath_nav::planning::Path;
+using footpath_nav::planning::Plan;
+using footpath_nav::planning::Pose2;
+using footpath_nav::planning::TrajectoryRollout;
+using footpath_nav::planning::TrajectoryRolloutConfig;
+using footpath_nav::planning::Twist2;
+namespace cv = footpath_nav::costmap;
+
+namespace {
+
+constexpr double kRes = 0.05;
+
+// Jackal's footprint from jackal_navigation's costmap_common_params.yaml.
+Polygon jackalFootprint() { return cv::parseFootprint("[[-0.21, -0.165], [-0.21, 0.165], [0.21, 0.165], [0.21, -0.165]]"); }
+
+// 6 m x 6 m around the robot at the world origin, as the rolling window puts it.
+CostmapGrid freeWindow() { return CostmapGrid(120, 120, kRes, -3.0, -3.0, cv::FREE_SPACE); }
+
+// Marks the cells whose centres satisfy `inside` lethal, then inflates them as costmap_2d does:
+// 253 within the inscribed radius, 252 * exp(-k (d - r)) decaying beyond, up to 1 m.
+template <class Inside>
+void addObstacle(CostmapGrid& g, Inside inside, double inscribed_radius = 0.165, double k = 5.0) {
+  std::vector<std::pair<double, double>> lethal;
+  for (unsigned y = 0; y < g.sizeY(); ++y)
+    for (unsigned x = 0; x < g.sizeX(); ++x) {
+      double wx, wy;
+      g.mapToWorld(x, y, wx, wy);
+      if (inside(wx, wy)) g.setCost(x, y, cv::LETHAL_OBSTACLE), lethal.emplace_back(wx, wy);
+    }
+  for (unsigned y = 0; y < g.sizeY(); ++y)
+    for (unsigned x = 0; x < g.sizeX(); ++x) {
+      if (g.cost(x, y) == cv::LETHAL_OBSTACLE) continue;
+      double wx, wy;
+      g.mapToWorld(x, y, wx, wy);
+      double d = 1e9;
+      for (const auto& o : lethal) d = std::min(d, std::hypot(wx - o.first, wy - o.second));
+      std::uint8_t c = 0;
+      if (d <= inscribed_radius) c = cv::INSCRIBED_INFLATED_OBSTACLE;
+      else if (d <= 1.0) c = std::uint8_t(std::lround(252.0 * std::exp(-k * (d - inscribed_radius))));
+      g.setCost(x, y, std::max(g.cost(x, y), c));
+    }
+}
+
+// Points every 5 cm along a polyline.
+Path polyline(const std::vector<std::pair<double, double>>& corners) {
+  Path path;
+  for (std::size_t i = 0; i + 1 < corners.size(); ++i) {
+    const double dx = corners[i + 1].first - corners[i].first, dy = corners[i + 1].second - corners[i].second;
+    const int n = std::max(1, int(std::ceil(std::hypot(dx, dy) / 0.05)));
+    for (int k = 0; k < n; ++k)
+      path.push_back({corners[i].first + dx * k / n, corners[i].second + dy * k / n, std::atan2(dy, dx)});
+  }
+  path.push_back({corners.back().first, corners.back().second, path.empty() ? 0.0 : path.back().yaw});
+  return path;
+}
+
+// Written independently of the rollout: the footprint on a lethal cell, or its centre on an
+// inscribed one, anywhere along the trajectory.
+bool collides(const CostmapGrid& g, const Polygon& footprint, const Path& trajectory) {
+  for (const Pose2& p : trajectory) {
+    unsigned mx, my;
+    if (!g.worldToMap(p.x, p.y, mx, my) || g.cost(mx, my) >= cv::INSCRIBED_INFLATED_OBSTACLE) return true;
+    for (const auto& c : cv::footprintCells(g, cv::placeFootprint(footprint, p.x, p.y, p.yaw)))
+      if (g.cost(c.first, c.second) == cv::LETHAL_OBSTACLE) return true;
+  }
+  return false;
+}
+
+// One control period of the commanded velocity, as the base would drive it.
+Pose2 drive(const Pose2& p, const Twist2& v, double dt) {
+  const double yaw = p.yaw + v.angular * dt;
+  if (std::abs(v.angular) < 1e-9) return {p.x + v.linear * dt * std::cos(p.yaw), p.y + v.linear * dt * std::sin(p.yaw), yaw};
+  return {p.x + v.linear / v.angular * (std::sin(yaw) - std::sin(p.yaw)),
+          p.y - v.linear / v.angular * (std::cos(yaw) - std::cos(p.yaw)), std::atan2(std::sin(yaw), std::cos(yaw))};
+}
+
+}  // namespace
+
+TEST(TrajectoryRollout, DrivesStraightAlongAStraightPath) {
+  const CostmapGrid g = freeWindow();
+  TrajectoryRollout rollout;
+  const Command cmd = rollout.compute(g, jackalFootprint(), {0.0, 0.0, 0.0}, {0.3, 0.0}, polyline({{0, 0}, {2.5, 0}}));
+
+  ASSERT_EQ(cmd.status, Command::Status::kFollowing) << statusName(cmd.status);
+  EXPECT_TRUE(cmd.moving());
+  EXPECT_NEAR(cmd.velocity.linear, rollout.config().max_vel_x, 1e-9);  // nothing in the way: full speed
+  EXPECT_NEAR(cmd.velocity.angular, 0.0, 1e-9);
+  ASSERT_GE(cmd.trajectory.size(), 2u);
+  EXPECT_DOUBLE_EQ(cmd.trajectory.front().x, 0.0);  // starts at the robot
+  EXPECT_NEAR(cmd.trajectory.back().x, 0.5 * rollout.config().sim_time, 1e-9);
+  EXPECT_NEAR(cmd.trajectory.back().y, 0.0, 1e-9);
+  EXPECT_FALSE(collides(g, jackalFootprint(), cmd.trajectory));
+}
+
+TEST(TrajectoryRollout, TurnsTowardsAPathThatBends) {
+  const CostmapGrid g = freeWindow();
+  TrajectoryRollout rollout;
+  // A quarter circle of 1 m radius, starting at the robot and curving left (then its mirror).
+  Path left, right;
+  for (int i = 0; i <= 40; ++i) {
+    const double t = M_PI / 2 * i / 40;
+    left.push_back({std::sin(t), 1.0 - std::cos(t), t});
+    right.push_back({std::sin(t), std::cos(t) - 1.0, -t});
+  }
+  const Command to_left = rollout.compute(g, jackalFootprint(), {0, 0, 0}, {0.3, 0.0}, left);
+  ASSERT_EQ(to_left.status, Command::Status::kFollowing) << statusName(to_left.status);
+  EXPECT_GT(to_left.velocity.linear, 0.0);
+  EXPECT_GT(to_left.velocity.angular, 0.1);
+  EXPECT_GT(to_left.trajectory.back().y, 0.05);
+
+  const Command to_right = rollout.compute(g, jackalFootprint(), {0, 0, 0}, {0.3, 0.0}, right);
+  ASSERT_EQ(to_right.status, Command::Status::kFollowing);
+  EXPECT_NEAR(to_right.velocity.angular, -to_left.velocity.angular, 1e-9);
+  EXPECT_NEAR(to_right.velocity.linear, to_left.velocity.linear, 1e-9);
+}
+
+TEST(TrajectoryRollout, SlowsRatherThanDriveIntoAWallAcrossThePath) {
+  CostmapGrid g = freeWindow();
+  addObstacle(g, [](double x, double) { return x > 0.8 && x < 0.9; });  // a wall right across
+  TrajectoryRollout rollout;
+  const Polygon fp = jackalFootprint();
+  const Command cmd = rollout.compute(g, fp, {0, 0, 0}, {0.5, 0.0}, polyline({{0, 0}, {2.5, 0}}));
+
+  ASSERT_EQ(cmd.status, Command::Status::kFollowing) << statusName(cmd.status);
+  EXPECT_LT(cmd.velocity.linear, rollout.config().max_vel_x);
+  EXPECT_FALSE(collides(g, fp, cmd.trajectory));
+  // Full speed would have: the rollout did not just happen to miss it.
+  EXPECT_TRUE(collides(g, fp, rollout.simulate({0, 0, 0}, {0.5, 0.0})));
+}
+
+TEST(TrajectoryRollout, SteersAroundAnObstacleOnThePath) {
+  CostmapGrid g = freeWindow();
+  addObstacle(g, [](double x, double y) { return std::hypot(x - 0.75, y - 0.05) < 0.1; });
+  TrajectoryRollout rollout;
+  const Polygon fp = jackalFootprint();
+  const Path path = polyline({{0, 0}, {2.5, 0}});
+  Command cmd = rollout.compute(g, fp, {0, 0, 0}, {0.5, 0.0}, path);
+  ASSERT_EQ(cmd.status, Command::Status::kFollowing) << statusName(cmd.status);
+  EXPECT_FALSE(collides(g, fp, cmd.trajectory));
+  EXPECT_TRUE(cmd.velocity.linear < 0.5 || std::abs(cmd.velocity.angular) > 0.0) << "must not hold course into it";
+
+  // Every command of a closed loop along the path is collision-free, and the robot gets past.
+  Pose2 pose{0, 0, 0};
+  Twist2 velocity{0.5, 0.0};
+  for (int step = 0; step < 100 && !rollout.goalReached(pose, path.back()); ++step) {
+    cmd = rollout.compute(g, fp, pose, velocity, path);
+    ASSERT_TRUE(cmd.moving()) << "step " << step << ": " << statusName(cmd.status);
+    ASSERT_FALSE(collides(g, fp, cmd.trajectory)) << "step " << step;
+    velocity = cmd.velocity;
+    pose = drive(pose, velocity, 1.0 / rollout.config().controller_frequency);
+    ASSERT_FALSE(collides(g, fp, {pose})) << "the robot hit the obstacle at step " << step;
+  }
+  EXPECT_TRUE(rollout.goalReached(pose, path.back())) << "stuck at (" << pose.x << ", " << pose.y << ")";
+}
+
+TEST(TrajectoryRollout, RotatesInPlaceWhenThePathIsBehindOrAside) {
+  const CostmapGrid g = freeWindow();
+  TrajectoryRollout rollout;
+  const double min_turn = rollout.config().min_in_place_vel_theta;
+
+  const Command behind = rollout.compute(g, jackalFootprint(), {0, 0, 0}, {0, 0}, polyline({{0, 0}, {-2.5, 0}}));
+  ASSERT_EQ(behind.status, Command::Status::kRotatingToPath) << statusName(behind.status);
+  EXPECT_EQ(behind.velocity.linear, 0.0);
+  EXPECT_GE(std::abs(behind.velocity.angular), min_turn);
+  EXPECT_NEAR(behind.trajectory.back().x, 0.0, 1e-9);  // turns on the spot
+
+  const Command left = rollout.compute(g, jackalFootprint(), {0, 0, 0}, {0, 0}, polyline({{0, 0}, {0.3, 2.5}}));
+  ASSERT_EQ(left.status, Command::Status::kRotatingToPath);
+  EXPECT_EQ(left.velocity.linear, 0.0);
+  EXPECT_GE(left.velocity.angular, min_turn);
+
+  const Command right = rollout.compute(g, jackalFootprint(), {0, 0, 0}, {0, 0}, polyline({{0, 0}, {0.3, -2.5}}));
+  ASSERT_EQ(right.status, Command::Status::kRotatingToPath);
+  EXPECT_LE(right.velocity.angular, -min_turn);
+
+  // Nearly behind and already turning: keeps turning the same way rather than flip.
+  const Command keep = rollout.compute(g, jackalFootprint(), {0, 0, 0}, {0, -0.5}, polyline({{0, 0}, {-2.5, 0.05}}));
+  ASSERT_EQ(keep.status, Command::Status::kRotatingToPath);
+  EXPECT_LT(keep.velocity.angular, 0.0);
+
+  // 45 degrees off is not far enough to stop: it drives and turns.
+  const Command ahead = rollout.compute(g, jackalFootprint(), {0, 0, 0}, {0, 0}, polyline({{0, 0}, {1.5, 1.5}}));
+  ASSERT_EQ(ahead.status, Command::Status::kFollowing);
+  EXPECT_GT(ahead.velocity.linear, 0.0);
+  EXPECT_GT(ahead.velocity.angular, 0.0);
+}
+
+TEST(TrajectoryRollout, ClosedLoopTurnsAroundThenFollowsAPathBehind) {
+  const CostmapGrid g = freeWindow();
+  TrajectoryRollout rollout;
+  const Path path = polyline({{0, 0}, {-2.0, 0}});
+  Pose2 pose{0, 0, 0};
+  Twist2 velocity;
+  bool drove_before_facing = false;
+  int step = 0;
+  for (; step < 200 && !rollout.goalReached(pose, path.back()); ++step) {
+    const Command cmd = rollout.compute(g, jackalFootprint(), pose, velocity, path);
+    ASSERT_TRUE(cmd.moving()) << statusName(cmd.status);
+    if (std::abs(std::atan2(std::sin(M_PI - pose.yaw), std::cos(M_PI - pose.yaw))) > M_PI / 3 + 0.1 &&
+        cmd.velocity.linear > 0.0)
+      drove_before_facing = true;
+    velocity = cmd.velocity;
+    pose = drive(pose, velocity, 1.0 / rollout.config().controller_frequency);
+  }
+  EXPECT_TRUE(rollout.goalReached(pose, path.back())) << "at (" << pose.x << ", " << pose.y << ") after " << step;
+  EXPECT_FALSE(drove_before_facing) << "the camera must face the way before the robot drives";
+}
+
+TEST(TrajectoryRollout, RespectsVelocityAndAccelerationLimits) {
+  TrajectoryRolloutConfig config;
+  config.acc_lim_x = 1.0;      // 0.1 m/s per 10 Hz period
+  config.acc_lim_theta = 2.0;  // 0.2 rad/s per period
+  TrajectoryRollout rollout(config);
+  const double dv = config.acc_lim_x / config.controller_frequency;
+  const double dw = config.acc_lim_theta / config.controller_frequency;
+  CostmapGrid g = freeWindow();
+  addObstacle(g, [](double x, double y) { return std::hypot(x - 1.2, y + 0.3) < 0.15; });
+  const std::vector<Path> paths = {polyline({{0, 0}, {2.5, 0}}), polyline({{0, 0}, {1.0, 0.0}, {1.0, 2.0}}),
+                                   polyline({{0, 0}, {-2.0, 0.5}}), polyline({{0, 0}, {1.5, -1.5}})};
+  int checked = 0;
+  for (const Path& path : paths)
+    for (double v0 : {0.0, 0.2, 0.45, 0.5})
+      for (double w0 : {-1.0, -0.5, 0.0, 0.3, 1.0}) {
+        const Command cmd = rollout.compute(g, jackalFootprint(), {0, 0, 0}, {v0, w0}, path);
+        if (!cmd.moving()) continue;
+        ++checked;
+        EXPECT_LE(std::abs(cmd.velocity.linear - v0), dv + 1e-9) << "v0 " << v0 << " w0 " << w0;
+        EXPECT_LE(std::abs(cmd.velocity.angular - w0), dw + 1e-9) << "v0 " << v0 << " w0 " << w0;
+        EXPECT_GE(cmd.velocity.linear, config.min_vel_x);  // never reverses
+        EXPECT_LE(cmd.velocity.linear, config.max_vel_x);
+        EXPECT_LE(std::abs(cmd.velocity.angular), config.max_vel_theta);
+      }
+  EXPECT_GT(checked, 60);
+}
+
+TEST(TrajectoryRollout, ReportsFailureWhenBoxedIn) {
+  // Walls one cell clear of the footprint all round: any move of the slowest sample, forward or
+  // turning in place, puts the footprint on them.
+  CostmapGrid g = freeWindow();
+  for (unsigned y = 0; y < g.sizeY(); ++y)
+    for (unsigned x = 0; x < g.sizeX(); ++x) {
+      double wx, wy;
+      g.mapToWorld(x, y, wx, wy);
+      const bool side = std::abs(std::abs(wy) - 0.225) < 1e-6 && std::abs(wx) < 0.3;
+      const bool end = std::abs(std::abs(wx) - 0.275) < 1e-6 && std::abs(wy) < 0.25;
+      if (side || end) g.setCost(x, y, cv::LETHAL_OBSTACLE);
+    }
+  TrajectoryRollout rollout;
+  const Polygon fp = jackalFootprint();
+  ASSERT_FALSE(collides(g, fp, {{0, 0, 0}})) << "the robot itself must fit";
+
+  for (const Path& path : {polyline({{0, 0}, {2.5, 0}}), polyline({{0, 0}, {-2.5, 0}})}) {
+    const Command cmd = rollout.compute(g, fp, {0, 0, 0}, {0, 0}, path);
+    EXPECT_EQ(cmd.status, Command::Status::kNoValidTrajectory) << statusName(cmd.status);
+    EXPECT_FALSE(cmd.moving());
+    EXPECT_EQ(cmd.velocity.linear, 0.0);
+    EXPECT_EQ(cmd.velocity.angular, 0.0);
+    EXPECT_TRUE(cmd.trajectory.empty());
+  }
+}
+
+TEST(TrajectoryRollout, TrajectoryCostFlagsCollisionsAndLeavingTheWindow) {
+  CostmapGrid g = freeWindow();
+  TrajectoryRollout rollout;
+  const Polygon fp = jackalFootprint();
+  g.setCost(60, 60, 100);  // under the robot's footprint at the origin
+  EXPECT_DOUBLE_EQ(rollout.trajectoryCost(g, fp, {{0, 0, 0}}), 100.0);
+
+  // The footprint may overlap inscribed cells, as long as the centre is not on one.
+  g.setCost(63, 60, cv::INSCRIBED_INFLATED_OBSTACLE);  // 0.15..0.2 m ahead, under the front
+  EXPECT_DOUBLE_EQ(rollout.trajectoryCost(g, fp, {{0, 0, 0}}), 253.0);
+  EXPECT_LT(rollout.trajectoryCost(g, fp, {{0.16, 0.01, 0}}), 0.0);
+  g.setCost(63, 60, cv::LETHAL_OBSTACLE);
+  EXPECT_LT(rollout.trajectoryCost(g, fp, {{0, 0, 0}}), 0.0);
+  g.setCost(63, 60, cv::FREE_SPACE);
+
+  EXPECT_LT(rollout.trajectoryCost(g, fp, rollout.simulate({2.9, 0, 0}, {0.5, 0})), 0.0) << "leaves the window";
+
+  // Unknown cells block only when configured so.
+  g.setCost(62, 61, cv::NO_INFORMATION);
+  EXPECT_DOUBLE_EQ(rollout.trajectoryCost(g, fp, {{0, 0, 0}}), 100.0);
+  TrajectoryRolloutConfig strict;
+  strict.unknown_is_lethal = true;
+  EXPECT_LT(TrajectoryRollout(strict).trajectoryCost(g, fp, {{0, 0, 0}}), 0.0);
+}
+
+TEST(TrajectoryRollout, SimulatesArcsAtSimGranularity) {
+  TrajectoryRollout rollout;
+  const Path straight = rollout.simulate({1.0, 2.0, M_PI / 2}, {0.5, 0.0});
+  EXPECT_EQ(straight.size(), 16u);  // 0.75 m in 0.05 m steps, plus the start
+  EXPECT_NEAR(straight.back().x, 1.0, 1e-9);
+  EXPECT_NEAR(straight.back().y, 2.75, 1e-9);
+
+  const Path arc = rollout.simulate({0, 0, 0}, {0.5, 1.0});  // radius 0.5 m, 1.5 rad
+  for (const Pose2& p : arc) EXPECT_NEAR(std::hypot(p.x, p.y - 0.5), 0.5, 1e-9);
+  EXPECT_NEAR(arc.back().yaw, 1.5, 1e-9);
+
+  const Path spin = rollout.simulate({0, 0, 0}, {0.0, 1.0});
+  EXPECT_EQ(spin.size(), 16u);  // 1.5 rad in 0.1 rad steps, plus the start
+  EXPECT_NEAR(spin.back().x, 0.0, 1e-12);
+}
+
+TEST(TrajectoryRollout, GoalReachedByXyAndOptionalYawTolerance) {
+  TrajectoryRollout any_yaw;  // defaults: 0.25 m, any yaw
+  const Pose2 goal{1.0, 1.0, 0.0};
+  EXPECT_TRUE(any_yaw.goalReached({1.2, 1.0, M_PI}, goal));
+  EXPECT_TRUE(any_yaw.goalReached({1.0, 1.0, -3.0}, goal));
+  EXPECT_FALSE(any_yaw.goalReached({1.2, 1.2, 0.0}, goal));  // 0.28 m off
+
+  TrajectoryRolloutConfig config;
+  config.yaw_goal_tolerance = 0.2;
+  TrajectoryRollout with_yaw(config);
+  EXPECT_TRUE(with_yaw.goalReached({1.1, 1.0, 0.15}, goal));
+  EXPECT_FALSE(with_yaw.goalReached({1.1, 1.0, 0.5}, goal));
+  EXPECT_TRUE(with_yaw.goalReached({1.0, 1.0, -M_PI + 0.05}, {1.0, 1.0, M_PI - 0.05}));  // across +-pi
+}
+
+TEST(TrajectoryRollout, StopsAtTheGoalOrTurnsToItsYaw) {
+  const CostmapGrid g = freeWindow();
+  const Path path = polyline({{-1.0, 0}, {0.1, 0}});
+  const Command stop = TrajectoryRollout().compute(g, jackalFootprint(), {0, 0, 2.0}, {0.2, 0.1}, path);
+  EXPECT_EQ(stop.status, Command::Status::kGoalReached);
+  EXPECT_EQ(stop.velocity.linear, 0.0);
+  EXPECT_EQ(stop.velocity.angular, 0.0);
+
+  TrajectoryRolloutConfig config;
+  config.yaw_goal_tolerance = 0.1;
+  const Command turn = TrajectoryRollout(config).compute(g, jackalFootprint(), {0, 0, 1.0}, {0, 0}, path);
+  ASSERT_EQ(turn.status, Command::Status::kRotatingToGoalYaw);  // the goal's yaw is 0: turn right
+  EXPECT_EQ(turn.velocity.linear, 0.0);
+  EXPECT_LE(turn.velocity.angular, -config.min_in_place_vel_theta);
+}
+
+TEST(TrajectoryRollout, UsesOnlyThePathInsideTheWindow) {
+  // A path that runs ahead and then far out of the window and back: the local goal is where it
+  // leaves, straight ahead, so the robot drives straight.
+  const CostmapGrid g = freeWindow();
+  const Path path = polyline({{-1.0, 0}, {0, 0}, {2.5, 0}, {10.0, 0}, {10.0, 10.0}, {-10.0, 10.0}});
+  const Command cmd = TrajectoryRollout().compute(g, jackalFootprint(), {0.02, 0.0, 0.0}, {0.5, 0}, path);
+  ASSERT_EQ(cmd.status, Command::Status::kFollowing);
+  EXPECT_NEAR(cmd.velocity.angular, 0.0, 1e-9);
+  EXPECT_GT(cmd.velocity.linear, 0.4);
+}
+
+TEST(TrajectoryRollout, EmptyPathIsReported) {
+  const Command cmd = TrajectoryRollout().compute(freeWindow(), jackalFootprint(), {0, 0, 0}, {0.3, 0.1}, {});
+  EXPECT_EQ(cmd.status, Command::Status::kEmptyPath);
+  EXPECT_FALSE(cmd.moving());
+  EXPECT_EQ(cmd.velocity.linear, 0.0);
+}
+
+TEST(TrajectoryRollout, FollowsTheGlobalPlannersPathAroundAnObstacle) {
+  // The two cores together, as the nodelets will run them: plan once, then control in a loop.
+  CostmapGrid g = freeWindow();
+  addObstacle(g, [](double x, double y) { return x > 0.4 && x < 0.7 && y > -0.4 && y < 0.5; });
+  const Polygon fp = jackalFootprint();
+  GlobalPlanner planner;
+  const Plan plan = planner.plan(g, {-1.5, 0.0, 0.0}, {2.0, 0.0, 0.0});
+  ASSERT_EQ(plan.status, Plan::Status::kReachedGoal);
+  TrajectoryRollout rollout;
+  Pose2 pose{-1.5, 0.0, 0.0};
+  Twist2 velocity;
+  int step = 0;
+  for (; step < 300 && !rollout.goalReached(pose, plan.poses.back()); ++step) {
+    const Command cmd = rollout.compute(g, fp, pose, velocity, plan.poses);
+    ASSERT_TRUE(cmd.moving()) << "step " << step << ": " << statusName(cmd.status);
+    velocity = cmd.velocity;
+    pose = drive(pose, velocity, 1.0 / rollout.config().controller_frequency);
+    ASSERT_FALSE(collides(g, fp, {pose})) << "hit at (" << pose.x << ", " << pose.y << ") step " << step;
+  }
+  EXPECT_TRUE(rollout.goalReached(pose, plan.poses.back())) << "at (" << pose.x << ", " << pose.y << ")";
+}
+
+TEST(TrajectoryRollout, RejectsBadConfigNamingTheParameter) {
+  auto message = [](TrajectoryRolloutConfig c) {
+    try {
+      TrajectoryRollout r(c);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no exception");
+  };
+  TrajectoryRolloutConfig c;
+  c.max_vel_x = 0.0;
+  EXPECT_NE(message(c).find("max_vel_x"), std::string::npos);
+  c = {};
+  c.min_vel_x = 1.0;
+  EXPECT_NE(message(c).find("min_vel_x"), std::string::npos);
+  c = {};
+  c.min_in_place_vel_theta = 2.0;
+  EXPECT_NE(message(c).find("min_in_place_vel_theta"), std::string::npos);
+  c = {};
+  c.acc_lim_theta = 0.0;
+  EXPECT_NE(message(c).find("acc_lim_theta"), std::string::npos);
+  c = {};
+  c.vx_samples = 0;
+  EXPECT_NE(message(c).find("vx_samples"), std::string::npos);
+  c = {};
+  c.controller_frequency = -1.0;
+  EXPECT_NE(message(c).find("controller_frequency"), std::string::npos);
+  c = {};
+  c.sim_granularity = 0.0;
+  EXPECT_NE(message(c).find("sim_granularity"), std::string::npos);
+}
