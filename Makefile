@@ -41,6 +41,7 @@ demo: build testdata
 
 bench: build
 	$(ROS_ENV) && rosrun footpath_nav perception_bench
+	$(ROS_ENV) && rosrun footpath_nav costmap_bench
 
 clean:
 	rm -rf build install log output $(BAG)
