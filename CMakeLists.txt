@@ -41,7 +41,8 @@ target_link_libraries(footpath_nav_costmap ${OpenCV_LIBS})
 if(EXISTS ${PROJECT_SOURCE_DIR}/src/planning/global_planner.cpp)  # planning lands in steps
   add_library(footpath_nav_planning
     src/planning/global_planner.cpp
-    src/planning/trajectory_rollout.cpp)
+    src/planning/trajectory_rollout.cpp
+    src/planning/navigation_supervisor.cpp)
   target_link_libraries(footpath_nav_planning footpath_nav_costmap)
 endif()
 
@@ -121,7 +122,8 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_costmap gtest_main footpath_nav_costmap)
 
   if(TARGET footpath_nav_planning AND EXISTS ${PROJECT_SOURCE_DIR}/test/unit/test_trajectory_rollout.cpp)
-    catkin_add_gtest(test_planning test/unit/test_global_planner.cpp test/unit/test_trajectory_rollout.cpp)
+    catkin_add_gtest(test_planning test/unit/test_global_planner.cpp test/unit/test_trajectory_rollout.cpp
+      test/unit/test_navigation_supervisor.cpp)
     target_link_libraries(test_planning gtest_main footpath_nav_planning)
   endif()
 

@@ -90,7 +90,11 @@ Plan GlobalPlanner::plan(const costmap::CostmapGrid& costs, const Pose2& start, 
   const bool goal_inside = costs.worldToMap(goal.x, goal.y, gx, gy);
   const std::int32_t goal_cell = goal_inside ? std::int32_t(costs.index(gx, gy)) : -1;
   const double min_step = config_.neutral_cost;  // every step costs at least this per cell length
-  auto heuristic = [&](int x, int y) { return float(min_step * std::hypot(x - goal_cx, y - goal_cy)); };
+  auto distanceToGoal = [&](int x, int y) {
+    const double dx = x - goal_cx, dy = y - goal_cy;
+    return std::sqrt(dx * dx + dy * dy);
+  };
+  auto heuristic = [&](int x, int y) { return float(min_step * distanceToGoal(x, y)); };
   const std::uint8_t* cells = costs.cells().data();
   auto passable = [&](int x, int y) { return step_cost_of_[cells[std::size_t(y) * size_x + x]] >= 0.0; };
 
@@ -113,8 +117,9 @@ Plan GlobalPlanner::plan(const costmap::CostmapGrid& costs, const Pose2& start, 
     state_[top.cell] = 2;
     const int x = top.cell % size_x, y = top.cell / size_x;
 
-    const double distance = std::hypot(x - goal_cx, y - goal_cy);
-    if (distance < best_distance || (distance == best_distance && top.cost_so_far < best_cost)) {
+    // Distances equal but for rounding (cells symmetric about the goal) count as ties.
+    const double distance = distanceToGoal(x, y);
+    if (distance < best_distance - 1e-9 || (distance <= best_distance + 1e-9 && top.cost_so_far < best_cost)) {
       best_distance = distance, best_cost = top.cost_so_far, best_cell = top.cell;
     }
     if (top.cell == goal_cell) {

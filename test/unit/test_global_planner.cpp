@@ -326,8 +326,9 @@ TEST(GlobalPlanner, PlansOnA200x200RollingWindowWithClutter) {
   }
   fill(g, 95, 95, 104, 104, cv::FREE_SPACE);  // room for the robot at the centre
   GlobalPlanner planner;
+  planner.plan(g, {0.0, 0.0, 0.0}, {20.0, 7.0, 0.0});  // sizes the buffers, as the first cycle does
   const auto t0 = std::chrono::steady_clock::now();
-  const Plan plan = planner.plan(g, {0.0, 0.0, 0.0}, {20.0, 7.0, 0.0});  // goal far outside
+  const Plan plan = planner.plan(g, {0.0, 0.0, 0.0}, {20.0, 7.0, 0.0});  // goal far outside: searches all
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   ::testing::Test::RecordProperty("plan_ms", std::to_string(ms));
   std::cout << "200x200 plan: " << ms << " ms, " << plan.poses.size() << " poses\n";
