@@ -10,13 +10,13 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
 find_package(catkin REQUIRED COMPONENTS
   roscpp nodelet pluginlib sensor_msgs std_msgs geometry_msgs message_filters image_transport cv_bridge
-  tf2 tf2_ros tf2_eigen tf2_sensor_msgs nav_msgs std_srvs diagnostic_msgs)
+  tf2 tf2_ros tf2_eigen tf2_sensor_msgs tf2_geometry_msgs nav_msgs std_srvs diagnostic_msgs actionlib move_base_msgs)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc dnn imgcodecs)
 find_package(Eigen3 REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES footpath_nav_perception footpath_nav_costmap footpath_nav_nodelets
+  LIBRARIES footpath_nav_perception footpath_nav_costmap footpath_nav_planning footpath_nav_nodelets
   CATKIN_DEPENDS roscpp nodelet sensor_msgs message_filters image_transport cv_bridge tf2_ros
   DEPENDS OpenCV)
 
@@ -38,13 +38,11 @@ add_library(footpath_nav_costmap
   src/costmap/inflation_layer.cpp)
 target_link_libraries(footpath_nav_costmap ${OpenCV_LIBS})
 
-if(EXISTS ${PROJECT_SOURCE_DIR}/src/planning/global_planner.cpp)  # planning lands in steps
-  add_library(footpath_nav_planning
-    src/planning/global_planner.cpp
-    src/planning/trajectory_rollout.cpp
-    src/planning/navigation_supervisor.cpp)
-  target_link_libraries(footpath_nav_planning footpath_nav_costmap)
-endif()
+add_library(footpath_nav_planning
+  src/planning/global_planner.cpp
+  src/planning/trajectory_rollout.cpp
+  src/planning/navigation_supervisor.cpp)
+target_link_libraries(footpath_nav_planning footpath_nav_costmap)
 
 # Thin nodelet wrappers: params, topics, tf, logging.
 add_library(footpath_nav_nodelets
@@ -54,8 +52,10 @@ add_library(footpath_nav_nodelets
   src/nodelets/cloud_to_scan_nodelet.cpp
   src/nodelets/observations.cpp
   src/nodelets/footprint_param.cpp
-  src/nodelets/costmap_nodelet.cpp)
-target_link_libraries(footpath_nav_nodelets footpath_nav_perception footpath_nav_costmap ${catkin_LIBRARIES})
+  src/nodelets/costmap_nodelet.cpp
+  src/nodelets/planner_nodelet.cpp)
+target_link_libraries(footpath_nav_nodelets footpath_nav_perception footpath_nav_costmap footpath_nav_planning
+                      ${catkin_LIBRARIES})
 add_dependencies(footpath_nav_nodelets ${catkin_EXPORTED_TARGETS})
 
 # Each nodelet also as a standalone node.
@@ -73,7 +73,7 @@ endforeach()
 add_library(footpath_nav_test_nodelets test/nodelets/zero_copy_probe.cpp)
 target_link_libraries(footpath_nav_test_nodelets ${catkin_LIBRARIES})
 
-install(TARGETS footpath_nav_perception footpath_nav_costmap footpath_nav_nodelets footpath_nav_test_nodelets
+install(TARGETS footpath_nav_perception footpath_nav_costmap footpath_nav_planning footpath_nav_nodelets footpath_nav_test_nodelets
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -121,22 +121,22 @@ if(CATKIN_ENABLE_TESTING)
     test/unit/test_obstacle_layer.cpp test/unit/test_inflation_layer.cpp)
   target_link_libraries(test_costmap gtest_main footpath_nav_costmap)
 
-  if(TARGET footpath_nav_planning AND EXISTS ${PROJECT_SOURCE_DIR}/test/unit/test_trajectory_rollout.cpp)
-    catkin_add_gtest(test_planning test/unit/test_global_planner.cpp test/unit/test_trajectory_rollout.cpp
-      test/unit/test_navigation_supervisor.cpp)
-    target_link_libraries(test_planning gtest_main footpath_nav_planning)
-  endif()
+  catkin_add_gtest(test_planning test/unit/test_global_planner.cpp test/unit/test_trajectory_rollout.cpp
+    test/unit/test_navigation_supervisor.cpp test/unit/test_navigation_loop.cpp)
+  target_link_libraries(test_planning gtest_main footpath_nav_planning)
 
   catkin_add_gtest(test_point_cloud2_view test/unit/test_point_cloud2_view.cpp)
   target_link_libraries(test_point_cloud2_view gtest_main footpath_nav_nodelets)
 
   # rostest looks test nodes up in the package's lib folder.
   catkin_install_python(PROGRAMS test/rostest/test_perception_chain.py test/rostest/test_lazy_subscription.py
-    test/rostest/test_bad_input.py test/rostest/test_costmap.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+    test/rostest/test_bad_input.py test/rostest/test_costmap.py test/rostest/test_planner.py
+    test/rostest/fake_jackal.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   add_rostest(test/rostest/perception_chain.test)
   add_rostest(test/rostest/perception_nodes.test)
   add_rostest(test/rostest/lazy_subscription.test)
   add_rostest(test/rostest/bad_input.test)
   add_rostest(test/rostest/costmap_fused.test)
   add_rostest(test/rostest/costmap_lidar_only.test)
+  add_rostest(test/rostest/planner.test)
 endif()

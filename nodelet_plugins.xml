@@ -14,4 +14,7 @@
   <class name="footpath_nav/Costmap" type="footpath_nav::CostmapNodelet" base_class_type="nodelet::Nodelet">
     <description>Rolling-window local costmap (costmap_2d's obstacle and inflation layers and parameters) from LaserScan and PointCloud2 sources; ~costmap, ~footprint, ~status, ~clear.</description>
   </class>
+  <class name="footpath_nav/Planner" type="footpath_nav::PlannerNodelet" base_class_type="nodelet::Nodelet">
+    <description>move_base's interfaces (action, move_base_simple/goal, cmd_vel, ~plan, ~local_plan) over the rolling costmap: A*, trajectory rollout, recoveries, zero velocity on stale data.</description>
+  </class>
 </library>

@@ -29,6 +29,9 @@
   <depend>nav_msgs</depend>
   <depend>std_srvs</depend>
   <depend>diagnostic_msgs</depend>
+  <depend>actionlib</depend>
+  <depend>move_base_msgs</depend>
+  <depend>tf2_geometry_msgs</depend>
   <depend>eigen</depend>
   <depend>libopencv-dev</depend>
 

@@ -9,9 +9,7 @@ resolution: 0.05
 update_frequency: 5.0
 publish_frequency: 2.0
 transform_tolerance: 0.3
-# Jackal: 0.508 x 0.430 m.
-footprint: [[-0.254, -0.215], [-0.254, 0.215], [0.254, 0.215], [0.254, -0.215]]
-footprint_padding: 0.02
+# footprint / footprint_padding: config/footprint.yaml (shared with the planner)
 
 obstacles:
   velodyne:               # HDL-32E, Jackal mid/points
@@ -49,3 +47,6 @@ obstacles:
 inflation:
   inflation_radius: 0.5
   cost_scaling_factor: 5.0
+  # With no map most of the window is unknown (a LiDAR clears only along its rays to obstacles):
+  # inflate into unknown cells too, or the planner sees no cost gradient there and hugs obstacles.
+  inflate_unknown: true

@@ -8,7 +8,7 @@ PACKAGES=(
   ros-base-dev catkin python3-catkin-pkg python3-rospkg python3-empy
   colcon python3-colcon-ros python3-colcon-bash python3-colcon-package-selection
   libnodeletlib-dev libnodeletlib-tools libnodelet-dev python3-nodelet
-  libmessage-filters-dev libtf2-ros-dev libtf2-sensor-msgs-dev libtf2-eigen-dev python3-tf2-ros
+  libmessage-filters-dev libtf2-ros-dev libtf2-sensor-msgs-dev libtf2-eigen-dev libtf2-geometry-msgs-dev python3-tf2-ros
   libcv-bridge-dev python3-cv-bridge libimage-transport-dev libopencv-dev python3-opencv
   libpcl-ros-dev libpcl-dev libpcl-conversions-dev libeigen3-dev
   liblaser-geometry-dev libsensor-msgs-dev libstd-srvs-dev python3-sensor-msgs

@@ -85,13 +85,18 @@ void ObstacleLayer::raytrace(const Eigen::Vector3f& origin, const Eigen::Vector3
   const int ex = std::clamp(int(std::floor(x1)), 0, int(grid_.sizeX()) - 1);
   const int ey = std::clamp(int(std::floor(y1)), 0, int(grid_.sizeY()) - 1);
   const std::size_t end_index = grid_.index(unsigned(ex), unsigned(ey));
-  if (seen_[end_index] == pass_) return;
+  auto& cells = grid_.cells();
+  if (seen_[end_index] == pass_) {
+    // The cells before this end were cleared by an earlier ray of this observation; only the end
+    // cell's own fate can still differ (an earlier ray may have stopped short of it).
+    if (clear_end && reaches_end) cells[end_index] = FREE_SPACE;
+    return;
+  }
   seen_[end_index] = pass_;
 
   // Bresenham from the origin cell to the end cell, exclusive.
   const int dx = std::abs(ex - cx), dy = std::abs(ey - cy), sx = ex > cx ? 1 : -1, sy = ey > cy ? 1 : -1;
   int err = dx - dy;
-  auto& cells = grid_.cells();
   while (cx != ex || cy != ey) {
     cells[grid_.index(unsigned(cx), unsigned(cy))] = FREE_SPACE;
     const int e2 = 2 * err;

@@ -61,6 +61,7 @@ class CostmapNodelet : public nodelet::Nodelet {
     footprint_pub_ = pnh.advertise<geometry_msgs::PolygonStamped>("footprint", 1);
     status_pub_ = pnh.advertise<diagnostic_msgs::DiagnosticStatus>("status", 1, true);
     clear_srv_ = pnh.advertiseService("clear", &CostmapNodelet::clearCb, this);
+    reset_srv_ = pnh.advertiseService("reset", &CostmapNodelet::resetCb, this);
     update_timer_ = nh.createTimer(ros::Duration(1.0 / update_frequency_), &CostmapNodelet::update, this);
     NODELET_INFO("Costmap: %.1f x %.1f m at %.3f m in %s around %s, sources: %s", width_, height_, resolution_,
                  global_frame_.c_str(), robot_frame_.c_str(), source_names_.c_str());
@@ -84,6 +85,7 @@ class CostmapNodelet : public nodelet::Nodelet {
     update_frequency_ = require(pnh, "update_frequency", 5.0, true);
     publish_frequency_ = require(pnh, "publish_frequency", 2.0, true);
     pnh.param("rolling_window", rolling_, true);
+    pnh.param("reset_distance", reset_distance_, 3.0);  // move_base's conservative_reset_dist
     transform_tolerance_ = require(pnh, "transform_tolerance", 0.3, true);
     footprint_ = readFootprint(pnh);
     inscribed_radius_ = inscribedRadius(footprint_);
@@ -303,9 +305,25 @@ class CostmapNodelet : public nodelet::Nodelet {
     return true;
   }
 
+  // move_base's conservative reset: forget obstacles farther than reset_distance from the robot.
+  bool resetCb(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
+    geometry_msgs::TransformStamped robot;
+    try {
+      robot = tf_->lookupTransform(global_frame_, robot_frame_, ros::Time(0));
+    } catch (const tf2::TransformException& e) {
+      NODELET_ERROR("Costmap: cannot reset, no robot pose (%s)", e.what());
+      return false;
+    }
+    std::lock_guard<std::mutex> lock(mutex_);
+    layer_->clearBeyond(robot.transform.translation.x, robot.transform.translation.y, reset_distance_);
+    for (auto& s : sources_) s->readings.clear();
+    NODELET_INFO("Costmap: obstacles beyond %.1f m cleared on request", reset_distance_);
+    return true;
+  }
+
   std::string global_frame_, robot_frame_, source_names_;
   double width_ = 10, height_ = 10, resolution_ = 0.05, update_frequency_ = 5, publish_frequency_ = 2;
-  double transform_tolerance_ = 0.3, inscribed_radius_ = 0.2;
+  double transform_tolerance_ = 0.3, inscribed_radius_ = 0.2, reset_distance_ = 3.0;
   bool rolling_ = true, origin_set_ = false;
   Polygon footprint_;
   std::vector<std::unique_ptr<Source>> sources_;
@@ -316,7 +334,7 @@ class CostmapNodelet : public nodelet::Nodelet {
   std::shared_ptr<tf2_ros::Buffer> tf_;
   std::shared_ptr<tf2_ros::TransformListener> listener_;
   ros::Publisher costmap_pub_, footprint_pub_, status_pub_;
-  ros::ServiceServer clear_srv_;
+  ros::ServiceServer clear_srv_, reset_srv_;
   ros::Timer update_timer_;
   ros::Time last_publish_;
 };

@@ -1,11 +1,12 @@
 #include "footpath_nav/ros/footprint_param.h"
 
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
 
 namespace footpath_nav {
 
-costmap::Polygon readFootprint(ros::NodeHandle& nh) {
+costmap::Polygon readFootprint(ros::NodeHandle& nh, costmap::Polygon* body) {
   costmap::Polygon footprint;
   XmlRpc::XmlRpcValue value;
   if (nh.getParam("footprint", value)) {
@@ -47,6 +48,9 @@ costmap::Polygon readFootprint(ros::NodeHandle& nh) {
   }
   double padding;
   nh.param("footprint_padding", padding, 0.01);
+  if (!std::isfinite(padding) || padding < 0.0)
+    throw std::invalid_argument(nh.resolveName("footprint_padding") + " must be a finite distance >= 0 (m)");
+  if (body) *body = footprint;
   return costmap::padFootprint(footprint, padding);
 }
 

@@ -67,7 +67,8 @@ Decision NavigationSupervisor::step(const SupervisorInputs& in) {
     double dyaw = std::remainder(in.pose.yaw - last_yaw_, 2 * M_PI);
     rotated_ += std::fabs(dyaw);
     last_yaw_ = in.pose.yaw;
-    if (rotated_ < 2 * M_PI - 0.1 && !in.footprint_in_collision) {
+    // As move_base's rotate_recovery: stop turning where the turn would hit something.
+    if (rotated_ < 2 * M_PI - 0.1 && !in.footprint_in_collision && in.rotation_clear) {
       d.action = Decision::Action::kRotate;
       d.velocity.angular = config_.rotate_speed;
       d.reason = "recovering from: " + recovering_from_;
@@ -123,6 +124,11 @@ Decision NavigationSupervisor::recover(const SupervisorInputs& in, const std::st
   d.reason = "recovering from: " + why;
   if (step == 0) {
     d.action = Decision::Action::kConservativeReset;
+  } else if (step == 1 && !in.rotation_clear) {
+    // Turning here would hit an obstacle: skip to the last recovery.
+    ++next_recovery_;
+    d.action = Decision::Action::kAggressiveReset;
+    d.reason = "recovering from: " + why + " (rotate recovery skipped: turning in place would hit an obstacle)";
   } else if (step == 1) {
     rotating_ = true;
     rotated_ = 0;

@@ -25,6 +25,61 @@ double distanceToSegment(double px, double py, const Pose2& a, const Pose2& b) {
   return std::hypot(px - (a.x + t * dx), py - (a.y + t * dy));
 }
 
+// Visits the costs of the cells costmap::footprintCells() lists for `placed`, the same cells by
+// the same tests (its bounding box, its even-odd inside test, its within-half-a-cell-of-an-edge
+// test), without building the list: the rows' edge crossings are worked out once per row, and the
+// edge distances only for cells not already inside, squared unless too near the boundary to tell.
+// 5-10x faster, which the rollout needs: ~170 trajectories x ~20 poses each cycle. `visit`
+// returns false to stop. test_trajectory_rollout checks it against footprintCells().
+template <class Visit>
+void visitFootprintCells(const costmap::CostmapGrid& grid, const costmap::Polygon& placed, Visit visit) {
+  const std::size_t n = placed.size();
+  if (n < 3) return;
+  double xmin = 1e18, xmax = -1e18, ymin = 1e18, ymax = -1e18;
+  for (const auto& p : placed)
+    xmin = std::min(xmin, p.x), xmax = std::max(xmax, p.x), ymin = std::min(ymin, p.y), ymax = std::max(ymax, p.y);
+  int x0, y0, x1, y1;
+  grid.worldToMapNoBounds(xmin, ymin, x0, y0);
+  grid.worldToMapNoBounds(xmax, ymax, x1, y1);
+  const double half = 0.5 * grid.resolution(), half2 = half * half;
+
+  // Edge k joins placed[k] (a) to placed[k - 1] (b), in footprintCells' order and arithmetic.
+  struct Edge {
+    double ax, ay, bx, by, dx, dy, len2;
+  };
+  std::vector<Edge> e(n);
+  for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
+    const auto &a = placed[i], &b = placed[j];
+    e[i] = {a.x, a.y, b.x, b.y, b.x - a.x, b.y - a.y, (b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y)};
+  }
+  std::vector<double> cross(n);  // where each edge crosses the row's centre line
+  const double no_crossing = -std::numeric_limits<double>::infinity();  // wx < it never holds
+
+  for (int my = std::max(0, y0); my <= std::min(int(grid.sizeY()) - 1, y1); ++my) {
+    double wx, wy;
+    grid.mapToWorld(0, unsigned(my), wx, wy);
+    for (std::size_t k = 0; k < n; ++k)
+      cross[k] = (e[k].ay > wy) != (e[k].by > wy) ? (e[k].bx - e[k].ax) * (wy - e[k].ay) / (e[k].by - e[k].ay) + e[k].ax
+                                                  : no_crossing;
+    for (int mx = std::max(0, x0); mx <= std::min(int(grid.sizeX()) - 1, x1); ++mx) {
+      grid.mapToWorld(unsigned(mx), unsigned(my), wx, wy);
+      bool in = false;
+      for (std::size_t k = 0; k < n; ++k)
+        if (wx < cross[k]) in = !in;
+      for (std::size_t k = 0; k < n && !in; ++k) {
+        const Edge& edge = e[k];
+        const double t = edge.len2 > 0
+                             ? std::clamp(((wx - edge.ax) * edge.dx + (wy - edge.ay) * edge.dy) / edge.len2, 0.0, 1.0)
+                             : 0.0;
+        const double ex = wx - (edge.ax + t * edge.dx), ey = wy - (edge.ay + t * edge.dy), d2 = ex * ex + ey * ey;
+        if (d2 < half2 * (1.0 - 1e-9)) in = true;
+        else if (d2 <= half2 * (1.0 + 1e-9)) in = std::hypot(ex, ey) <= half;  // as footprintCells decides
+      }
+      if (in && !visit(grid.cost(unsigned(mx), unsigned(my)))) return;
+    }
+  }
+}
+
 // The velocities one control period of acceleration reaches, within the limits. A current
 // velocity beyond a limit gives the limit (odometry overshoots a little).
 struct Window {
@@ -117,11 +172,16 @@ double TrajectoryRollout::trajectoryCost(const costmap::CostmapGrid& costs, cons
     if (!costs.worldToMap(p.x, p.y, mx, my)) return -1.0;
     const std::uint8_t centre = costs.cost(mx, my);
     if (blocks(centre) || centre == costmap::INSCRIBED_INFLATED_OBSTACLE) return -1.0;
-    for (const auto& cell : costmap::footprintCells(costs, costmap::placeFootprint(footprint, p.x, p.y, p.yaw))) {
-      const std::uint8_t c = costs.cost(cell.first, cell.second);
-      if (blocks(c)) return -1.0;
+    bool collides = false;
+    visitFootprintCells(costs, costmap::placeFootprint(footprint, p.x, p.y, p.yaw), [&](std::uint8_t c) {
+      if (blocks(c)) {
+        collides = true;
+        return false;  // no need to look further
+      }
       if (c != costmap::NO_INFORMATION) highest = std::max(highest, double(c));
-    }
+      return true;
+    });
+    if (collides) return -1.0;
   }
   return highest;
 }

@@ -88,7 +88,9 @@ TEST(GlobalPlanner, StraightPathInFreeSpaceIsEuclideanAndMonotone) {
   for (std::size_t i = 1; i < plan.poses.size(); ++i) {
     EXPECT_GT(plan.poses[i].x, plan.poses[i - 1].x) << "pose " << i;
     EXPECT_NEAR(plan.poses[i].y, start.y, 1e-9) << "pose " << i;
-    if (i + 1 < plan.poses.size()) EXPECT_NEAR(plan.poses[i].yaw, 0.0, 1e-9) << "yaw along the path";
+    if (i + 1 < plan.poses.size()) {
+      EXPECT_NEAR(plan.poses[i].yaw, 0.0, 1e-9) << "yaw along the path";
+    }
   }
 }
 

@@ -141,3 +141,45 @@ TEST(NavigationSupervisor, RecoveriesCanBeDisabled) {
   EXPECT_EQ(d.action, Action::kAborted);
   EXPECT_NE(d.reason.find("disabled"), std::string::npos);
 }
+
+TEST(NavigationSupervisor, RotateRecoveryIsSkippedOrStoppedWhereTurningWouldHitSomething) {
+  SupervisorConfig c;
+  c.planner_patience = 1.0;
+  // Beside a pole: turning in place would swing a corner into it. The rotation is skipped.
+  {
+    NavigationSupervisor s(c);
+    s.start(0, Pose2{});
+    auto in = driving(0, 0);
+    in.plan_usable = false;
+    in.rotation_clear = false;
+    std::vector<Action> seen;
+    for (double t = 0.1; t < 40 && s.active(); t += 0.1) {
+      in.now = t;
+      const Decision d = s.step(in);
+      if (seen.empty() || seen.back() != d.action) seen.push_back(d.action);
+      if (d.action == Action::kAggressiveReset) EXPECT_NE(d.reason.find("rotate recovery skipped"), std::string::npos);
+    }
+    const std::vector<Action> want = {Action::kDrive, Action::kConservativeReset, Action::kDrive,
+                                      Action::kAggressiveReset, Action::kDrive, Action::kAborted};
+    ASSERT_EQ(seen.size(), want.size());
+    for (std::size_t i = 0; i < want.size(); ++i) EXPECT_EQ(seen[i], want[i]) << i << ": " << actionName(seen[i]);
+  }
+  // Clear when the turn starts, blocked part way: it stops turning.
+  {
+    NavigationSupervisor s(c);
+    s.start(0, Pose2{});
+    auto in = driving(0, 0);
+    in.plan_usable = false;
+    double yaw = 0;
+    int rotating = 0;
+    for (double t = 0.1; t < 40 && s.active(); t += 0.1) {
+      in.now = t;
+      in.pose.yaw = yaw;
+      in.rotation_clear = yaw < 1.0;
+      const Decision d = s.step(in);
+      if (d.action == Action::kRotate) yaw += d.velocity.angular * 0.1, ++rotating;
+    }
+    EXPECT_GT(rotating, 0);
+    EXPECT_LT(yaw, 1.0 + 0.06) << "kept turning into the obstacle";
+  }
+}

@@ -125,6 +125,21 @@ TEST(ObstacleLayer, FootpathPointsClearTheirOwnCells) {
   EXPECT_EQ(at(layer, 2.0, 0.0), LETHAL_OBSTACLE);
 }
 
+TEST(ObstacleLayer, FootpathPointClearsItsCellEvenAfterAShortRayEndedThere) {
+  // Two footpath rays of one observation end in the same cell: the first is cut short there by
+  // raytrace_range, the second reaches its point. The cell must still be cleared.
+  auto layer = window();
+  auto scan = lidar();
+  scan.min_obstacle_height = -0.5;
+  layer.update({reading(scan, {{2.01f, 0.02f, 0.0f}})}, 1.0);
+  ASSERT_EQ(at(layer, 2.01, 0.02), LETHAL_OBSTACLE);
+  ObservationSourceConfig footpath;
+  footpath.name = "footpath_points", footpath.marking = false, footpath.clearing = true;
+  footpath.raytrace_range = 2.0, footpath.min_obstacle_height = -0.5, footpath.clear_endpoints = true;
+  layer.update({reading(footpath, {{2.06f, 0.02f, 0.0f}, {2.01f, 0.02f, 0.0f}}, {0.02f, 0.02f, 0.0f})}, 2.0);
+  EXPECT_EQ(at(layer, 2.01, 0.02), FREE_SPACE);
+}
+
 TEST(ObstacleLayer, MarksDecayWhenTheSourceSaysSo) {
   auto layer = window();
   auto s = lidar();

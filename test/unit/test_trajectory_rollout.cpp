@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 #include <stdexcept>
 #include <string>
 
@@ -417,4 +419,67 @@ TEST(TrajectoryRollout, RejectsBadConfigNamingTheParameter) {
   c = {};
   c.sim_granularity = 0.0;
   EXPECT_NE(message(c).find("sim_granularity"), std::string::npos);
+}
+
+// trajectoryCost() walks the footprint's cells its own faster way: it must find exactly the cells
+// costmap::footprintCells() lists, for any footprint shape and pose.
+TEST(TrajectoryRollout, FootprintCostMatchesFootprintCells) {
+  CostmapGrid g(80, 80, kRes, -2.0, -2.0, cv::FREE_SPACE);
+  std::mt19937 rng(3);
+  std::uniform_int_distribution<int> cost(0, 252);
+  for (auto& c : g.cells()) c = std::uint8_t(cost(rng));
+  const std::vector<Polygon> footprints = {
+      jackalFootprint(), cv::padFootprint(jackalFootprint(), 0.1), cv::circleFootprint(0.25),
+      cv::parseFootprint("[[-0.3, -0.2], [0.3, -0.2], [0.3, 0.0], [0.0, 0.0], [0.0, 0.2], [-0.3, 0.2]]"),  // an L
+      cv::parseFootprint("[[0.0, 0.0], [0.05, 0.0], [0.05, 0.05], [0.0, 0.05]]")};  // exactly one cell's size
+  TrajectoryRollout rollout;
+  std::uniform_real_distribution<double> where(-1.0, 1.0), yaw(-M_PI, M_PI);
+  std::uniform_int_distribution<int> grid_step(-20, 20);
+  int compared = 0;
+  for (const Polygon& fp : footprints)
+    for (int i = 0; i < 400; ++i) {
+      // Half the poses on cell boundaries and at right angles, where edges pass exactly half a
+      // cell from cell centres.
+      const bool aligned = i % 2 == 0;
+      const Pose2 p = aligned ? Pose2{grid_step(rng) * 0.025, grid_step(rng) * 0.025, M_PI / 2 * (i % 4)}
+                              : Pose2{where(rng), where(rng), yaw(rng)};
+      unsigned mx, my;
+      ASSERT_TRUE(g.worldToMap(p.x, p.y, mx, my));
+      double expected = 0.0;
+      for (const auto& c : cv::footprintCells(g, cv::placeFootprint(fp, p.x, p.y, p.yaw)))
+        expected = std::max(expected, double(g.cost(c.first, c.second)));
+      const std::uint8_t centre = g.cost(mx, my);
+      if (centre >= cv::INSCRIBED_INFLATED_OBSTACLE) continue;
+      EXPECT_DOUBLE_EQ(rollout.trajectoryCost(g, fp, {p}), expected) << "pose " << p.x << ", " << p.y << ", " << p.yaw;
+      ++compared;
+    }
+  EXPECT_GT(compared, 1900);
+
+  // And it sees a single lethal cell wherever footprintCells puts one.
+  for (const Polygon& fp : footprints)
+    for (int i = 0; i < 200; ++i) {
+      CostmapGrid free = CostmapGrid(80, 80, kRes, -2.0, -2.0, cv::FREE_SPACE);
+      const Pose2 p = i % 2 ? Pose2{where(rng), where(rng), yaw(rng)}
+                            : Pose2{grid_step(rng) * 0.025, grid_step(rng) * 0.025, M_PI / 2 * (i % 4)};
+      const auto cells = cv::footprintCells(free, cv::placeFootprint(fp, p.x, p.y, p.yaw));
+      const auto& c = cells[std::size_t(i) % cells.size()];
+      free.setCost(c.first, c.second, cv::LETHAL_OBSTACLE);
+      EXPECT_LT(rollout.trajectoryCost(free, fp, {p}), 0.0) << "pose " << p.x << ", " << p.y << ", " << p.yaw;
+      free.setCost(c.first, c.second, cv::FREE_SPACE);
+      // Lethal just outside the footprint's cells is not a collision.
+      for (int dx = -3; dx <= 3; ++dx) {
+        const int x = int(c.first) + dx;
+        if (x < 0 || x >= 80) continue;
+        bool listed = false;
+        for (const auto& o : cells) listed = listed || (int(o.first) == x && o.second == c.second);
+        if (listed) continue;
+        free.setCost(unsigned(x), c.second, cv::LETHAL_OBSTACLE);
+        unsigned mx, my;
+        free.worldToMap(p.x, p.y, mx, my);
+        if (free.cost(mx, my) != cv::LETHAL_OBSTACLE) {
+          EXPECT_GE(rollout.trajectoryCost(free, fp, {p}), 0.0) << "pose " << p.x << ", " << p.y << ", cell " << x;
+        }
+        free.setCost(unsigned(x), c.second, cv::FREE_SPACE);
+      }
+    }
 }

@@ -21,5 +21,15 @@ inline std::int8_t occupancyOf(std::uint8_t cost) {
   return std::int8_t(1 + (97 * (cost - 1)) / 251);
 }
 
+// The inverse, for a planner reading a published costmap: exact for free, inscribed, lethal and
+// unknown; the scaled band comes back to within one step.
+inline std::uint8_t costOf(std::int8_t occupancy) {
+  if (occupancy < 0) return NO_INFORMATION;
+  if (occupancy >= 100) return LETHAL_OBSTACLE;
+  if (occupancy == 99) return INSCRIBED_INFLATED_OBSTACLE;
+  if (occupancy == 0) return FREE_SPACE;
+  return std::uint8_t(1 + (251 * (occupancy - 1) + 96) / 97);
+}
+
 }  // namespace costmap
 }  // namespace footpath_nav

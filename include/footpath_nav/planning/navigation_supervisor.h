@@ -27,6 +27,7 @@ struct SupervisorInputs {
   bool data_current = true;       // the costmap and every marking source are fresh
   std::string stale_reason;       // why not, in words
   bool footprint_in_collision = false;
+  bool rotation_clear = true;     // turning in place (rotate_speed) keeps the robot off lethal cells
   bool goal_reached = false;
   bool plan_usable = true;        // the global planner found a way towards the goal
   std::string plan_problem;       // why not

@@ -20,18 +20,19 @@ struct Twist2 {
   double linear = 0.0, angular = 0.0;
 };
 
-// base_local_planner's parameter names. Velocities after jackal_navigation's
+// base_local_planner's parameter names. Limits after jackal_navigation's
 // base_local_planner_params.yaml, except where footpath following asks for less: no reversing
-// (the camera looks forward) and rotation capped at 1 rad/s so the segmentation keeps up.
+// (the camera looks forward) and turns capped at 1 rad/s so the segmentation keeps up.
 struct TrajectoryRolloutConfig {
   double max_vel_x = 0.5;                 // m/s (Jackal)
-  double min_vel_x = 0.0;                 // m/s; 0 = never reverse
-  double max_vel_theta = 1.0;             // rad/s, either way
-  double min_in_place_vel_theta = 0.314;  // rad/s: slower turns in place do not overcome friction (Jackal)
-  double acc_lim_x = 10.0;                // m/s^2 (Jackal: the base's own controller limits harder)
+  double min_vel_x = 0.0;                 // m/s; 0 = never reverse (Jackal: 0.1)
+  double max_vel_theta = 1.0;             // rad/s, either way (Jackal: 1.57)
+  double min_in_place_vel_theta = 0.314;  // rad/s: slower turns in place stall the skid-steer (Jackal)
+  double acc_lim_x = 10.0;                // m/s^2 (Jackal; its base controller ramps the rest)
   double acc_lim_theta = 20.0;            // rad/s^2 (Jackal)
-  double sim_time = 1.5;                  // s simulated per sample
-  double sim_granularity = 0.05;          // m between checked poses along a trajectory
+  double sim_time = 1.5;                  // s simulated per sample: 0.75 m at full speed, well
+                                          // inside what the camera has seen (Jackal: 2.0)
+  double sim_granularity = 0.05;          // m between checked poses: one cell
   double angular_sim_granularity = 0.1;   // rad between checked poses while turning
   int vx_samples = 8;
   int vtheta_samples = 20;
@@ -39,14 +40,17 @@ struct TrajectoryRolloutConfig {
   // cost = path_distance_bias * (m from the trajectory's end to the path)
   //      + goal_distance_bias * (m from its end to the local goal)
   //      + occdist_scale * (highest cell cost under the footprint along it)
+  // The biases are dwa_local_planner's defaults (its cells * resolution = our metres);
+  // occdist_scale is twice its 0.01, for a little more clearance from the footpath's edges.
   double path_distance_bias = 32.0;
   double goal_distance_bias = 24.0;
   double occdist_scale = 0.02;
-  double xy_goal_tolerance = 0.25;        // m
+  double xy_goal_tolerance = 0.25;        // m (Jackal)
   double yaw_goal_tolerance = M_PI;       // rad; pi (the default) or more = any yaw
-  double rotate_to_path_angle = M_PI / 3; // turn in place when the path's heading is this far off
-  double heading_lookahead = 0.5;         // m along the path to the point whose heading counts
+  double rotate_to_path_angle = M_PI / 3; // turn in place while the path's heading is this far off
+  double heading_lookahead = 0.5;         // m from the robot to the path point whose bearing counts
   bool unknown_is_lethal = false;         // false: unseen cells (255) do not block a trajectory
+                                          // (the window is unseen behind the camera)
 };
 
 struct Command {

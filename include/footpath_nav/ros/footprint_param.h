@@ -8,7 +8,9 @@
 
 namespace footpath_nav {
 
+// The padded footprint, which the costmap and the planner plan with; `body`, when given, gets the
+// footprint before padding: the robot itself, for the planner's touching-an-obstacle stop.
 // Throws std::invalid_argument naming the param and the problem.
-costmap::Polygon readFootprint(ros::NodeHandle& nh);
+costmap::Polygon readFootprint(ros::NodeHandle& nh, costmap::Polygon* body = nullptr);
 
 }  // namespace footpath_nav

@@ -1,0 +1,32 @@
+# footpath_nav/Planner: move_base's names (move_base, global_planner, base_local_planner).
+global_frame: odom
+robot_base_frame: base_link
+controller_frequency: 10.0
+planner_frequency: 2.0
+costmap_timeout: 1.0          # s: an older costmap stops the robot (safety)
+planner_patience: 5.0
+controller_patience: 5.0
+oscillation_timeout: 10.0
+oscillation_distance: 0.2
+recovery_behavior_enabled: true
+
+GlobalPlanner:
+  allow_unknown: true         # there is no map: unseen cells are not walls
+  neutral_cost: 50
+  cost_factor: 3.0
+
+TrajectoryPlannerROS:         # Jackal limits; rotation capped so the camera's view keeps up
+  max_vel_x: 0.5
+  min_vel_x: 0.0
+  max_vel_theta: 1.0
+  min_in_place_vel_theta: 0.314
+  acc_lim_x: 10.0
+  acc_lim_theta: 20.0
+  sim_time: 1.5
+  vx_samples: 8
+  vtheta_samples: 20
+  path_distance_bias: 32.0
+  goal_distance_bias: 24.0
+  occdist_scale: 0.02
+  xy_goal_tolerance: 0.25
+  yaw_goal_tolerance: 3.1416  # any yaw: the paper's goals are positions

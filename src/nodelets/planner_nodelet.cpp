@@ -1,0 +1,394 @@
+// footpath_nav/Planner: move_base's interfaces (the move_base action, move_base_simple/goal,
+// cmd_vel, ~plan, ~local_plan) over the rolling costmap: A* towards the goal, trajectory rollout
+// to follow it, move_base's recoveries, and a zero-velocity stop when data is stale.
+#include <mutex>
+
+#include <actionlib/server/simple_action_server.h>
+#include <diagnostic_msgs/DiagnosticStatus.h>
+#include <geometry_msgs/PoseStamped.h>
+#include <geometry_msgs/Twist.h>
+#include <move_base_msgs/MoveBaseAction.h>
+#include <nav_msgs/OccupancyGrid.h>
+#include <nav_msgs/Odometry.h>
+#include <nav_msgs/Path.h>
+#include <nodelet/nodelet.h>
+#include <pluginlib/class_list_macros.hpp>
+#include <ros/ros.h>
+#include <std_srvs/Empty.h>
+#include <tf2_geometry_msgs/tf2_geometry_msgs.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
+
+#include "footpath_nav/costmap/cost_values.h"
+#include "footpath_nav/planning/global_planner.h"
+#include "footpath_nav/planning/navigation_supervisor.h"
+#include "footpath_nav/planning/trajectory_rollout.h"
+#include "footpath_nav/ros/footprint_param.h"
+
+namespace footpath_nav {
+
+using namespace planning;
+using Server = actionlib::SimpleActionServer<move_base_msgs::MoveBaseAction>;
+
+namespace {
+double yawOf(const geometry_msgs::Quaternion& q) {
+  return std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
+}
+}  // namespace
+
+class PlannerNodelet : public nodelet::Nodelet {
+ private:
+  void onInit() override {
+    ros::NodeHandle& nh = getNodeHandle();
+    ros::NodeHandle& pnh = getPrivateNodeHandle();
+    try {
+      readParams(pnh);
+    } catch (const std::exception& e) {
+      NODELET_FATAL("Planner: bad configuration in %s: %s; the planner is disabled", pnh.getNamespace().c_str(),
+                    e.what());
+      return;
+    }
+    tf_ = std::make_shared<tf2_ros::Buffer>();
+    listener_ = std::make_shared<tf2_ros::TransformListener>(*tf_);
+    cmd_pub_ = nh.advertise<geometry_msgs::Twist>("cmd_vel", 1);
+    plan_pub_ = pnh.advertise<nav_msgs::Path>("plan", 1, true);
+    local_plan_pub_ = pnh.advertise<nav_msgs::Path>("local_plan", 1);
+    costmap_sub_ = nh.subscribe("costmap", 1, &PlannerNodelet::costmapCb, this);
+    status_sub_ = nh.subscribe("costmap_status", 1, &PlannerNodelet::statusCb, this);
+    odom_sub_ = nh.subscribe("odom", 1, &PlannerNodelet::odomCb, this);
+    simple_goal_sub_ = nh.subscribe("move_base_simple/goal", 1, &PlannerNodelet::simpleGoalCb, this);
+    reset_client_ = nh.serviceClient<std_srvs::Empty>("costmap_reset");
+    clear_client_ = nh.serviceClient<std_srvs::Empty>("costmap_clear");
+
+    server_ = std::make_unique<Server>(nh, "move_base", false);
+    server_->registerGoalCallback([this] { acceptGoal(); });
+    server_->registerPreemptCallback([this] { preempt(); });
+    server_->start();
+    control_timer_ = nh.createTimer(ros::Duration(1.0 / controller_frequency_), &PlannerNodelet::control, this);
+    NODELET_INFO("Planner: move_base action ready, %s -> %s, max %.2f m/s, %.2f rad/s", global_frame_.c_str(),
+                 robot_frame_.c_str(), rollout_->config().max_vel_x, rollout_->config().max_vel_theta);
+  }
+
+  void readParams(ros::NodeHandle& pnh) {
+    pnh.param<std::string>("global_frame", global_frame_, "odom");
+    pnh.param<std::string>("robot_base_frame", robot_frame_, "base_link");
+    pnh.param("controller_frequency", controller_frequency_, 10.0);
+    pnh.param("planner_frequency", planner_frequency_, 2.0);
+    pnh.param("costmap_timeout", costmap_timeout_, 1.0);
+    if (!(controller_frequency_ > 0) || !(planner_frequency_ > 0) || !(costmap_timeout_ > 0))
+      throw std::invalid_argument("controller_frequency, planner_frequency and costmap_timeout must be > 0");
+    footprint_ = readFootprint(pnh, &body_);
+
+    GlobalPlannerConfig g;
+    ros::NodeHandle gnh(pnh, "GlobalPlanner");
+    gnh.param("allow_unknown", g.allow_unknown, g.allow_unknown);
+    gnh.param("neutral_cost", g.neutral_cost, g.neutral_cost);
+    gnh.param("cost_factor", g.cost_factor, g.cost_factor);
+    int lethal_cost = int(g.lethal_cost);
+    gnh.param("lethal_cost", lethal_cost, lethal_cost);
+    if (lethal_cost < 1 || lethal_cost > 254) throw std::invalid_argument("GlobalPlanner/lethal_cost must be in 1..254");
+    g.lethal_cost = unsigned(lethal_cost);
+    gnh.param("unknown_cost", g.unknown_cost, g.unknown_cost);
+    planner_ = std::make_unique<GlobalPlanner>(g);
+
+    TrajectoryRolloutConfig t;
+    ros::NodeHandle tnh(pnh, "TrajectoryPlannerROS");
+    tnh.param("max_vel_x", t.max_vel_x, t.max_vel_x);
+    tnh.param("min_vel_x", t.min_vel_x, t.min_vel_x);
+    tnh.param("max_vel_theta", t.max_vel_theta, t.max_vel_theta);
+    tnh.param("min_in_place_vel_theta", t.min_in_place_vel_theta, t.min_in_place_vel_theta);
+    tnh.param("acc_lim_x", t.acc_lim_x, t.acc_lim_x);
+    tnh.param("acc_lim_theta", t.acc_lim_theta, t.acc_lim_theta);
+    tnh.param("sim_time", t.sim_time, t.sim_time);
+    tnh.param("vx_samples", t.vx_samples, t.vx_samples);
+    tnh.param("vtheta_samples", t.vtheta_samples, t.vtheta_samples);
+    tnh.param("path_distance_bias", t.path_distance_bias, t.path_distance_bias);
+    tnh.param("goal_distance_bias", t.goal_distance_bias, t.goal_distance_bias);
+    tnh.param("occdist_scale", t.occdist_scale, t.occdist_scale);
+    tnh.param("xy_goal_tolerance", t.xy_goal_tolerance, t.xy_goal_tolerance);
+    tnh.param("yaw_goal_tolerance", t.yaw_goal_tolerance, t.yaw_goal_tolerance);
+    t.controller_frequency = controller_frequency_;
+    rollout_ = std::make_unique<TrajectoryRollout>(t);
+
+    SupervisorConfig s;
+    pnh.param("planner_patience", s.planner_patience, s.planner_patience);
+    pnh.param("controller_patience", s.controller_patience, s.controller_patience);
+    pnh.param("oscillation_timeout", s.oscillation_timeout, s.oscillation_timeout);
+    pnh.param("oscillation_distance", s.oscillation_distance, s.oscillation_distance);
+    pnh.param("recovery_behavior_enabled", s.recovery_behavior_enabled, s.recovery_behavior_enabled);
+    s.rotate_speed = rotate_speed_ = std::max(t.min_in_place_vel_theta, std::min(0.5, t.max_vel_theta));
+    supervisor_ = std::make_unique<NavigationSupervisor>(s);
+  }
+
+  // ---- inputs
+  void costmapCb(const nav_msgs::OccupancyGrid::ConstPtr& grid) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (grid->header.frame_id != global_frame_) {
+      NODELET_ERROR_THROTTLE(5.0, "Planner: the costmap is in '%s', expected global_frame '%s'; ignoring it",
+                             grid->header.frame_id.c_str(), global_frame_.c_str());
+      return;
+    }
+    costs_ = costmap::CostmapGrid(grid->info.width, grid->info.height, grid->info.resolution,
+                                  grid->info.origin.position.x, grid->info.origin.position.y, costmap::NO_INFORMATION);
+    for (std::size_t i = 0; i < grid->data.size() && i < costs_.cells().size(); ++i)
+      costs_.cells()[i] = costmap::costOf(grid->data[i]);
+    costmap_stamp_ = grid->header.stamp;
+  }
+
+  void statusCb(const diagnostic_msgs::DiagnosticStatus::ConstPtr& status) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    sources_ok_ = status->level == diagnostic_msgs::DiagnosticStatus::OK;
+    sources_problem_ = status->message;
+  }
+
+  void odomCb(const nav_msgs::Odometry::ConstPtr& odom) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    velocity_.linear = odom->twist.twist.linear.x;
+    velocity_.angular = odom->twist.twist.angular.z;
+    have_odom_ = true;
+  }
+
+  // ---- goals
+  bool toGlobal(const geometry_msgs::PoseStamped& in, Pose2& out, std::string& why) {
+    geometry_msgs::PoseStamped p;
+    try {
+      // The latest transform: a goal is a place, and the robot may have moved since it was sent.
+      geometry_msgs::PoseStamped latest = in;
+      latest.header.stamp = ros::Time(0);
+      p = tf_->transform(latest, global_frame_, ros::Duration(0.5));
+    } catch (const tf2::TransformException& e) {
+      why = "goal frame '" + in.header.frame_id + "' cannot be transformed to '" + global_frame_ + "': " + e.what();
+      return false;
+    }
+    out = Pose2{p.pose.position.x, p.pose.position.y, yawOf(p.pose.orientation)};
+    if (!std::isfinite(out.x) || !std::isfinite(out.y) || !std::isfinite(out.yaw)) {
+      why = "the goal pose is not finite";
+      return false;
+    }
+    unsigned mx, my;
+    // Lethal, or inscribed: the robot's centre there would put its body on an obstacle (a pole
+    // seen by its surface has inscribed cells, not lethal ones, at its centre).
+    if (costs_.sizeX() && costs_.worldToMap(out.x, out.y, mx, my)) {
+      const std::uint8_t c = costs_.cost(mx, my);
+      if (c == costmap::LETHAL_OBSTACLE || c == costmap::INSCRIBED_INFLATED_OBSTACLE) {
+        why = "the goal is inside an obstacle (costmap cell " + std::to_string(int(c)) +
+              " at its position: the robot would touch it there); choose a goal in free space";
+        return false;
+      }
+    }
+    return true;
+  }
+
+  void acceptGoal() {
+    const auto goal = server_->acceptNewGoal();
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::string why;
+    if (!toGlobal(goal->target_pose, goal_, why)) {
+      NODELET_ERROR("Planner: rejected goal: %s", why.c_str());
+      server_->setAborted(move_base_msgs::MoveBaseResult(), why);
+      return;
+    }
+    startGoal("move_base action");
+  }
+
+  void simpleGoalCb(const geometry_msgs::PoseStamped::ConstPtr& goal) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::string why;
+    if (!toGlobal(*goal, goal_, why)) {
+      NODELET_ERROR("Planner: rejected move_base_simple/goal: %s", why.c_str());
+      return;
+    }
+    if (server_->isActive()) server_->setPreempted(move_base_msgs::MoveBaseResult(), "replaced by move_base_simple/goal");
+    startGoal("move_base_simple/goal");
+  }
+
+  void startGoal(const char* from) {
+    Pose2 pose;
+    supervisor_->start(ros::Time::now().toSec(), robotPose(pose) ? pose : Pose2{});
+    path_.clear();
+    last_plan_ = ros::Time(0);
+    NODELET_INFO("Planner: new goal (%.2f, %.2f, %.2f rad) in %s from %s", goal_.x, goal_.y, goal_.yaw,
+                 global_frame_.c_str(), from);
+  }
+
+  void preempt() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    supervisor_->stop();
+    publishZero();
+    if (server_->isActive()) server_->setPreempted(move_base_msgs::MoveBaseResult(), "cancelled");
+    NODELET_INFO("Planner: goal cancelled");
+  }
+
+  bool robotPose(Pose2& pose) {
+    try {
+      const auto t = tf_->lookupTransform(global_frame_, robot_frame_, ros::Time(0));
+      pose = Pose2{t.transform.translation.x, t.transform.translation.y, yawOf(t.transform.rotation)};
+      return true;
+    } catch (const tf2::TransformException& e) {
+      NODELET_ERROR_THROTTLE(5.0, "Planner: no robot pose (%s); stopping", e.what());
+      return false;
+    }
+  }
+
+  // ---- the control cycle
+  void control(const ros::TimerEvent&) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!supervisor_->active()) return;
+    const ros::Time now = ros::Time::now();
+    SupervisorInputs in;
+    in.now = now.toSec();
+    const bool have_pose = robotPose(in.pose);
+    const double age = costmap_stamp_.isZero() ? 1e9 : (now - costmap_stamp_).toSec();
+    in.data_current = have_pose && age <= costmap_timeout_ && sources_ok_;
+    if (!have_pose) in.stale_reason = "no robot pose from tf";
+    else if (age > costmap_timeout_)
+      in.stale_reason = costmap_stamp_.isZero() ? "no costmap yet"
+                                                : "the costmap is " + std::to_string(age).substr(0, 4) + " s old";
+    else if (!sources_ok_) in.stale_reason = "costmap: " + sources_problem_;
+
+    if (in.data_current) {
+      in.goal_reached = rollout_->goalReached(in.pose, goal_);
+      in.footprint_in_collision = footprintInLethal(in.pose);
+      in.rotation_clear = rotationClear(in.pose);
+      if (path_.empty() || (now - last_plan_).toSec() >= 1.0 / planner_frequency_) replan(in);
+      in.plan_usable = plan_usable_;
+      in.plan_problem = plan_problem_;
+      if (!in.goal_reached) in.command = rollout_->compute(costs_, footprint_, in.pose, velocity(), path_);
+    }
+    const Decision d = supervisor_->step(in);
+    act(d, in);
+  }
+
+  Twist2 velocity() const { return have_odom_ ? velocity_ : last_cmd_; }
+
+  // Turning in place at the recovery's speed for sim_time keeps the robot's body off lethal cells.
+  bool rotationClear(const Pose2& pose) const {
+    for (const Pose2& p : rollout_->simulate(pose, Twist2{0.0, rotate_speed_}))
+      for (const auto& c : costmap::footprintCells(costs_, costmap::placeFootprint(body_, p.x, p.y, p.yaw)))
+        if (costs_.cost(c.first, c.second) == costmap::LETHAL_OBSTACLE) return false;
+    return true;
+  }
+
+  bool footprintInLethal(const Pose2& pose) const {
+    for (const auto& c : costmap::footprintCells(costs_, costmap::placeFootprint(body_, pose.x, pose.y, pose.yaw)))
+      if (costs_.cost(c.first, c.second) == costmap::LETHAL_OBSTACLE) {
+        double wx, wy;
+        costs_.mapToWorld(c.first, c.second, wx, wy);
+        NODELET_WARN_THROTTLE(2.0, "Planner: the robot at (%.2f, %.2f) touches the lethal cell at (%.2f, %.2f)",
+                              pose.x, pose.y, wx, wy);
+        return true;
+      }
+    return false;
+  }
+
+  void replan(const SupervisorInputs& in) {
+    last_plan_ = ros::Time::now();
+    const Plan plan = planner_->plan(costs_, in.pose, goal_);
+    plan_usable_ = plan.usable();
+    plan_problem_ = statusName(plan.status);
+    if (plan_usable_) path_ = plan.poses;
+    publishPath(plan_pub_, plan.poses);
+  }
+
+  void act(const Decision& d, const SupervisorInputs& in) {
+    using A = Decision::Action;
+    switch (d.action) {
+      case A::kIdle: return;
+      case A::kDrive:
+      case A::kRotate: publishVelocity(d.velocity); break;
+      case A::kSafetyStop:
+        publishZero();
+        NODELET_WARN_THROTTLE(2.0, "Planner: stopped: %s", d.reason.c_str());
+        break;
+      case A::kConservativeReset:
+      case A::kAggressiveReset: {
+        publishZero();
+        NODELET_WARN("Planner: %s, %s", actionName(d.action), d.reason.c_str());
+        std_srvs::Empty e;
+        auto& client = d.action == A::kConservativeReset ? reset_client_ : clear_client_;
+        if (!client.call(e))
+          NODELET_ERROR_THROTTLE(5.0, "Planner: could not call %s; is the Costmap nodelet running?",
+                                 client.getService().c_str());
+        path_.clear();
+        break;
+      }
+      case A::kSucceeded:
+        publishZero();
+        NODELET_INFO("Planner: goal reached");
+        if (server_->isActive()) server_->setSucceeded(move_base_msgs::MoveBaseResult(), "goal reached");
+        return;
+      case A::kAborted:
+        publishZero();
+        NODELET_ERROR("Planner: %s", d.reason.c_str());
+        if (server_->isActive()) server_->setAborted(move_base_msgs::MoveBaseResult(), d.reason);
+        return;
+    }
+    if (d.action == A::kDrive || d.action == A::kRotate) {
+      if (!in.command.trajectory.empty()) publishPath(local_plan_pub_, in.command.trajectory);
+    }
+    if (server_->isActive()) {
+      move_base_msgs::MoveBaseFeedback feedback;
+      feedback.base_position.header.stamp = ros::Time::now();
+      feedback.base_position.header.frame_id = global_frame_;
+      feedback.base_position.pose.position.x = in.pose.x;
+      feedback.base_position.pose.position.y = in.pose.y;
+      feedback.base_position.pose.orientation.z = std::sin(in.pose.yaw / 2);
+      feedback.base_position.pose.orientation.w = std::cos(in.pose.yaw / 2);
+      server_->publishFeedback(feedback);
+    }
+  }
+
+  void publishVelocity(const Twist2& v) {
+    auto cmd = boost::make_shared<geometry_msgs::Twist>();
+    cmd->linear.x = v.linear;
+    cmd->angular.z = v.angular;
+    cmd_pub_.publish(cmd);
+    last_cmd_ = v;
+  }
+  void publishZero() { publishVelocity(Twist2{}); }
+
+  void publishPath(ros::Publisher& pub, const Path& poses) {
+    auto path = boost::make_shared<nav_msgs::Path>();
+    path->header.stamp = ros::Time::now();
+    path->header.frame_id = global_frame_;
+    for (const auto& p : poses) {
+      geometry_msgs::PoseStamped ps;
+      ps.header = path->header;
+      ps.pose.position.x = p.x;
+      ps.pose.position.y = p.y;
+      ps.pose.orientation.z = std::sin(p.yaw / 2);
+      ps.pose.orientation.w = std::cos(p.yaw / 2);
+      path->poses.push_back(ps);
+    }
+    pub.publish(path);
+  }
+
+  std::string global_frame_, robot_frame_;
+  double controller_frequency_ = 10, planner_frequency_ = 2, costmap_timeout_ = 1.0, rotate_speed_ = 0.5;
+  // footprint_: padded, what trajectories must keep clear; body_: the robot, whose touching a
+  // lethal cell stops it (the padding absorbs the base's tracking error).
+  costmap::Polygon footprint_, body_;
+  std::unique_ptr<GlobalPlanner> planner_;
+  std::unique_ptr<TrajectoryRollout> rollout_;
+  std::unique_ptr<NavigationSupervisor> supervisor_;
+  std::unique_ptr<Server> server_;
+  std::shared_ptr<tf2_ros::Buffer> tf_;
+  std::shared_ptr<tf2_ros::TransformListener> listener_;
+  ros::Publisher cmd_pub_, plan_pub_, local_plan_pub_;
+  ros::Subscriber costmap_sub_, status_sub_, odom_sub_, simple_goal_sub_;
+  ros::ServiceClient reset_client_, clear_client_;
+  ros::Timer control_timer_;
+  std::mutex mutex_;
+
+  costmap::CostmapGrid costs_;
+  ros::Time costmap_stamp_, last_plan_;
+  bool sources_ok_ = true, have_odom_ = false, plan_usable_ = false;
+  std::string sources_problem_, plan_problem_;
+  Twist2 velocity_, last_cmd_;
+  Pose2 goal_;
+  Path path_;
+};
+
+}  // namespace footpath_nav
+
+PLUGINLIB_EXPORT_CLASS(footpath_nav::PlannerNodelet, nodelet::Nodelet)
