@@ -30,7 +30,19 @@ namespace footpath_nav {
 using namespace costmap;
 
 class CostmapNodelet : public nodelet::Nodelet {
+ public:
+  // Unloading must not crash the manager: stop every callback source first, then drop the tf
+  // filters while the tf buffer they hold a reference to still exists.
+  ~CostmapNodelet() override {
+    update_timer_.stop();
+    clear_srv_.shutdown();
+    reset_srv_.shutdown();
+    sources_.clear();
+  }
+
  private:
+  std::mutex mutex_;  // first member, so it outlives everything that locks it
+
   // One observation source: its config, subscription and latest readings.
   struct Source {
     ObservationSourceConfig config;
@@ -330,7 +342,6 @@ class CostmapNodelet : public nodelet::Nodelet {
   std::unique_ptr<ObstacleLayer> layer_;
   std::unique_ptr<InflationLayer> inflation_;
   CostmapGrid master_;
-  std::mutex mutex_;
   std::shared_ptr<tf2_ros::Buffer> tf_;
   std::shared_ptr<tf2_ros::TransformListener> listener_;
   ros::Publisher costmap_pub_, footprint_pub_, status_pub_;

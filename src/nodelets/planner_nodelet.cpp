@@ -37,6 +37,16 @@ double yawOf(const geometry_msgs::Quaternion& q) {
 }  // namespace
 
 class PlannerNodelet : public nodelet::Nodelet {
+ public:
+  // Unloading must not crash the manager: stop every callback source before the state goes.
+  ~PlannerNodelet() override {
+    control_timer_.stop();
+    for (auto* sub : {&costmap_sub_, &status_sub_, &odom_sub_, &simple_goal_sub_}) sub->shutdown();
+    server_.reset();
+  }
+
+ private:
+  std::mutex mutex_;  // first member, so it outlives everything that locks it
  private:
   void onInit() override {
     ros::NodeHandle& nh = getNodeHandle();
@@ -378,7 +388,6 @@ class PlannerNodelet : public nodelet::Nodelet {
   ros::Subscriber costmap_sub_, status_sub_, odom_sub_, simple_goal_sub_;
   ros::ServiceClient reset_client_, clear_client_;
   ros::Timer control_timer_;
-  std::mutex mutex_;
 
   costmap::CostmapGrid costs_;
   ros::Time costmap_stamp_, last_plan_;
