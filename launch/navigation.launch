@@ -5,6 +5,8 @@
   <arg name="mode" default="fused" doc="fused | lidar_only | ss_only"/>
   <arg name="manager" default="" doc="nodelet manager to join; empty starts /navigation_manager"/>
   <arg name="velodyne_points" default="/velodyne_points" doc="the Jackal publishes mid/points"/>
+  <arg name="velodyne_as_scan" default="false"
+       doc="flatten the Velodyne cloud into a LaserScan (a second CloudToScan) instead of marking its points"/>
   <arg name="footpath_scan" default="/footpath/scan"/>
   <arg name="footpath_points" default="/footpath/footpath_points"/>
   <arg name="odom" default="/odom" doc="nav_msgs/Odometry for the current velocity (Jackal: /odometry/filtered)"/>
@@ -19,12 +21,34 @@
   <node if="$(arg own_manager)" pkg="nodelet" type="nodelet" name="navigation_manager" args="manager"
         output="screen"/>
 
+  <!-- The Velodyne as a 360 deg scan of its 0.1..1.0 m band in base_link (as a Jackal's
+       pointcloud_to_laserscan would make it), for users whose costmaps take scans only. -->
+  <node if="$(eval arg('velodyne_as_scan') and arg('mode') != 'ss_only')" pkg="nodelet" type="nodelet"
+        name="velodyne_to_scan" args="load footpath_nav/CloudToScan $(arg manager_name)" output="screen">
+    <remap from="cloud_in" to="$(arg velodyne_points)"/>
+    <remap from="scan" to="/velodyne/scan"/>
+    <param name="target_frame" value="base_link"/>
+    <param name="transform_tolerance" value="0.05"/>
+    <param name="min_height" value="0.1"/>
+    <param name="max_height" value="1.0"/>
+    <param name="angle_min" value="-3.14159265"/>
+    <param name="angle_max" value="3.14159265"/>
+    <param name="angle_increment" value="0.00349066"/>
+    <param name="scan_time" value="0.1"/>
+    <param name="range_min" value="0.5"/>
+    <param name="range_max" value="30.0"/>
+    <param name="use_inf" value="true"/>
+  </node>
+
   <node pkg="nodelet" type="nodelet" name="costmap" args="load footpath_nav/Costmap $(arg manager_name)"
         output="screen">
     <rosparam command="load" file="$(find footpath_nav)/config/costmap.yaml"/>
     <rosparam command="load" file="$(find footpath_nav)/config/footprint.yaml"/>
     <param name="obstacles/observation_sources" value="$(arg sources)"/>
-    <param name="obstacles/velodyne/topic" value="$(arg velodyne_points)"/>
+    <param name="obstacles/velodyne/topic" value="$(eval '/velodyne/scan' if arg('velodyne_as_scan') else arg('velodyne_points'))"/>
+    <param if="$(arg velodyne_as_scan)" name="obstacles/velodyne/data_type" value="LaserScan"/>
+    <param if="$(arg velodyne_as_scan)" name="obstacles/velodyne/min_obstacle_height" value="-0.5"/>
+    <param if="$(arg velodyne_as_scan)" name="obstacles/velodyne/inf_is_valid" value="true"/>
     <param name="obstacles/footpath_scan/topic" value="$(arg footpath_scan)"/>
     <param name="obstacles/footpath_points/topic" value="$(arg footpath_points)"/>
   </node>

@@ -1,0 +1,74 @@
+<!-- The robot's entry point: perception and navigation in ONE nodelet manager, so that
+     camera -> cloud -> mask -> obstacle cloud -> scan -> costmap -> planner passes shared
+     pointers only. With realsense:=true the RealSense driver and its registration nodelets
+     (realsense2_camera's rs_rgbd.launch) are loaded into the same manager too.
+
+       roslaunch footpath_nav footpath_nav.launch                      # camera already running
+       roslaunch footpath_nav footpath_nav.launch realsense:=true      # camera in the manager
+       roslaunch footpath_nav footpath_nav.launch mode:=lidar_only     # the paper's baseline
+
+     Jackal topics: the Velodyne is mid/points, odometry /jackal_velocity_controller/odom (the
+     paper used wheel encoders only) or /odometry/filtered, velocities /cmd_vel (twist_mux). -->
+<launch>
+  <arg name="manager" default="footpath_nav_manager" doc="the one nodelet manager (started here)"/>
+  <arg name="mode" default="fused" doc="fused | lidar_only | ss_only (see navigation.launch)"/>
+
+  <!-- camera -->
+  <arg name="realsense" default="false" doc="load realsense2_camera's rs_rgbd.launch into the manager"/>
+  <arg name="camera" default="camera" doc="the RealSense's namespace"/>
+  <arg name="image" default="/$(arg camera)/color/image_raw"/>
+  <arg name="points" default="/$(arg camera)/depth_registered/points"/>
+  <arg name="color_width" default="640"/>
+  <arg name="color_height" default="480"/>
+  <arg name="fps" default="15"/>
+
+  <!-- segmentation -->
+  <arg name="model" default="$(find footpath_nav)/models/test/grey_vs_green.onnx"
+       doc="ONNX segmentation model"/>
+  <arg name="input_width" default="320"/>
+  <arg name="input_height" default="256"/>
+  <arg name="footpath_class" default="1"/>
+  <arg name="backend" default="default" doc="OpenCV DNN backend: default, opencv, cuda"/>
+  <arg name="target" default="cpu" doc="OpenCV DNN target: cpu, opencl, cuda, cuda_fp16"/>
+  <arg name="threads" default="2"/>
+
+  <!-- navigation -->
+  <arg name="velodyne_points" default="/velodyne_points" doc="Jackal: /mid/points"/>
+  <arg name="velodyne_as_scan" default="false"/>
+  <arg name="odom" default="/odom" doc="Jackal: /jackal_velocity_controller/odom or /odometry/filtered"/>
+  <arg name="cmd_vel" default="/cmd_vel"/>
+
+  <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen"/>
+
+  <include if="$(arg realsense)" file="$(find realsense2_camera)/launch/rs_rgbd.launch">
+    <arg name="external_manager" value="true"/>
+    <arg name="manager" value="/$(arg manager)"/>
+    <arg name="camera" value="$(arg camera)"/>
+    <arg name="color_width" value="$(arg color_width)"/>
+    <arg name="color_height" value="$(arg color_height)"/>
+    <arg name="color_fps" value="$(arg fps)"/>
+    <arg name="depth_fps" value="$(arg fps)"/>
+  </include>
+
+  <include file="$(find footpath_nav)/launch/perception.launch">
+    <arg name="manager" value="/$(arg manager)"/>
+    <arg name="model" value="$(arg model)"/>
+    <arg name="input_width" value="$(arg input_width)"/>
+    <arg name="input_height" value="$(arg input_height)"/>
+    <arg name="footpath_class" value="$(arg footpath_class)"/>
+    <arg name="backend" value="$(arg backend)"/>
+    <arg name="target" value="$(arg target)"/>
+    <arg name="threads" value="$(arg threads)"/>
+    <arg name="image" value="$(arg image)"/>
+    <arg name="points" value="$(arg points)"/>
+  </include>
+
+  <include file="$(find footpath_nav)/launch/navigation.launch">
+    <arg name="manager" value="/$(arg manager)"/>
+    <arg name="mode" value="$(arg mode)"/>
+    <arg name="velodyne_points" value="$(arg velodyne_points)"/>
+    <arg name="velodyne_as_scan" value="$(arg velodyne_as_scan)"/>
+    <arg name="odom" value="$(arg odom)"/>
+    <arg name="cmd_vel" value="$(arg cmd_vel)"/>
+  </include>
+</launch>
