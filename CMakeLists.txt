@@ -131,7 +131,8 @@ if(CATKIN_ENABLE_TESTING)
   # rostest looks test nodes up in the package's lib folder.
   catkin_install_python(PROGRAMS test/rostest/test_perception_chain.py test/rostest/test_lazy_subscription.py
     test/rostest/test_bad_input.py test/rostest/test_costmap.py test/rostest/test_planner.py test/rostest/test_unload.py
-    test/rostest/test_footpath_nav_launch.py
+    test/rostest/test_footpath_nav_launch.py test/rostest/test_move_base_config.py
+    test/rostest/test_nav_bad_config.py
     test/rostest/fake_jackal.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   add_rostest(test/rostest/perception_chain.test)
   add_rostest(test/rostest/perception_nodes.test)
@@ -142,4 +143,6 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/rostest/planner.test)
   add_rostest(test/rostest/unload.test)
   add_rostest(test/rostest/footpath_nav_launch.test)
+  add_rostest(test/rostest/move_base_config.test)
+  add_rostest(test/rostest/nav_bad_config.test)
 endif()

@@ -34,6 +34,7 @@ class CostmapNodelet : public nodelet::Nodelet {
   // Unloading must not crash the manager: stop every callback source first, then drop the tf
   // filters while the tf buffer they hold a reference to still exists.
   ~CostmapNodelet() override {
+    reminder_.stop();
     update_timer_.stop();
     clear_srv_.shutdown();
     reset_srv_.shutdown();
@@ -42,6 +43,8 @@ class CostmapNodelet : public nodelet::Nodelet {
 
  private:
   std::mutex mutex_;  // first member, so it outlives everything that locks it
+  std::string config_error_;
+  ros::WallTimer reminder_;
 
   // One observation source: its config, subscription and latest readings.
   struct Source {
@@ -61,8 +64,11 @@ class CostmapNodelet : public nodelet::Nodelet {
     try {
       readParams(pnh);
     } catch (const std::exception& e) {
-      NODELET_FATAL("Costmap: bad configuration in %s: %s; the costmap is disabled", pnh.getNamespace().c_str(),
-                    e.what());
+      // A config error: say so loudly now and keep saying it, but leave the manager running.
+      config_error_ = "Costmap: bad configuration in " + pnh.getNamespace() + ": " + e.what() + "; the costmap is disabled";
+      NODELET_FATAL("%s", config_error_.c_str());
+      reminder_ = nh.createWallTimer(ros::WallDuration(10.0),
+                                     [this](const ros::WallTimerEvent&) { NODELET_ERROR("%s", config_error_.c_str()); });
       return;
     }
     tf_ = std::make_shared<tf2_ros::Buffer>();

@@ -40,6 +40,7 @@ class PlannerNodelet : public nodelet::Nodelet {
  public:
   // Unloading must not crash the manager: stop every callback source before the state goes.
   ~PlannerNodelet() override {
+    reminder_.stop();
     control_timer_.stop();
     for (auto* sub : {&costmap_sub_, &status_sub_, &odom_sub_, &simple_goal_sub_}) sub->shutdown();
     server_.reset();
@@ -47,6 +48,8 @@ class PlannerNodelet : public nodelet::Nodelet {
 
  private:
   std::mutex mutex_;  // first member, so it outlives everything that locks it
+  std::string config_error_;
+  ros::WallTimer reminder_;
  private:
   void onInit() override {
     ros::NodeHandle& nh = getNodeHandle();
@@ -54,8 +57,11 @@ class PlannerNodelet : public nodelet::Nodelet {
     try {
       readParams(pnh);
     } catch (const std::exception& e) {
-      NODELET_FATAL("Planner: bad configuration in %s: %s; the planner is disabled", pnh.getNamespace().c_str(),
-                    e.what());
+      // A config error: say so loudly now and keep saying it, but leave the manager running.
+      config_error_ = "Planner: bad configuration in " + pnh.getNamespace() + ": " + e.what() + "; the planner is disabled";
+      NODELET_FATAL("%s", config_error_.c_str());
+      reminder_ = nh.createWallTimer(ros::WallDuration(10.0),
+                                     [this](const ros::WallTimerEvent&) { NODELET_ERROR("%s", config_error_.c_str()); });
       return;
     }
     tf_ = std::make_shared<tf2_ros::Buffer>();

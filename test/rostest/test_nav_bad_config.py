@@ -1,0 +1,57 @@
+#!/usr/bin/env python3
+"""Malformed footprints and params make the Costmap and Planner say what is wrong, by param name,
+and disable themselves; the manager and a good Costmap beside them keep running."""
+import os
+import sys
+import unittest
+
+import rospy
+import rostest
+from nav_msgs.msg import OccupancyGrid
+from nodelet.srv import NodeletList
+from rosgraph_msgs.msg import Log
+
+sys.path.insert(0, os.path.join(sys.argv[sys.argv.index('--source-dir') + 1], 'test', 'rostest'))
+import perception_test_tools as tools  # noqa: E402
+
+EXPECTED = {
+    '/two_points/costmap': ['/two_points/costmap/footprint', 'needs at least 3 [x, y] points'],
+    '/not_numbers/costmap': ['/not_numbers/costmap/footprint', 'point 1 is not numeric'],
+    '/negative_radius/costmap': ['/negative_radius/costmap/robot_radius'],
+    '/bad_type/costmap': ["source 'scan'", "data_type must be LaserScan or PointCloud2, not 'Laserscan'"],
+    '/no_sources/costmap': ['observation_sources is empty'],
+    '/zero_width/costmap': ['/zero_width/costmap/width must be > 0'],
+    '/negative_padding/planner': ['/negative_padding/planner/footprint_padding must be'],
+    '/reverse_speed/planner': ['max_vel_x must be > 0'],
+    '/lethal_cost/planner': ['GlobalPlanner/lethal_cost must be in 1..254'],
+}
+
+
+class NavBadConfig(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node('nav_bad_config_test')
+        cls.rosout = tools.RosoutWatcher()
+
+    def test_each_error_names_the_problem_and_disables_the_nodelet(self):
+        # The reminders come every 10 s, so one of each arrives within ~12 s of listening.
+        for ns, texts in EXPECTED.items():
+            kind = 'costmap' if ns.endswith('costmap') else 'planner'
+            whole = 'bad configuration in %s' % ns
+            tools.wait_for(lambda: self.rosout.matching(whole), 25, 'the config error of ' + ns)
+            msg = self.rosout.matching(whole)[0].msg
+            for text in texts:
+                self.assertIn(text, msg)
+            self.assertIn('the %s is disabled' % kind, msg)
+
+    def test_manager_and_good_costmap_keep_running(self):
+        rospy.wait_for_service('/navigation_manager/list', timeout=30)
+        nodelets = rospy.ServiceProxy('/navigation_manager/list', NodeletList)().nodelets
+        self.assertIn('/good/costmap', nodelets)
+        grid = rospy.wait_for_message('/good/costmap/costmap', OccupancyGrid, timeout=30)
+        self.assertEqual(grid.header.frame_id, 'odom')
+        self.assertFalse(self.rosout.matching('bad configuration in /good'))
+
+
+if __name__ == '__main__':
+    rostest.rosrun('footpath_nav', 'nav_bad_config', NavBadConfig)
