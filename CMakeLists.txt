@@ -125,8 +125,8 @@ if(CATKIN_ENABLE_TESTING)
     test/unit/test_navigation_supervisor.cpp test/unit/test_navigation_loop.cpp)
   target_link_libraries(test_planning gtest_main footpath_nav_planning)
 
-  catkin_add_gtest(test_point_cloud2_view test/unit/test_point_cloud2_view.cpp)
-  target_link_libraries(test_point_cloud2_view gtest_main footpath_nav_nodelets)
+  catkin_add_gtest(test_ros_adapters test/unit/test_point_cloud2_view.cpp test/unit/test_observations.cpp)
+  target_link_libraries(test_ros_adapters gtest_main footpath_nav_nodelets)
 
   # rostest looks test nodes up in the package's lib folder.
   catkin_install_python(PROGRAMS test/rostest/test_perception_chain.py test/rostest/test_lazy_subscription.py

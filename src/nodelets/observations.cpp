@@ -17,8 +17,9 @@ void scanToObservation(const sensor_msgs::LaserScan& scan, const Eigen::Isometry
     const Eigen::Vector3f dir(std::cos(a), std::sin(a), 0.f);
     if (std::isfinite(r) && r >= scan.range_min && r <= scan.range_max) {
       out.points.push_back(global_from_sensor * (dir * r));
-    } else if (inf_is_valid && (std::isinf(r) || r > scan.range_max)) {
-      // REP-117: +inf (or past range_max) means nothing was hit along this beam.
+    } else if (inf_is_valid && r > scan.range_max) {
+      // REP-117: +inf (or past range_max) means nothing was hit along this beam; -inf (too
+      // close to measure) and NaN (an error) say nothing about the space along it.
       out.clear_only.push_back(global_from_sensor * (dir * float(raytrace_range)));
     }
   }

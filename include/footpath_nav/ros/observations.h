@@ -9,9 +9,9 @@
 
 namespace footpath_nav {
 
-// Returns in range_min..range_max become points; with inf_is_valid, inf (no return) and NaN-free
-// out-of-range-far beams become clear-only points at raytrace_range along the beam, as
-// costmap_2d's inf_is_valid. NaN and too-short returns are dropped.
+// Returns in range_min..range_max become points; with inf_is_valid, +inf (no return) and beams
+// past range_max become clear-only points at raytrace_range along the beam, as costmap_2d's
+// inf_is_valid. NaN, -inf (REP-117: too close) and too-short returns are dropped.
 void scanToObservation(const sensor_msgs::LaserScan& scan, const Eigen::Isometry3f& global_from_sensor,
                        bool inf_is_valid, double raytrace_range, costmap::Observation& out);
 
