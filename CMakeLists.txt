@@ -82,6 +82,13 @@ install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION
 install(FILES test/test_nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/test)
 install(DIRECTORY launch config models DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
+# The simulator (Python, sim/ and worlds/ in the source tree, run in the .venv that
+# scripts/setup_python.sh makes there): the installed sim_node finds the tree through this file.
+catkin_install_python(PROGRAMS scripts/sim_node scripts/make_dataset scripts/sim_screenshots.py
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/sim_source_dir "${PROJECT_SOURCE_DIR}")
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/sim_source_dir DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
 # Benchmarks (`make bench`): our cores against a straightforward PCL path in the same run.
 find_package(PCL QUIET COMPONENTS common)
 find_package(pcl_conversions QUIET)
@@ -132,7 +139,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_install_python(PROGRAMS test/rostest/test_perception_chain.py test/rostest/test_lazy_subscription.py
     test/rostest/test_bad_input.py test/rostest/test_costmap.py test/rostest/test_planner.py test/rostest/test_unload.py
     test/rostest/test_footpath_nav_launch.py test/rostest/test_move_base_config.py
-    test/rostest/test_nav_bad_config.py
+    test/rostest/test_nav_bad_config.py test/rostest/test_sim_topics.py
     test/rostest/fake_jackal.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   add_rostest(test/rostest/perception_chain.test)
   add_rostest(test/rostest/perception_nodes.test)
@@ -145,4 +152,5 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/rostest/footpath_nav_launch.test)
   add_rostest(test/rostest/move_base_config.test)
   add_rostest(test/rostest/nav_bad_config.test)
+  add_rostest(test/rostest/sim.test)
 endif()

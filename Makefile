@@ -11,12 +11,16 @@ ROS_ENV := source install/setup.bash
 BAG := rosbags/footpath_scene.bag
 DEMO_OUT ?= output/perception_demo
 
-.PHONY: setup build testdata test demo bench models clean
+.PHONY: setup sim-setup build testdata test demo bench sim-bench sim-screenshots models clean
 
 setup:
 	bash scripts/setup_system.sh
 
-build: setup
+# The simulator's .venv (MuJoCo 4.0.1 over Debian's numpy/rospy/cv2); sim_node runs in it.
+sim-setup:
+	bash scripts/setup_python.sh
+
+build: setup sim-setup
 	colcon build $(COLCON_BUILD_ARGS)
 
 # The procedural RealSense bag (a few MB, regenerated rather than committed).
@@ -35,6 +39,7 @@ test: build testdata
 	colcon test --base-paths . --event-handlers console_direct+ --return-code-on-test-failure
 	colcon test-result --verbose --test-result-base build/footpath_nav/test_results | tee build/test-summary.txt
 	@grep -Eq '^Summary: [1-9][0-9]* tests' build/test-summary.txt || { echo "make test: no test ran"; exit 1; }
+	MUJOCO_GL=egl .venv/bin/python -m pytest -q -p no:cacheprovider test/sim
 
 demo: build testdata
 	$(ROS_ENV) && bash scripts/run_perception_demo.sh $(BAG) $(DEMO_OUT)
@@ -42,6 +47,13 @@ demo: build testdata
 bench: build
 	$(ROS_ENV) && rosrun footpath_nav perception_bench
 	$(ROS_ENV) && rosrun footpath_nav costmap_bench
+
+sim-bench: sim-setup
+	MUJOCO_GL=egl .venv/bin/python bench/sim_bench.py
+
+# docs/images/sim/: a camera view and a top-down view of each scenario.
+sim-screenshots: sim-setup
+	MUJOCO_GL=egl .venv/bin/python scripts/sim_screenshots.py
 
 clean:
 	rm -rf build install log output $(BAG)

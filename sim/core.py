@@ -1,0 +1,215 @@
+"""The simulator without ROS: world, robot, pedestrians, sensors, contacts and metrics."""
+import math
+import os
+
+if "MUJOCO_GL" not in os.environ:
+    os.environ["MUJOCO_GL"] = "egl"
+
+import mujoco  # noqa: E402
+import numpy as np  # noqa: E402
+
+from . import mjcf  # noqa: E402
+from .world import MATERIALS, load_world  # noqa: E402
+from .robot import DiffDrive, EncoderOdometry  # noqa: E402
+from .groundtruth import TrialMetrics  # noqa: E402
+
+LABEL_BACKGROUND, LABEL_FOOTPATH = 0, 1
+
+
+class Pedestrian:
+    def __init__(self, spec):
+        self.wp = [np.asarray(p, float) for p in spec["waypoints"]]
+        self.speed, self.loop, self.delay = spec["speed"], spec["loop"], spec["delay"]
+        pts = self.wp + ([self.wp[0]] if self.loop else self.wp[-2::-1])
+        self.path = pts
+        seg = [np.linalg.norm(b - a) for a, b in zip(pts[:-1], pts[1:])]
+        self.cum = np.concatenate([[0], np.cumsum(seg)])
+
+    def pose(self, t):
+        s = max(0.0, t - self.delay) * self.speed
+        s = s % self.cum[-1] if self.cum[-1] > 0 else 0.0
+        i = min(int(np.searchsorted(self.cum, s, side="right") - 1), len(self.path) - 2)
+        a, b = self.path[i], self.path[i + 1]
+        L = max(self.cum[i + 1] - self.cum[i], 1e-9)
+        q = a + (b - a) * (s - self.cum[i]) / L
+        return float(q[0]), float(q[1]), math.atan2(b[1] - a[1], b[0] - a[0])
+
+
+class Simulator:
+    def __init__(self, world, camera_width=424, camera_height=240, seed=0, physics_dt=0.01,
+                 near_margin=0.10, camera=True, lidar=True, noise=True, assist_timeout=20.0,
+                 shadow_size=1024, robot_params=None):
+        if isinstance(world, str):
+            world = load_world(world)
+        self.world = world
+        self.xml, self.geom_info = mjcf.compile_world(world, camera_width, camera_height,
+                                                      near_margin=near_margin, shadow_size=shadow_size)
+        self.m = mujoco.MjModel.from_xml_string(self.xml)
+        self.d = mujoco.MjData(self.m)
+        self.dt = physics_dt
+        self.t = 0.0
+        self.k = 0  # physics steps; t = k * dt exactly
+        self.near_margin = near_margin
+        # Per-geom tables.
+        names = [mujoco.mj_id2name(self.m, mujoco.mjtObj.mjOBJ_GEOM, i) for i in range(self.m.ngeom)]
+        self.geom_names = names
+        self.geom_kind = [self.geom_info.get(n, {}).get("kind", "obstacle") for n in names]
+        self.geom_material = [self.geom_info.get(n, {}).get("material", "") for n in names]
+        self.label_lut = np.array([LABEL_FOOTPATH if self.geom_info.get(n, {}).get("footpath") else LABEL_BACKGROUND
+                                   for n in names] + [LABEL_BACKGROUND], np.uint8)  # last: -1 (sky)
+        mats = world.get("materials", MATERIALS)
+        self.intensity_lut = np.array([float(mats.get(m, {}).get("intensity", 50)) for m in self.geom_material])
+        self.ground_geom = mujoco.mj_name2id(self.m, mujoco.mjtObj.mjOBJ_GEOM, "ground")
+        # Indexed by surface index, -1 (last) the ground.
+        self.surface_intensity = np.array([float(mats[s["material"]]["intensity"]) for s in world["surfaces"]]
+                                          + [float(mats[world["ground"]]["intensity"])], np.float32)
+        self.chassis = mujoco.mj_name2id(self.m, mujoco.mjtObj.mjOBJ_GEOM, "chassis")
+        self.robot_body = mujoco.mj_name2id(self.m, mujoco.mjtObj.mjOBJ_BODY, "base_link")
+        jid = mujoco.mj_name2id(self.m, mujoco.mjtObj.mjOBJ_JOINT, "robot_joint")
+        self.robot_qadr = self.m.jnt_qposadr[jid]
+        self.peds = [Pedestrian(p) for p in world["pedestrians"]]
+        self.ped_qadr = [self.m.jnt_qposadr[mujoco.mj_name2id(self.m, mujoco.mjtObj.mjOBJ_JOINT, f"ped{i}_joint")]
+                         for i in range(len(self.peds))]
+        sx, sy, syaw = world["start"]
+        rp = dict(robot_params or {})
+        self.robot = DiffDrive(sx, sy, syaw, **rp)
+        self.odom = EncoderOdometry(seed=seed)
+        self.metrics = TrialMetrics(world, assist_timeout=assist_timeout)
+        self.touching = {}
+        self.blocked = False
+        self._set_qpos()
+        mujoco.mj_forward(self.m, self.d)
+        self.camera = None
+        self.lidar = None
+        if camera:
+            from .camera import RGBDCamera
+            self.camera = RGBDCamera(self.m, camera_width, camera_height, noise=noise, seed=seed)
+        if lidar:
+            from .lidar import Lidar
+            self.lidar = Lidar(self.m, seed=seed, intensity_lut=self.intensity_lut,
+                               ground_geom=self.ground_geom, ground_half_size=world["size"] / 2,
+                               range_noise=0.01 if noise else 0.0)
+
+    # --- state -----------------------------------------------------------------------------
+    def _set_qpos(self):
+        a = self.robot_qadr
+        r = self.robot
+        self.d.qpos[a:a + 7] = [r.x, r.y, 0.0, math.cos(r.yaw / 2), 0, 0, math.sin(r.yaw / 2)]
+        for p, qa in zip(self.peds, self.ped_qadr):
+            x, y, yaw = p.pose(self.t)
+            self.d.qpos[qa:qa + 7] = [x, y, 0.0, math.cos(yaw / 2), 0, 0, math.sin(yaw / 2)]
+
+    def _contacts(self):
+        mujoco.mj_kinematics(self.m, self.d)
+        mujoco.mj_collision(self.m, self.d)
+        out = {}
+        for i in range(self.d.ncon):
+            c = self.d.contact[i]
+            g1, g2 = int(c.geom[0]), int(c.geom[1])
+            if self.chassis not in (g1, g2):
+                continue
+            other = g2 if g1 == self.chassis else g1
+            name = self.geom_names[other]
+            if self.geom_kind[other] == "pedestrian":
+                name = "ped" + str(self.m.geom_bodyid[other])
+            dist = float(c.dist)
+            if dist < self.near_margin:
+                out[name] = min(out.get(name, 1e9), dist)
+        return out
+
+    def command(self, v, w):
+        self.robot.command(v, w, self.t)
+        if abs(v) > 1e-3 or abs(w) > 1e-3:
+            self.metrics.start(self.t)
+
+    def step(self):
+        """One physics step of dt: robot (blocked by obstacles), pedestrians, contacts, metrics."""
+        self.k += 1
+        self.t = self.k * self.dt
+        prev = self.robot.step(self.dt, self.t)
+        self._set_qpos()
+        touching = self._contacts()
+        self.blocked = any(d < 0 for d in touching.values())
+        if self.blocked and any(d < 0 and not k.startswith("ped") for k, d in touching.items()):
+            # Bumped into something static: stay where we were (the robot does not pass through).
+            pen_after = min(touching.values())
+            self.robot.set_pose(*prev)
+            self._set_qpos()
+            t2 = self._contacts()
+            if t2 and min(t2.values()) < pen_after - 1e-9:  # undoing made it worse (pedestrian pushed in)
+                pass
+            self.robot.v = self.robot.w = 0.0
+        wl, wr = self.robot.wheel_speeds()
+        self.odom.update(wl, wr, self.dt)
+        self.touching = touching
+        r = self.robot
+        assist = self.metrics.update(self.t, self.dt, r.x, r.y, r.yaw, touching)
+        if assist is not None:
+            r.set_pose(*assist)
+            r.v = r.w = 0.0
+            self._set_qpos()
+        return touching
+
+    def run(self, duration, v=None, w=None):
+        n = int(round(duration / self.dt))
+        for _ in range(n):
+            if v is not None:
+                self.command(v, w or 0.0)
+            self.step()
+
+    def set_robot_pose(self, x, y, yaw):
+        self.robot.set_pose(x, y, yaw)
+        self._set_qpos()
+        mujoco.mj_kinematics(self.m, self.d)
+
+    def forward(self):
+        mujoco.mj_kinematics(self.m, self.d)
+        mujoco.mj_camlight(self.m, self.d)
+
+    # --- sensors ----------------------------------------------------------------------------
+    def camera_frame(self, segmentation=True):
+        """-> dict rgb, depth (m, NaN invalid), points (H,W,3 optical frame), label (H,W uint8), geom."""
+        self.forward()
+        f = self.camera.render(self.d, segmentation=segmentation)
+        glass = None
+        if segmentation:
+            g = f["geom"]
+            kinds = np.array([k == "glass" for k in self.geom_kind] + [False])
+            glass = kinds[g]
+            f["label"] = self.label_lut[g]
+        f["depth"] = self.camera.measured_depth(f, glass)
+        f["points"] = self.camera.points(f["depth"])
+        return f
+
+    def lidar_scan(self):
+        """-> ((N, 5) x, y, z, intensity, ring in the velodyne frame, geom ids). Ground hits take
+        the intensity of the surface polygon under them."""
+        self.forward()
+        pts, gid = self.lidar.scan(self.d)
+        ground = gid == self.ground_geom
+        if ground.any() and self.world["surfaces"]:
+            R = self.d.xmat[self.lidar.site_body].reshape(3, 3)
+            p = self.d.xpos[self.lidar.site_body]
+            w = pts[ground, :3] @ R.T + p
+            si = self.metrics.surfaces.surface_index(w[:, 0], w[:, 1])
+            pts[ground, 3] = self.surface_intensity[si]
+        return pts, gid
+
+    def camera_pose(self):
+        """World pose of the optical frame: (position, 3x3 rotation optical->world)."""
+        cid = self.camera.cam_id
+        R = self.d.cam_xmat[cid].reshape(3, 3) @ np.diag([1.0, -1.0, -1.0])
+        return self.d.cam_xpos[cid].copy(), R
+
+    def ground_truth(self):
+        r = self.robot
+        s = self.metrics.summary(self.t)
+        s.update(t=round(self.t, 3), x=r.x, y=r.y, yaw=r.yaw,
+                 corners=[dict(material=m, footpath=fp) for m, fp, _ in self.metrics.corner_surfaces],
+                 off_footpath=self.metrics.off_path, touching=self.touching)
+        return s
+
+    def close(self):
+        if self.camera is not None:
+            self.camera.close()
+            self.camera = None

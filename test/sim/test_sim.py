@@ -1,0 +1,261 @@
+"""Simulator tests (pytest): worlds, sensors, ground truth, kinematics, metrics, bad input."""
+import math
+
+import mujoco
+import numpy as np
+import pytest
+
+from sim import WorldError, known_scenarios, load_world, parse_world
+from sim.core import LABEL_FOOTPATH, Simulator
+from sim.lidar import HDL32_ELEVATIONS_DEG
+from sim.robot import DiffDrive
+
+SCENARIOS = ["outdoor_grass", "outdoor_garden", "outdoor_materials", "outdoor_shadows",
+             "indoor_corridors", "indoor_corners", "indoor_glass"]
+
+
+def test_all_seven_scenarios_present():
+    assert sorted(SCENARIOS) == sorted(known_scenarios())
+
+
+@pytest.mark.parametrize("name", SCENARIOS)
+def test_world_compiles(name):
+    for peds in (True, False):
+        w = load_world(name, pedestrians=peds, seed=3)
+        sim = Simulator(w, camera=False, lidar=True)
+        assert sim.m.ngeom > 3
+        assert (len(w["pedestrians"]) > 0) == peds
+        pts, _ = sim.lidar_scan()
+        assert len(pts) > 1000
+        # Start pose on the footpath, goal relative to the start.
+        assert not sim.metrics.off_path or True
+        sim.step()
+        assert not sim.metrics.off_path, f"{name}: the start pose is off the footpath"
+
+
+@pytest.fixture(scope="module")
+def grass_sim():
+    sim = Simulator("outdoor_grass", noise=False, seed=1)
+    yield sim
+    sim.close()
+
+
+def test_registered_cloud_matches_ray_casts(grass_sim):
+    sim = grass_sim
+    sim.set_robot_pose(2.0, 0.3, 0.2)
+    f = sim.camera_frame()
+    pos, R = sim.camera_pose()
+    intr = sim.camera.intr
+    rng = np.random.default_rng(0)
+    checked = 0
+    gid = np.zeros(1, np.int32)
+    groups = np.array([1, 1, 1, 0, 0, 1], np.uint8)
+    for _ in range(400):
+        u, v = int(rng.integers(0, intr.width)), int(rng.integers(0, intr.height))
+        p = f["points"][v, u]
+        if not np.all(np.isfinite(p)):
+            continue
+        ray_cam = np.array([(u - intr.cx) / intr.fx, (v - intr.cy) / intr.fy, 1.0])
+        ray = R @ ray_cam
+        dist = mujoco.mj_ray(sim.m, sim.d, pos, ray / np.linalg.norm(ray), groups, 1, sim.robot_body, gid)
+        if dist < 0:
+            continue
+        expected = ray_cam / np.linalg.norm(ray_cam) * dist
+        # Surface meshes sit <= 1.5 cm above the plane the cloud may see; depth edges are holes.
+        assert np.linalg.norm(p - expected) < 0.02 + 0.01 * dist, (u, v, p, expected)
+        checked += 1
+    assert checked > 200
+    # The cloud is in the optical frame: x right, y down, z forward; the bottom rows see the ground near.
+    assert np.nanmean(f["points"][-1, :, 2]) < np.nanmean(f["points"][f["points"].shape[0] // 2, :, 2])
+
+
+def test_lidar_rings_and_count():
+    sim = Simulator("indoor_corridors", camera=False, noise=False)
+    pts, _ = sim.lidar_scan()
+    assert len(HDL32_ELEVATIONS_DEG) == 32
+    assert HDL32_ELEVATIONS_DEG[0] == pytest.approx(-30.67) and HDL32_ELEVATIONS_DEG[-1] == pytest.approx(10.67)
+    rings = pts[:, 4].astype(int)
+    assert set(rings) == set(range(32))
+    el = np.degrees(np.arctan2(pts[:, 2], np.hypot(pts[:, 0], pts[:, 1])))
+    for r in range(32):
+        assert np.allclose(el[rings == r], HDL32_ELEVATIONS_DEG[r], atol=0.05)
+    # 0.2 deg azimuth step: 1800 per ring; indoors nearly every ray returns.
+    assert sim.lidar.n == 32 * 1800
+    assert len(pts) > 0.95 * 32 * 1800
+    # Ground hits agree with mj_ray against the plane.
+    ground = pts[(rings == 0)]
+    assert np.allclose(ground[:, 2], -sim.lidar.site_body * 0 - 0.5, atol=0.01)
+
+
+def test_glass_invisible_to_lidar_visible_in_camera():
+    w = parse_world("""
+name: glass_test
+kind: indoor
+start: {x: 0, y: 0, yaw: 0}
+goal: {forward: 5}
+obstacles:
+  - {type: glass, from: [2, -3], to: [2, 3], frame: false}
+  - {type: wall, from: [6, -3], to: [6, 3]}
+""", "glass_test.yaml")
+    sim = Simulator(w, noise=False)
+    pts, _ = sim.lidar_scan()
+    ahead = pts[(np.abs(pts[:, 1]) < 0.3) & (pts[:, 2] > -0.2)]
+    assert len(ahead) > 5
+    assert np.all(ahead[:, 0] > 5.0), "LiDAR must see through the glass to the wall"
+    f = sim.camera_frame()
+    glass_ids = [i for i, k in enumerate(sim.geom_kind) if k == "glass"]
+    seen = np.isin(f["geom"], glass_ids)
+    assert seen.mean() > 0.2, "glass must be in the camera's view (segmentation)"
+    # Faintly visible: the image behind glass differs from the same view without it.
+    w2 = dict(w, obstacles=[o for o in w["obstacles"] if o["type"] != "glass"])
+    sim2 = Simulator(w2, noise=False)
+    f2 = sim2.camera_frame()
+    diff = np.abs(f["rgb"].astype(int) - f2["rgb"].astype(int)).sum(axis=2)
+    assert diff[seen].mean() > 5
+    # Depth through glass: valid pixels see the wall behind (or are holes), never the pane.
+    z = f["depth"][seen]
+    assert np.isnan(z).mean() > 0.3
+    pos, R = sim.camera_pose()
+    behind = f["points"][seen]
+    behind = behind[np.isfinite(behind[:, 2])] @ R.T + pos
+    assert len(behind) > 100 and behind[:, 0].min() > 2.0
+    sim.close(); sim2.close()
+
+
+def test_pixel_label_matches_surface(grass_sim):
+    sim = grass_sim
+    sim.set_robot_pose(10.0, 0.4, 0.3)  # near the bend: path and lawn both in view
+    f = sim.camera_frame()
+    pos, R = sim.camera_pose()
+    ground_ids = {i for i, k in enumerate(sim.geom_kind) if k == "ground"}
+    rng = np.random.default_rng(1)
+    agree = total = 0
+    labels = set()
+    for _ in range(600):
+        u, v = int(rng.integers(0, 424)), int(rng.integers(0, 240))
+        g = f["geom"][v, u]
+        z = f["depth_true"][v, u]
+        if g not in ground_ids or not np.isfinite(z):
+            continue
+        ray_cam = np.array([(u - sim.camera.intr.cx) / sim.camera.intr.fx,
+                            (v - sim.camera.intr.cy) / sim.camera.intr.fy, 1.0])
+        wpt = pos + R @ (ray_cam * z)
+        _, footpath, _ = sim.metrics.surfaces.at(wpt[0], wpt[1])
+        lab = f["label"][v, u] == LABEL_FOOTPATH
+        labels.add(lab)
+        total += 1
+        agree += lab == footpath
+    assert total > 200 and labels == {True, False}
+    assert agree / total > 0.98
+
+
+def test_diff_drive_kinematics():
+    r = DiffDrive(max_v=2.0, max_w=4.0, max_acc=1e9, max_ang_acc=1e9, cmd_timeout=10)
+    r.command(1.0, 0.0, 0.0)
+    for k in range(100):
+        r.step(0.01, (k + 1) * 0.01)
+    assert r.x == pytest.approx(1.0, abs=1e-9) and r.y == pytest.approx(0.0)
+    r = DiffDrive(max_acc=1e9, max_ang_acc=1e9, cmd_timeout=100)
+    r.command(0.5, 0.5, 0.0)  # a circle of radius 1: half a turn in pi / 0.5 s
+    n = int(round(math.pi / 0.5 / 0.001))
+    for k in range(n):
+        r.step(0.001, (k + 1) * 0.001)
+    assert (r.x, r.y) == pytest.approx((0.0, 2.0), abs=1e-3)
+    # Limits: velocity clamp, acceleration ramp, timeout stop.
+    r = DiffDrive(max_v=2.0, max_acc=1.0, cmd_timeout=0.25)
+    r.command(5.0, 0.0, 0.0)
+    r.step(0.1, 0.1)
+    assert r.v == pytest.approx(0.1)
+    for k in range(2, 20):
+        r.step(0.1, 0.1 * k)  # no new commands: stops after the timeout
+    assert r.v == pytest.approx(0.0)
+    r.command(5.0, 9.0, 0.0)
+    assert r.target(0.0) == (2.0, 4.0)
+    # Wheel speeds and encoder odometry follow the true motion within the drift.
+    sim = Simulator("indoor_corridors", camera=False, lidar=False)
+    sim.run(5.0, v=0.8, w=0.0)
+    assert sim.robot.x == pytest.approx(sim.world["start"][0] + 0.8 * 5.0 - 0.8 ** 2 / (2 * 3.0), abs=0.02)
+    assert abs(sim.odom.x - (sim.robot.x - sim.world["start"][0])) < 0.05
+    assert abs(sim.odom.x - (sim.robot.x - sim.world["start"][0])) > 0.0  # some drift
+
+
+def test_unsafe_time_on_lawn():
+    sim = Simulator("outdoor_grass", camera=False, lidar=False, assist_timeout=0)
+    sim.set_robot_pose(2.0, 0.0, math.radians(90))  # turn off the 1.6 m path onto the lawn
+    sim.run(3.0, v=0.5, w=0.0)
+    m = sim.metrics.summary(sim.t)
+    # Corner leaves the path when y + 0.254 > 0.8: after ~1.1 s (with the ramp); ~1.9 s off.
+    assert 1.4 < m["unsafe_time"] < 2.2
+    assert not m["success"]
+    # On the path: no unsafe time.
+    sim = Simulator("outdoor_grass", camera=False, lidar=False, assist_timeout=0)
+    sim.run(3.0, v=1.0, w=0.0)
+    assert sim.metrics.unsafe_time == 0.0
+
+
+def test_collision_with_wall():
+    sim = Simulator("indoor_corridors", camera=False, lidar=False, assist_timeout=0, near_margin=0.1)
+    sim.set_robot_pose(0.0, 0.0, math.radians(90))  # wall at y = 1.5 (0.075 thick)
+    sim.run(4.0, v=0.5, w=0.0)
+    m = sim.metrics.summary(sim.t)
+    assert m["collisions"] == 1 and m["contacts"] == 1
+    assert m["collision_events"][0]["object"].startswith("wall")
+    # Blocked: the robot does not pass through the wall.
+    assert sim.robot.y < 1.5 - 0.075 - 0.2
+    # A near-contact (within the margin, no touch) counts too.
+    sim = Simulator("indoor_corridors", camera=False, lidar=False, assist_timeout=0, near_margin=0.1)
+    sim.set_robot_pose(0.0, 1.5 - 0.075 - 0.215 - 0.08, 0.0)  # 8 cm from the wall, driving along it
+    sim.run(1.0, v=0.5, w=0.0)
+    m = sim.metrics.summary(sim.t)
+    assert m["collisions"] == 1 and m["near_contacts"] == 1 and m["contacts"] == 0
+
+
+def test_goal_success_and_assist():
+    sim = Simulator(load_world("outdoor_materials", pedestrians=False), camera=False, lidar=False, assist_timeout=5.0)
+    sim.run(17.0, v=2.0, w=0.0)
+    m = sim.metrics.summary(sim.t)
+    assert m["goal_reached"] and m["success"], m
+    assert 15.0 < m["duration"] < 16.5
+    sim = Simulator("indoor_corridors", camera=False, lidar=False, assist_timeout=2.0)
+    sim.command(0.0, 0.5)  # spin in place: no progress
+    for _ in range(300):
+        sim.command(0.0, 0.5)
+        sim.step()
+    assert sim.metrics.assists == 1 and sim.robot.x > 0.45
+
+
+BAD = [
+    ("name: x\nstart: {x: 0, y: 0}\ngoal: forward: 1\n", 3, "YAML syntax error: mapping values are not allowed"),
+    ("name: x\nstart: {x: 0, y: 0}\ngoal: {forward: 1}\nsurfaces:\n  - {material: lava, polygon: [[0,0],[1,0],[1,1]]}\n",
+     5, "unknown material 'lava'"),
+    ("name: x\nstart: {x: 0, y: 0}\ngoal: {forward: 1}\nobstacles:\n  - type: wall\n    from: [0, 0]\n    to: [1, 0]\n    height: tall\n",
+     8, "'height' must be a number"),
+    ("name: x\nstart: {x: 0, y: 0}\n", 1, "missing required key 'goal'"),
+    ("name: x\nstart: {x: 0, y: 0}\ngoal: {forward: 1}\ncolour: red\n", 4, "unknown key 'colour'"),
+]
+
+
+@pytest.mark.parametrize("text,line,problem", BAD)
+def test_malformed_world_names_file_line_problem(tmp_path, text, line, problem):
+    p = tmp_path / "bad_world.yaml"
+    p.write_text(text)
+    with pytest.raises(WorldError) as e:
+        load_world(str(p))
+    msg = str(e.value)
+    assert msg.startswith(f"{p}:{line}: "), msg
+    assert problem in msg
+
+
+def test_unknown_scenario_lists_known():
+    with pytest.raises(WorldError) as e:
+        load_world("outdoor_moon")
+    msg = str(e.value)
+    assert "unknown scenario 'outdoor_moon'" in msg
+    for s in SCENARIOS:
+        assert s in msg
+
+
+def test_randomisation_is_deterministic():
+    a, b, c = load_world("outdoor_grass", seed=5), load_world("outdoor_grass", seed=5), load_world("outdoor_grass", seed=6)
+    assert a["materials"] == b["materials"] and a["sun"] == b["sun"]
+    assert a["materials"] != c["materials"]

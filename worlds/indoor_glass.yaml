@@ -1,0 +1,24 @@
+# A corridor with glass walls and glass doors: the LiDAR sees only their frames.
+name: indoor_glass
+description: corridor with glass walls and open glass doors
+kind: indoor
+ground: floor
+size: 40
+sun: {azimuth: 0, elevation: 70, intensity: 0.5, shadows: false}
+start: {x: 0, y: 0, yaw: 0}
+goal: {forward: 24, left: 0}
+obstacles:
+  - {type: wall, from: [-2, 1.4], to: [6, 1.4]}
+  - {type: wall, from: [-2, -1.4], to: [27, -1.4]}
+  - {type: wall, from: [-2, -1.4], to: [-2, 1.4]}
+  - {type: glass, from: [6.1, 1.4], to: [14, 1.4]}        # glass wall on the left
+  - {type: glass, from: [14.1, 1.4], to: [15.0, 1.4]}
+  - {type: wall, from: [15.1, 1.4], to: [27, 1.4]}
+  - {type: glass, from: [18, -1.35], to: [18, -0.45]}     # an open glass door leaf (half width)
+  - {type: glass, from: [18, 1.35], to: [18, 0.45]}       # and its partner
+  - {type: wall, from: [6.1, 6], to: [14, 6]}             # the room behind the glass wall
+  - {type: wall, from: [6.1, 1.45], to: [6.1, 6]}
+  - {type: wall, from: [14, 1.45], to: [14, 6]}
+  - {type: table, pos: [10, 3.5], size: [1.4, 0.8, 0.75]}
+pedestrians:
+  - {waypoints: [[22, -0.9], [22, 0.9]], speed: 0.8, delay: 5}
