@@ -36,6 +36,7 @@
   <depend>libopencv-dev</depend>
 
   <exec_depend>rosbag</exec_depend>
+  <exec_depend>rviz</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-opencv</exec_depend>
 

@@ -229,6 +229,19 @@ class CostmapNodelet : public nodelet::Nodelet {
     cloudToObservation(cloud, T, o);
   }
 
+  // Simulated time went backwards (rosbag play -l --clock, a restarted simulator): what was seen
+  // and every stamp kept belong to a future that will not come; start again from now.
+  void timeJumpedBack(const ros::Time& now) {
+    NODELET_WARN("Costmap: time moved backwards (%.3f -> %.3f s: a looping bag or a restarted simulator); "
+                 "clearing the obstacles, the sources' readings and the tf buffer",
+                 last_update_.toSec(), now.toSec());
+    std::lock_guard<std::mutex> lock(mutex_);
+    layer_->clear();
+    for (auto& s : sources_) s->readings.clear(), s->last_received = ros::Time(0);
+    last_publish_ = ros::Time(0);
+    tf_->clear();
+  }
+
   void update(const ros::TimerEvent&) {
     geometry_msgs::TransformStamped robot;
     try {
@@ -240,6 +253,8 @@ class CostmapNodelet : public nodelet::Nodelet {
     }
     const double rx = robot.transform.translation.x, ry = robot.transform.translation.y;
     const ros::Time now = ros::Time::now();
+    if (now < last_update_) timeJumpedBack(now);
+    last_update_ = now;
     std::string stale;
     {
       std::lock_guard<std::mutex> lock(mutex_);
@@ -353,7 +368,7 @@ class CostmapNodelet : public nodelet::Nodelet {
   ros::Publisher costmap_pub_, footprint_pub_, status_pub_;
   ros::ServiceServer clear_srv_, reset_srv_;
   ros::Timer update_timer_;
-  ros::Time last_publish_;
+  ros::Time last_publish_, last_update_;
 };
 
 }  // namespace footpath_nav

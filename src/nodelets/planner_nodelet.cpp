@@ -251,6 +251,17 @@ class PlannerNodelet : public nodelet::Nodelet {
     std::lock_guard<std::mutex> lock(mutex_);
     if (!supervisor_->active()) return;
     const ros::Time now = ros::Time::now();
+    if (now < last_control_) {
+      // A looping bag or a restarted simulator: stamps kept are in the future. Wait for a fresh
+      // costmap and pose, replan, and restart the patience clocks (the goal stays).
+      NODELET_WARN("Planner: time moved backwards (%.3f -> %.3f s); replanning from fresh data",
+                   last_control_.toSec(), now.toSec());
+      tf_->clear();
+      costmap_stamp_ = last_plan_ = ros::Time(0);
+      path_.clear();
+      supervisor_->start(now.toSec(), Pose2{});
+    }
+    last_control_ = now;
     SupervisorInputs in;
     in.now = now.toSec();
     const bool have_pose = robotPose(in.pose);
@@ -396,7 +407,7 @@ class PlannerNodelet : public nodelet::Nodelet {
   ros::Timer control_timer_;
 
   costmap::CostmapGrid costs_;
-  ros::Time costmap_stamp_, last_plan_;
+  ros::Time costmap_stamp_, last_plan_, last_control_;
   bool sources_ok_ = true, have_odom_ = false, plan_usable_ = false;
   std::string sources_problem_, plan_problem_;
   Twist2 velocity_, last_cmd_;
