@@ -27,8 +27,13 @@ build: setup sim-setup
 $(BAG): scripts/make_test_bag.py scripts/footpath_scene.py
 	/usr/bin/python3 scripts/make_test_bag.py --output $@
 
-testdata: setup
-	$(MAKE) --no-print-directory $(BAG)
+# Short simulator bags (deterministic by seed, ~10 MB each, regenerated rather than committed).
+SIM_BAGS := rosbags/sim_outdoor_grass.bag rosbags/sim_indoor_glass.bag
+rosbags/sim_%.bag: scripts/make_sim_bags $(wildcard sim/*.py) worlds/%.yaml
+	MUJOCO_GL=egl .venv/bin/python scripts/make_sim_bags --out rosbags --bags $*
+
+testdata: setup sim-setup
+	$(MAKE) --no-print-directory $(BAG) $(SIM_BAGS)
 
 # The tiny stand-in ONNX models in models/test are committed; this remakes them byte for byte.
 models: setup

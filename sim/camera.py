@@ -1,8 +1,9 @@
 """RealSense D435-like RGB-D camera: colour, metric depth with RealSense-like noise and holes,
 a per-pixel geom id (segmentation pass), intrinsics and the registered organized cloud.
 
-Two GL passes per frame: colour (its depth buffer sees through glass, which writes no depth
-when transparent) and segmentation (glass drawn opaque, so its pixels are known).
+Up to two GL passes per frame: colour (its depth buffer sees through glass, which writes no depth
+when transparent) and segmentation (glass drawn opaque, so its pixels are known); the simulator
+skips the second when the world has no glass and nobody asked for labels.
 """
 import math
 
@@ -69,59 +70,71 @@ class RGBDCamera:
         self.gl.free()
 
     def _depth_from_buffer(self, zb):
+        """OpenGL depth buffer (bottom row first) -> metric depth, top row first, inf for the sky."""
         n, f = self.znear, self.zfar
-        # Standard OpenGL depth in [0, 1] (checked against ray casts in test/sim).
-        return (n * f / (f - zb.astype(np.float64) * (f - n))).astype(np.float32)
+        # Standard OpenGL depth in [0, 1] (checked against ray casts in test/sim). float64: float32
+        # loses centimetres at 10 m with zfar/znear = 6000.
+        zb = zb[::-1]
+        z = (n * f / (f - zb.astype(np.float64) * (f - n))).astype(np.float32)
+        z[zb >= 0.99999] = np.inf
+        return z
 
     def render(self, data, segmentation=True):
-        """-> dict rgb (H,W,3 uint8), depth_true (m along the optical axis), geom (H,W int32, -1 sky)."""
+        """-> dict rgb (H,W,3 uint8), depth_true (m along the optical axis), geom (H,W int32, -1 sky).
+
+        segmentation=False skips the second (segmentation) pass and leaves out 'geom'."""
         self.gl.make_current()
         mujoco.mjv_updateScene(self.m, data, self.opt, self.pert, self.cam, mujoco.mjtCatBit.mjCAT_ALL, self.scn)
         mujoco.mjr_render(self.rect, self.scn, self.ctx)
         mujoco.mjr_readPixels(self.rgb, self.zbuf, self.rect, self.ctx)
-        out = dict(rgb=np.flipud(self.rgb).copy(), depth_true=np.flipud(self._depth_from_buffer(self.zbuf)).copy())
-        out["depth_true"][np.flipud(self.zbuf) >= 0.99999] = np.inf
+        out = dict(rgb=self.rgb[::-1].copy(), depth_true=self._depth_from_buffer(self.zbuf))
         if segmentation:
-            self.scn.flags[mujoco.mjtRndFlag.mjRND_SEGMENT] = 1
-            self.scn.flags[mujoco.mjtRndFlag.mjRND_IDCOLOR] = 1
-            shadow = self.scn.flags[mujoco.mjtRndFlag.mjRND_SHADOW]
-            self.scn.flags[mujoco.mjtRndFlag.mjRND_SHADOW] = 0
+            flags = self.scn.flags
+            flags[mujoco.mjtRndFlag.mjRND_SEGMENT] = 1
+            flags[mujoco.mjtRndFlag.mjRND_IDCOLOR] = 1
+            shadow = flags[mujoco.mjtRndFlag.mjRND_SHADOW]
+            flags[mujoco.mjtRndFlag.mjRND_SHADOW] = 0
             mujoco.mjr_render(self.rect, self.scn, self.ctx)
             mujoco.mjr_readPixels(self.segbuf, None, self.rect, self.ctx)
-            self.scn.flags[mujoco.mjtRndFlag.mjRND_SEGMENT] = 0
-            self.scn.flags[mujoco.mjtRndFlag.mjRND_IDCOLOR] = 0
-            self.scn.flags[mujoco.mjtRndFlag.mjRND_SHADOW] = shadow
-            s = np.flipud(self.segbuf).astype(np.int32)
-            seg = s[..., 0] + s[..., 1] * 256 + s[..., 2] * 65536  # segid + 1, 0 = nothing
+            flags[mujoco.mjtRndFlag.mjRND_SEGMENT] = 0
+            flags[mujoco.mjtRndFlag.mjRND_IDCOLOR] = 0
+            flags[mujoco.mjtRndFlag.mjRND_SHADOW] = shadow
+            s = self.segbuf[::-1].astype(np.int32)
+            seg = s[..., 0] | (s[..., 1] << 8) | (s[..., 2] << 16)  # segid + 1, 0 = nothing
             lut = np.full(self.scn.ngeom + 2, -1, np.int32)
             for i in range(self.scn.ngeom):
                 g = self.scn.geoms[i]
                 if g.segid >= 0 and g.objtype == mujoco.mjtObj.mjOBJ_GEOM:
                     lut[g.segid + 1] = g.objid
-            out["geom"] = lut[np.clip(seg, 0, len(lut) - 1)]
+            out["geom"] = lut[np.minimum(seg, len(lut) - 1)]
         return out
 
     def measured_depth(self, frame, glass_mask=None):
         """RealSense-like depth (m, NaN invalid): noise growing with range squared, holes at depth
         edges, random dropouts, out-of-range invalid, most glass pixels invalid (the rest see through)."""
-        z = frame["depth_true"].astype(np.float32).copy()
+        zt = frame["depth_true"]
+        finite = np.isfinite(zt)
         if self.noise:
-            sigma = 0.001 + 0.002 * z * z  # ~2 mm at 1 m, ~5 cm at 5 m
-            z = z + self.rng.standard_normal(z.shape).astype(np.float32) * np.where(np.isfinite(z), sigma, 0)
+            sigma = 0.001 + 0.002 * np.where(finite, zt, 0.0) ** 2  # ~2 mm at 1 m, ~5 cm at 5 m
+            z = zt + self.rng.standard_normal(zt.shape, dtype=np.float32) * sigma
             # Holes along depth discontinuities (edge shadowing of the stereo pair).
-            zz = np.where(np.isfinite(frame["depth_true"]), frame["depth_true"], 1e3)
-            edge = np.zeros(z.shape, bool)
-            dx = np.abs(np.diff(zz, axis=1)) > 0.08 * np.minimum(zz[:, 1:], zz[:, :-1])
+            zz = np.where(finite, zt, np.float32(1e3))
+            edge = np.zeros(zt.shape, bool)
+            dx = np.abs(zz[:, 1:] - zz[:, :-1]) > 0.08 * np.minimum(zz[:, 1:], zz[:, :-1])
             edge[:, 1:] |= dx
             edge[:, :-1] |= dx
-            dy = np.abs(np.diff(zz, axis=0)) > 0.08 * np.minimum(zz[1:], zz[:-1])
+            dy = np.abs(zz[1:] - zz[:-1]) > 0.08 * np.minimum(zz[1:], zz[:-1])
             edge[1:] |= dy
-            hole = edge & (self.rng.random(z.shape) < 0.7)
-            hole |= self.rng.random(z.shape) < 0.005
+            u = self.rng.random(zt.shape, dtype=np.float32)
+            # 70 % of edge pixels, 0.5 % of all (one uniform draw: u < 0.005 is a subset of u < 0.7).
+            hole = np.where(edge, u < 0.7, u < 0.005)
             z[hole] = np.nan
+        else:
+            z = zt.copy()
         if glass_mask is not None and glass_mask.any():
-            z[glass_mask & (self.rng.random(z.shape) < 0.6)] = np.nan
-        z[~np.isfinite(z) | (z < self.min_range) | (z > self.max_range)] = np.nan
+            z[glass_mask & (self.rng.random(z.shape, dtype=np.float32) < 0.6)] = np.nan
+        with np.errstate(invalid="ignore"):
+            z[~((z >= self.min_range) & (z <= self.max_range))] = np.nan
         return z
 
     def points(self, depth):

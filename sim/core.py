@@ -11,7 +11,7 @@ import numpy as np  # noqa: E402
 from . import mjcf  # noqa: E402
 from .world import MATERIALS, load_world  # noqa: E402
 from .robot import DiffDrive, EncoderOdometry  # noqa: E402
-from .groundtruth import TrialMetrics  # noqa: E402
+from .groundtruth import SurfaceRaster, TrialMetrics  # noqa: E402
 
 LABEL_BACKGROUND, LABEL_FOOTPATH = 0, 1
 
@@ -63,6 +63,8 @@ class Simulator:
         # Indexed by surface index, -1 (last) the ground.
         self.surface_intensity = np.array([float(mats[s["material"]]["intensity"]) for s in world["surfaces"]]
                                           + [float(mats[world["ground"]]["intensity"])], np.float32)
+        self.has_glass = any(k == "glass" for k in self.geom_kind)
+        self._glass_lut = np.array([k == "glass" for k in self.geom_kind] + [False])
         self.chassis = mujoco.mj_name2id(self.m, mujoco.mjtObj.mjOBJ_GEOM, "chassis")
         self.robot_body = mujoco.mj_name2id(self.m, mujoco.mjtObj.mjOBJ_BODY, "base_link")
         jid = mujoco.mj_name2id(self.m, mujoco.mjtObj.mjOBJ_JOINT, "robot_joint")
@@ -81,6 +83,7 @@ class Simulator:
         mujoco.mj_forward(self.m, self.d)
         self.camera = None
         self.lidar = None
+        self.surface_raster = None
         if camera:
             from .camera import RGBDCamera
             self.camera = RGBDCamera(self.m, camera_width, camera_height, noise=noise, seed=seed)
@@ -89,6 +92,7 @@ class Simulator:
             self.lidar = Lidar(self.m, seed=seed, intensity_lut=self.intensity_lut,
                                ground_geom=self.ground_geom, ground_half_size=world["size"] / 2,
                                range_noise=0.01 if noise else 0.0)
+            self.surface_raster = SurfaceRaster(world)
 
     # --- state -----------------------------------------------------------------------------
     def _set_qpos(self):
@@ -168,15 +172,21 @@ class Simulator:
 
     # --- sensors ----------------------------------------------------------------------------
     def camera_frame(self, segmentation=True):
-        """-> dict rgb, depth (m, NaN invalid), points (H,W,3 optical frame), label (H,W uint8), geom."""
+        """-> dict rgb, depth (m, NaN invalid), points (H,W,3 optical frame), label (H,W uint8), geom.
+
+        segmentation=False: no label/geom, and no segmentation pass unless the world has glass
+        (whose pixels the depth needs); the ROS node renders so, as it publishes no labels."""
         self.forward()
-        f = self.camera.render(self.d, segmentation=segmentation)
+        seg = segmentation or self.has_glass
+        f = self.camera.render(self.d, segmentation=seg)
         glass = None
-        if segmentation:
+        if seg:
             g = f["geom"]
-            kinds = np.array([k == "glass" for k in self.geom_kind] + [False])
-            glass = kinds[g]
-            f["label"] = self.label_lut[g]
+            glass = self._glass_lut[g] if self.has_glass else None
+            if segmentation:
+                f["label"] = self.label_lut[g]
+            else:
+                del f["geom"]
         f["depth"] = self.camera.measured_depth(f, glass)
         f["points"] = self.camera.points(f["depth"])
         return f
@@ -191,7 +201,7 @@ class Simulator:
             R = self.d.xmat[self.lidar.site_body].reshape(3, 3)
             p = self.d.xpos[self.lidar.site_body]
             w = pts[ground, :3] @ R.T + p
-            si = self.metrics.surfaces.surface_index(w[:, 0], w[:, 1])
+            si = self.surface_raster.lookup(w[:, 0], w[:, 1])
             pts[ground, 3] = self.surface_intensity[si]
         return pts, gid
 

@@ -38,6 +38,41 @@ class SurfaceMap:
         return out
 
 
+class SurfaceRaster:
+    """The surface index (-1 the ground) on a grid of `res` m, for the LiDAR's ground hits (tens of
+    thousands per scan; exact polygon tests cost ~10 ms a scan, the table lookup ~0.5 ms). The
+    metrics use the exact SurfaceMap."""
+
+    def __init__(self, world, res=0.05):
+        self.res = res
+        half = world["size"] / 2.0
+        self.x0 = self.y0 = -half
+        n = int(math.ceil(world["size"] / res)) + 1
+        self.n = n
+        grid = np.full((n, n), 255, np.uint8)  # 255 = ground; surface indices < 255
+        try:
+            import cv2
+        except ImportError:  # pragma: no cover - Debian's python3-opencv is a dependency
+            cv2 = None
+        if cv2 is not None and len(world["surfaces"]) < 127:
+            for si, s in enumerate(world["surfaces"]):
+                for p in s["polygons"]:
+                    q = np.round((np.asarray(p, float) - [self.x0, self.y0]) / res * 16).astype(np.int32)
+                    cv2.fillPoly(grid, [q.reshape(-1, 1, 2)], int(si), lineType=cv2.LINE_8, shift=4)
+            self.grid = grid.view(np.int8)  # 255 -> -1
+            self.exact = None
+        else:
+            self.grid = None
+            self.exact = SurfaceMap(world)
+
+    def lookup(self, x, y):
+        if self.grid is None:
+            return self.exact.surface_index(x, y)
+        i = np.clip(((np.asarray(y) - self.y0) / self.res + 0.5).astype(np.int32), 0, self.n - 1)
+        j = np.clip(((np.asarray(x) - self.x0) / self.res + 0.5).astype(np.int32), 0, self.n - 1)
+        return self.grid[i, j]
+
+
 def points_in_polygon(x, y, poly):
     """Vectorised crossing test: x, y arrays -> bool array."""
     inside = np.zeros(np.shape(x), bool)

@@ -37,28 +37,39 @@ class Lidar:
         self.min_range, self.max_range, self.range_noise = min_range, max_range, range_noise
         self.rng = np.random.default_rng(seed)
         self.intensity_lut = intensity_lut if intensity_lut is not None else np.full(model.ngeom, 50.0)
+        # Preallocated / float32 copies: the scan is ~57600 rays ten times a second.
+        self._vec = np.zeros((self.n, 3), np.float64)
+        self.dirs_local32 = self.dirs_local.astype(np.float32)
+        self.intensity_lut32 = np.asarray(self.intensity_lut, np.float32)
+        self.ring32 = self.ring.astype(np.float32)
 
     def scan(self, data):
         """-> (N, 5) float32 x, y, z, intensity, ring in the velodyne frame (hits only), and geom ids."""
         R = data.xmat[self.site_body].reshape(3, 3)
         p = data.xpos[self.site_body].copy()
-        vec = (self.dirs_local @ R.T).ravel()
-        mujoco.mj_multiRay(self.m, data, p, vec, self.geomgroup, 1, self.exclude, self.geomid, self.dist,
+        np.matmul(self.dirs_local, R.T, out=self._vec)
+        vec = self._vec
+        mujoco.mj_multiRay(self.m, data, p, vec.ravel(), self.geomgroup, 1, self.exclude, self.geomid, self.dist,
                            None, self.n, self.max_range)
         if self.ground_geom >= 0:
-            vz = vec[2::3]
-            with np.errstate(divide="ignore", invalid="ignore"):
-                tg = np.where(vz < -1e-9, -p[2] / vz, np.inf)
-                gx, gy = p[0] + tg * vec[0::3], p[1] + tg * vec[1::3]
+            vz = vec[:, 2]
+            down = vz < -1e-9
+            tg = -p[2] / vz[down]
+            gx, gy = p[0] + tg * vec[down, 0], p[1] + tg * vec[down, 1]
             tg[(np.abs(gx) > self.ground_half) | (np.abs(gy) > self.ground_half)] = np.inf
-            closer = np.isfinite(tg) & ((self.geomid < 0) | (tg < self.dist))
-            self.dist[closer] = tg[closer]
-            self.geomid[closer] = self.ground_geom
+            gid, dist = self.geomid[down], self.dist[down]
+            closer = (tg < np.inf) & ((gid < 0) | (tg < dist))
+            idx = np.flatnonzero(down)[closer]
+            self.dist[idx] = tg[closer]
+            self.geomid[idx] = self.ground_geom
         hit = (self.geomid >= 0) & (self.dist >= self.min_range) & (self.dist <= self.max_range)
-        r = self.dist[hit] + self.rng.standard_normal(hit.sum()) * self.range_noise
-        d = self.dirs_local[hit]
-        out = np.empty((len(r), 5), np.float32)
-        out[:, :3] = d * r[:, None]
-        out[:, 3] = self.intensity_lut[self.geomid[hit]]
-        out[:, 4] = self.ring[hit]
-        return out, self.geomid[hit].copy()
+        idx = np.flatnonzero(hit)
+        r = self.dist[idx].astype(np.float32)
+        if self.range_noise > 0:
+            r += self.rng.standard_normal(len(idx), dtype=np.float32) * np.float32(self.range_noise)
+        out = np.empty((len(idx), 5), np.float32)
+        np.multiply(self.dirs_local32[idx], r[:, None], out=out[:, :3])
+        gid = self.geomid[idx]
+        out[:, 3] = self.intensity_lut32[gid]
+        out[:, 4] = self.ring32[idx]
+        return out, gid

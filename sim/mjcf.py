@@ -9,7 +9,13 @@ obstacles, glass and pedestrians (conaffinity 1); the ground takes no part.
 import math
 from xml.sax.saxutils import quoteattr
 
-from .world import MATERIALS
+from .world import MATERIALS, path_outline
+
+# Grid spacing (m) the ground plane is drawn with. MuJoCo draws a plane as a grid of quads, and
+# with 0.1 m the 60 m ground was 40000 quads drawn in every pass (colour, shadow map, shadowed
+# light): 3/4 of the render time on llvmpipe. Lighting is directional and shadows are a projected
+# depth texture, so a coarse grid looks the same.
+PLANE_GRID = 2.0
 
 GROUP_GROUND, GROUP_OBSTACLE, GROUP_PEDESTRIAN, GROUP_GLASS, GROUP_ROBOT, GROUP_SURFACE = 0, 1, 2, 3, 4, 5
 
@@ -98,21 +104,30 @@ def compile_world(world, camera_width=424, camera_height=240, hfov_deg=69.0, nea
             L.append(f'<material name="m_{name}" rgba="{_f(r, g, b)} 0.18" specular="0.8" shininess="0.9" reflectance="0"/>')
         else:
             L.append(f'<material name="m_{name}" texture="t_{name}" texuniform="true" texrepeat="1 1" specular="0.05"/>')
+            # Surface meshes carry their own texture coordinates (world x, y). With texuniform the
+            # renderer ignores them and generates coordinates in the mesh's principal-axes frame,
+            # where one axis is the 1 cm thickness: the texture came out as streaks along a path
+            # and as a single texel (white) on the joint discs.
+            L.append(f'<material name="ms_{name}" texture="t_{name}" texuniform="false" texrepeat="1 1" specular="0.05"/>')
     mesh_id = 0
     meshes = []
     for si, s in enumerate(world["surfaces"]):
         ztop = 0.002 * (si + 1)
-        for poly in s["polygons"]:
+        polys = s["polygons"]
+        if s.get("path") and len(polys) > 1:
+            outline = path_outline(*s["path"])
+            polys = [outline] if outline else polys
+        for pi, poly in enumerate(polys):
             tris = triangulate(poly)
             n = len(poly)
-            verts = [(x, y, ztop) for x, y in poly] + [(x, y, ztop - 0.01) for x, y in poly]
+            z = ztop - (0.0008 if pi else 0.0)  # overlapping pieces (no outline): not coplanar
+            verts = [(x, y, z) for x, y in poly] + [(x, y, z - 0.01) for x, y in poly]
+            # Top and bottom only: side faces would share the top vertices and tilt their normals
+            # (the mesh is 1 cm thick and lies flush with the layer below, so no side shows).
             faces = list(tris) + [(c + n, b + n, a + n) for a, b, c in tris]
-            for k in range(n):
-                k2 = (k + 1) % n
-                faces += [(k, k2 + n, k2), (k, k + n, k2 + n)]
             tex = []
             for x, y, _ in verts:
-                tex += [x / 2.0, y / 2.0]
+                tex += [x, y]  # 1 texture repeat per metre, 8 mm texels
             name = f"surf{mesh_id}"
             mesh_id += 1
             L.append(f'<mesh name="{name}" vertex="{_f(*[c for v in verts for c in v])}" '
@@ -130,12 +145,12 @@ def compile_world(world, camera_width=424, camera_height=240, hfov_deg=69.0, nea
     if world["kind"] == "indoor":
         L.append('<light name="ceiling" pos="0 0 6" dir="0 0 -1" directional="true" diffuse="0.3 0.3 0.3" castshadow="false"/>')
     gm = world["ground"]
-    L.append(f'<geom name="ground" type="plane" size="{size / 2:.6g} {size / 2:.6g} 0.1" material="m_{gm}" '
+    L.append(f'<geom name="ground" type="plane" size="{size / 2:.6g} {size / 2:.6g} {PLANE_GRID:.6g}" material="m_{gm}" '
              f'group="{GROUP_GROUND}" contype="0" conaffinity="0"/>')
     info["ground"] = dict(kind="ground", material=gm, footpath=world.get("ground_footpath", False), surface=-1)
     for name, si in meshes:
         s = world["surfaces"][si]
-        L.append(f'<geom name="g_{name}" type="mesh" mesh="{name}" material="m_{s["material"]}" '
+        L.append(f'<geom name="g_{name}" type="mesh" mesh="{name}" material="ms_{s["material"]}" '
                  f'group="{GROUP_SURFACE}" contype="0" conaffinity="0"/>')
         info[f"g_{name}"] = dict(kind="ground", material=s["material"], footpath=s["footpath"], surface=si)
 

@@ -66,6 +66,57 @@ def velodyne_cloud(pts, header):
                        point_step=32, row_step=32 * n, is_dense=True, data=arr.tobytes())
 
 
+def camera_info(intr, header):
+    ci = CameraInfo(header=header, width=intr.width, height=intr.height, distortion_model="plumb_bob")
+    ci.D, ci.K, ci.P = [0.0] * 5, intr.K, intr.P
+    ci.R = [1.0, 0, 0, 0, 1.0, 0, 0, 0, 1.0]
+    return ci
+
+
+def static_transforms(stamp):
+    """base_link -> camera_link -> camera_color_optical_frame, base_link -> velodyne."""
+    J = JACKAL
+    pitch = math.radians(J["camera_pitch_deg"])
+    return [_tf("base_link", "camera_link", stamp, J["camera_xyz"], (0.0, math.sin(pitch / 2), 0.0, math.cos(pitch / 2))),
+            # camera_link (x fwd, y left, z up) -> optical (x right, y down, z fwd)
+            _tf("camera_link", "camera_color_optical_frame", stamp, (0.0, 0.0, 0.0), (-0.5, 0.5, -0.5, 0.5)),
+            _tf("base_link", "velodyne", stamp, J["velodyne_xyz"], (0.0, 0.0, 0.0, 1.0))]
+
+
+def color_image(rgb, header):
+    h, w = rgb.shape[:2]
+    return Image(header=header, height=h, width=w, encoding="rgb8", is_bigendian=0, step=3 * w, data=rgb.tobytes())
+
+
+def depth_image(depth, header):
+    """Depth (m, NaN invalid) -> 16UC1 mm, 0 invalid."""
+    h, w = depth.shape
+    mm = np.clip(np.nan_to_num(depth * 1000.0, nan=0.0), 0, 65535).astype(np.uint16)
+    return Image(header=header, height=h, width=w, encoding="16UC1", is_bigendian=0, step=2 * w, data=mm.tobytes())
+
+
+def odom_messages(sim, stamp):
+    """-> (odom Odometry, odom -> base_link TransformStamped, ground-truth Odometry in 'world')."""
+    o = sim.odom
+    msg = Odometry()
+    msg.header.stamp, msg.header.frame_id, msg.child_frame_id = stamp, "odom", "base_link"
+    msg.pose.pose.position.x, msg.pose.pose.position.y = o.x, o.y
+    q = _quat_yaw(o.yaw)
+    (msg.pose.pose.orientation.x, msg.pose.pose.orientation.y, msg.pose.pose.orientation.z,
+     msg.pose.pose.orientation.w) = q
+    msg.twist.twist.linear.x, msg.twist.twist.angular.z = o.v, o.w
+    msg.pose.covariance[0] = msg.pose.covariance[7] = 1e-3
+    msg.pose.covariance[35] = 1e-2
+    r = sim.robot
+    gt = Odometry()
+    gt.header.stamp, gt.header.frame_id, gt.child_frame_id = stamp, "world", "base_link"
+    gt.pose.pose.position.x, gt.pose.pose.position.y = r.x, r.y
+    (gt.pose.pose.orientation.x, gt.pose.pose.orientation.y, gt.pose.pose.orientation.z,
+     gt.pose.pose.orientation.w) = _quat_yaw(r.yaw)
+    gt.twist.twist.linear.x, gt.twist.twist.angular.z = r.v, r.w
+    return msg, _tf("odom", "base_link", stamp, (o.x, o.y, 0.0), q), gt
+
+
 class SimNode:
     def __init__(self):
         p = lambda name, default: rospy.get_param("~" + name, default)  # noqa: E731
@@ -116,57 +167,26 @@ class SimNode:
             self.pending_cmd = (msg.linear.x, msg.angular.z)
 
     def _camera_info(self, header):
-        i = self.sim.camera.intr
-        ci = CameraInfo(header=header, width=self.width, height=self.height, distortion_model="plumb_bob")
-        ci.D, ci.K, ci.P = [0.0] * 5, i.K, i.P
-        ci.R = [1.0, 0, 0, 0, 1.0, 0, 0, 0, 1.0]
-        return ci
+        return camera_info(self.sim.camera.intr, header)
 
     def _static_tfs(self, stamp):
-        J = JACKAL
-        pitch = math.radians(J["camera_pitch_deg"])
-        tfs = [_tf("base_link", "camera_link", stamp, J["camera_xyz"], (0.0, math.sin(pitch / 2), 0.0, math.cos(pitch / 2))),
-               # camera_link (x fwd, y left, z up) -> optical (x right, y down, z fwd)
-               _tf("camera_link", "camera_color_optical_frame", stamp, (0.0, 0.0, 0.0), (-0.5, 0.5, -0.5, 0.5)),
-               _tf("base_link", "velodyne", stamp, J["velodyne_xyz"], (0.0, 0.0, 0.0, 1.0))]
-        self.static_tfb.sendTransform(tfs)
+        self.static_tfb.sendTransform(static_transforms(stamp))
 
     def _publish_camera(self, stamp):
-        f = self.sim.camera_frame(segmentation=True)
+        f = self.sim.camera_frame(segmentation=False)  # labels are not published
         h = Header(stamp=stamp, frame_id="camera_color_optical_frame")
-        img = Image(header=h, height=self.height, width=self.width, encoding="rgb8", is_bigendian=0,
-                    step=3 * self.width, data=f["rgb"].tobytes())
-        self.pub_img.publish(img)
+        self.pub_img.publish(color_image(f["rgb"], h))
         self.pub_info.publish(self._camera_info(h))
         if self.pub_cloud.get_num_connections() > 0:
             self.pub_cloud.publish(registered_cloud(f["points"], f["rgb"], h))
         if self.pub_depth.get_num_connections() > 0 or self.pub_depth_info.get_num_connections() > 0:
-            mm = np.nan_to_num(f["depth"] * 1000.0, nan=0.0)
-            mm = np.clip(mm, 0, 65535).astype(np.uint16)
-            self.pub_depth.publish(Image(header=h, height=self.height, width=self.width, encoding="16UC1",
-                                         is_bigendian=0, step=2 * self.width, data=mm.tobytes()))
+            self.pub_depth.publish(depth_image(f["depth"], h))
             self.pub_depth_info.publish(self._camera_info(h))
 
     def _publish_odom(self, stamp):
-        o = self.sim.odom
-        msg = Odometry()
-        msg.header.stamp, msg.header.frame_id, msg.child_frame_id = stamp, "odom", "base_link"
-        msg.pose.pose.position.x, msg.pose.pose.position.y = o.x, o.y
-        q = _quat_yaw(o.yaw)
-        (msg.pose.pose.orientation.x, msg.pose.pose.orientation.y, msg.pose.pose.orientation.z,
-         msg.pose.pose.orientation.w) = q
-        msg.twist.twist.linear.x, msg.twist.twist.angular.z = o.v, o.w
-        msg.pose.covariance[0] = msg.pose.covariance[7] = 1e-3
-        msg.pose.covariance[35] = 1e-2
-        self.pub_odom.publish(msg)
-        self.tfb.sendTransform(_tf("odom", "base_link", stamp, (o.x, o.y, 0.0), q))
-        r = self.sim.robot
-        gt = Odometry()
-        gt.header.stamp, gt.header.frame_id, gt.child_frame_id = stamp, "world", "base_link"
-        gt.pose.pose.position.x, gt.pose.pose.position.y = r.x, r.y
-        (gt.pose.pose.orientation.x, gt.pose.pose.orientation.y, gt.pose.pose.orientation.z,
-         gt.pose.pose.orientation.w) = _quat_yaw(r.yaw)
-        gt.twist.twist.linear.x, gt.twist.twist.angular.z = r.v, r.w
+        odom, tf, gt = odom_messages(self.sim, stamp)
+        self.pub_odom.publish(odom)
+        self.tfb.sendTransform(tf)
         self.pub_gt_odom.publish(gt)
 
     def write_log(self):

@@ -180,6 +180,59 @@ def path_polygons(points, width):
     return polys
 
 
+def path_outline(points, width, arc_step=2 * math.pi / 16):
+    """The outline of path_polygons(points, width) as one simple polygon (round joins outside a
+    bend, the offset edges' intersection inside), for drawing: the rectangles and discs overlap, and
+    coplanar overlaps are lit twice by the renderer's shadowed-light pass (white joints). None when
+    the outline would not be simple (very short segments, sharp bends): then draw the pieces."""
+    pts = [tuple(map(float, p)) for i, p in enumerate(points) if i == 0 or math.dist(p, points[i - 1]) > 1e-9]
+    if len(pts) < 2:
+        return None
+    h = width / 2.0
+    d = []
+    for (x0, y0), (x1, y1) in zip(pts[:-1], pts[1:]):
+        n = math.hypot(x1 - x0, y1 - y0)
+        d.append(((x1 - x0) / n, (y1 - y0) / n))
+    nrm = [(-dy, dx) for dx, dy in d]  # left normals
+
+    def side(sign):
+        out = [(pts[0][0] + sign * h * nrm[0][0], pts[0][1] + sign * h * nrm[0][1])]
+        for j in range(1, len(pts) - 1):
+            a, b = nrm[j - 1], nrm[j]
+            turn = d[j - 1][0] * d[j][1] - d[j - 1][1] * d[j][0]  # > 0: left turn
+            px, py = pts[j]
+            if abs(turn) < 1e-9 and a[0] * b[0] + a[1] * b[1] > 0:
+                continue  # straight on
+            if turn * sign > 0:  # inner side of the bend: where the two offset edges cross
+                k = sign * h / (1.0 + a[0] * b[0] + a[1] * b[1])
+                out.append((px + k * (a[0] + b[0]), py + k * (a[1] + b[1])))
+            else:  # outer side: arc around the joint
+                t0 = math.atan2(sign * a[1], sign * a[0])
+                t1 = math.atan2(sign * b[1], sign * b[0])
+                dt = (t1 - t0 + math.pi) % (2 * math.pi) - math.pi
+                n = max(1, int(math.ceil(abs(dt) / arc_step)))
+                out += [(px + h * math.cos(t0 + dt * i / n), py + h * math.sin(t0 + dt * i / n))
+                        for i in range(n + 1)]
+        out.append((pts[-1][0] + sign * h * nrm[-1][0], pts[-1][1] + sign * h * nrm[-1][1]))
+        return out
+
+    poly = side(1) + side(-1)[::-1]
+    # Simple? No two non-adjacent edges may cross.
+    m = len(poly)
+
+    def cross(o, a, b):
+        return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+    for i in range(m):
+        a, b = poly[i], poly[(i + 1) % m]
+        for j in range(i + 2, m):
+            if (j + 1) % m == i:
+                continue
+            c, e = poly[j], poly[(j + 1) % m]
+            if (cross(a, b, c) * cross(a, b, e) < 0) and (cross(c, e, a) * cross(c, e, b) < 0):
+                return None
+    return poly
+
+
 def _polygon_area(poly):
     return 0.5 * sum(x0 * y1 - x1 * y0 for (x0, y0), (x1, y1) in zip(poly, poly[1:] + poly[:1]))
 
@@ -258,10 +311,11 @@ def parse_world(text, filename="<string>", seed=None, pedestrians=True):
             pts = c.points(s, "path", 2, where)
             width = c.number(s, "width", where=where, lo=0.1, hi=50)
             polys = path_polygons(pts, width)
+        path = (pts, width) if "path" in s else None
         fp = s.get("footpath", MATERIALS[mat]["footpath"])
         if not isinstance(fp, bool):
             c.fail(s, where + f"'footpath' must be true or false, got {fp!r}", "footpath")
-        w["surfaces"].append(dict(material=mat, polygons=polys, footpath=fp,
+        w["surfaces"].append(dict(material=mat, polygons=polys, footpath=fp, path=path,
                                   name=str(s.get("name", f"{mat}_{i}"))))
 
     obstacles = raw.get("obstacles", NodeList())
@@ -365,11 +419,11 @@ def random_world(kind, seed):
         w["ground_footpath"] = False
         mats = ["concrete", "paving", "brick", "gravel", "asphalt"]
         if rng.random() < 0.5:
-            w["surfaces"].append(dict(material=rng.choice(mats), polygons=path_polygons(pts, width),
+            w["surfaces"].append(dict(material=rng.choice(mats), polygons=path_polygons(pts, width), path=(pts, width),
                                       footpath=True, name="path"))
         else:  # patches of different materials
             for a, b in zip(pts[:-1], pts[1:]):
-                w["surfaces"].append(dict(material=rng.choice(mats), polygons=path_polygons([a, b], width),
+                w["surfaces"].append(dict(material=rng.choice(mats), polygons=path_polygons([a, b], width), path=([a, b], width),
                                           footpath=True, name="patch"))
         for _ in range(rng.randint(0, 6)):
             i = rng.randrange(len(pts) - 1)
@@ -386,7 +440,7 @@ def random_world(kind, seed):
     else:
         w["ground"] = rng.choice(["floor", "carpet", "tiles"])
         w["ground_footpath"] = True
-        w["surfaces"].append(dict(material=w["ground"], polygons=path_polygons(pts, width),
+        w["surfaces"].append(dict(material=w["ground"], polygons=path_polygons(pts, width), path=(pts, width),
                                   footpath=True, name="floor"))
         for a, b in zip(pts[:-1], pts[1:]):
             d = math.dist(a, b)

@@ -77,7 +77,9 @@ class SimTopics(unittest.TestCase):
             self.assertTrue(all(0 < s <= t_end + 0.05 for s in stamps), topic)
             lags = [c - s for s, _, c in msgs if c is not None]
             self.assertLess(max(lags), 0.5, f"{topic}: stamp lags /clock by {max(lags):.2f} s")
-            self.assertGreater(min(lags), -0.05, f"{topic}: stamp ahead of /clock")
+            # /clock and each topic are separate connections, so a message may overtake the clock
+            # message of its step on a loaded machine (seen: 0.06 s); more would be a stamping bug.
+            self.assertGreater(min(lags), -0.2, f"{topic}: stamp ahead of /clock")
         img = last["/camera/color/image_raw"]
         self.assertEqual((img.width, img.height, img.encoding), (424, 240, "rgb8"))
         cloud = last["/camera/depth_registered/points"]
