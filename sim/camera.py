@@ -112,7 +112,10 @@ class RGBDCamera:
     def measured_depth(self, frame, glass_mask=None):
         """RealSense-like depth (m, NaN invalid): noise growing with range squared, holes at depth
         edges, random dropouts, out-of-range invalid, most glass pixels invalid (the rest see through)."""
-        zt = frame["depth_true"]
+        # Beyond the camera's range there is no measurement at all. Drop it before the noise: with
+        # sigma growing as range squared, the sky (the far plane, ~200 m) would otherwise scatter
+        # hundreds of points a frame to 0.2-10 m, phantom obstacles all over the costmap.
+        zt = np.where(frame["depth_true"] <= self.max_range, frame["depth_true"], np.float32(np.inf))
         finite = np.isfinite(zt)
         if self.noise:
             sigma = 0.001 + 0.002 * np.where(finite, zt, 0.0) ** 2  # ~2 mm at 1 m, ~5 cm at 5 m

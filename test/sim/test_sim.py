@@ -149,6 +149,21 @@ def test_pixel_label_matches_surface(grass_sim):
     assert agree / total > 0.98
 
 
+def test_sky_gives_no_depth():
+    # The far plane (~200 m) is beyond the camera's range: with noise growing as range squared it
+    # used to scatter ~300 phantom points a frame to 0.2-10 m.
+    sim = Simulator(load_world("outdoor_grass", pedestrians=False), noise=True, seed=3)
+    try:
+        for _ in range(3):
+            f = sim.camera_frame()
+            sky = f["geom"] < 0
+            assert sky.sum() > 5000
+            assert not np.isfinite(f["depth"][sky]).any()
+            assert not np.isfinite(f["points"][sky]).any()
+    finally:
+        sim.close()
+
+
 def test_diff_drive_kinematics():
     r = DiffDrive(max_v=2.0, max_w=4.0, max_acc=1e9, max_ang_acc=1e9, cmd_timeout=10)
     r.command(1.0, 0.0, 0.0)
