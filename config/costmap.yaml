@@ -34,6 +34,9 @@ obstacles:
     max_obstacle_height: 1.0
     expected_update_rate: 2.0
     decay_time: 0.0
+    # Only the camera may clear the camera's edges: the Velodyne cannot tell lawn from footpath,
+    # and its rays to a tree across the lawn would erase the edge they pass over.
+    cleared_by: footpath_scan footpath_points
   footpath_points:        # camera rays through footpath pixels clear what they cross and hit
     topic: footpath/footpath_points
     data_type: PointCloud2

@@ -28,6 +28,7 @@ ObstacleLayer::ObstacleLayer(unsigned size_x, unsigned size_y, double resolution
     : grid_(size_x, size_y, resolution, origin_x, origin_y, NO_INFORMATION),
       mark_time_(std::size_t(size_x) * size_y, 0.f),
       mark_decay_(std::size_t(size_x) * size_y, 0.f),
+      marked_by_(std::size_t(size_x) * size_y, 0u),
       seen_(std::size_t(size_x) * size_y, 0u) {}
 
 void ObstacleLayer::update(const std::vector<Observation>& observations, double now) {
@@ -37,8 +38,8 @@ void ObstacleLayer::update(const std::vector<Observation>& observations, double 
     ++pass_;  // rays from one origin to one cell are traced once per observation
     const auto& s = *obs.source;
     for (const auto& p : obs.points)
-      if (inHeightBand(p, s)) raytrace(obs.origin, p, s.raytrace_range, s.clear_endpoints);
-    for (const auto& p : obs.clear_only) raytrace(obs.origin, p, s.raytrace_range, false);
+      if (inHeightBand(p, s)) raytrace(obs.origin, p, s.raytrace_range, s.clear_endpoints, s.clears);
+    for (const auto& p : obs.clear_only) raytrace(obs.origin, p, s.raytrace_range, false, s.clears);
   }
   const float stamp = float(now - time_base_);
   for (const auto& obs : observations) {
@@ -51,13 +52,24 @@ void ObstacleLayer::update(const std::vector<Observation>& observations, double 
       if (!grid_.worldToMap(p.x(), p.y(), mx, my)) continue;
       const std::size_t i = grid_.index(mx, my);
       grid_.cells()[i] = LETHAL_OBSTACLE;
+      marked_by_[i] |= s.bit;
       mark_time_[i] = stamp;
       mark_decay_[i] = float(s.decay_time);
     }
   }
 }
 
-void ObstacleLayer::raytrace(const Eigen::Vector3f& origin, const Eigen::Vector3f& end, double range, bool clear_end) {
+void ObstacleLayer::clearCell(std::size_t i, std::uint32_t clears) {
+  auto& cell = grid_.cells()[i];
+  if (cell == LETHAL_OBSTACLE) {
+    marked_by_[i] &= ~clears;
+    if (marked_by_[i] != 0) return;  // a mark this source may not clear remains
+  }
+  cell = FREE_SPACE;
+}
+
+void ObstacleLayer::raytrace(const Eigen::Vector3f& origin, const Eigen::Vector3f& end, double range, bool clear_end,
+                             std::uint32_t clears) {
   // In cells. The ray stops after `range` metres (costmap_2d's raytrace_range) and at the grid's
   // edge; the end cell is left alone unless clear_end (it holds the obstacle that was seen).
   double x0 = (origin.x() - grid_.originX()) / grid_.resolution(), y0 = (origin.y() - grid_.originY()) / grid_.resolution();
@@ -85,11 +97,10 @@ void ObstacleLayer::raytrace(const Eigen::Vector3f& origin, const Eigen::Vector3
   const int ex = std::clamp(int(std::floor(x1)), 0, int(grid_.sizeX()) - 1);
   const int ey = std::clamp(int(std::floor(y1)), 0, int(grid_.sizeY()) - 1);
   const std::size_t end_index = grid_.index(unsigned(ex), unsigned(ey));
-  auto& cells = grid_.cells();
   if (seen_[end_index] == pass_) {
     // The cells before this end were cleared by an earlier ray of this observation; only the end
     // cell's own fate can still differ (an earlier ray may have stopped short of it).
-    if (clear_end && reaches_end) cells[end_index] = FREE_SPACE;
+    if (clear_end && reaches_end) clearCell(end_index, clears);
     return;
   }
   seen_[end_index] = pass_;
@@ -98,12 +109,12 @@ void ObstacleLayer::raytrace(const Eigen::Vector3f& origin, const Eigen::Vector3
   const int dx = std::abs(ex - cx), dy = std::abs(ey - cy), sx = ex > cx ? 1 : -1, sy = ey > cy ? 1 : -1;
   int err = dx - dy;
   while (cx != ex || cy != ey) {
-    cells[grid_.index(unsigned(cx), unsigned(cy))] = FREE_SPACE;
+    clearCell(grid_.index(unsigned(cx), unsigned(cy)), clears);
     const int e2 = 2 * err;
     if (e2 > -dy) err -= dy, cx += sx;
     if (e2 < dx) err += dx, cy += sy;
   }
-  if (clear_end && reaches_end) cells[end_index] = FREE_SPACE;
+  if (clear_end && reaches_end) clearCell(end_index, clears);
 }
 
 void ObstacleLayer::decay(double now) {
@@ -111,7 +122,7 @@ void ObstacleLayer::decay(double now) {
   auto& cells = grid_.cells();
   for (std::size_t i = 0; i < cells.size(); ++i)
     if (cells[i] == LETHAL_OBSTACLE && mark_decay_[i] > 0.f && stamp - mark_time_[i] > mark_decay_[i])
-      cells[i] = FREE_SPACE;
+      cells[i] = FREE_SPACE, marked_by_[i] = 0;
 }
 
 void ObstacleLayer::roll(double origin_x, double origin_y) {
@@ -121,16 +132,20 @@ void ObstacleLayer::roll(double origin_x, double origin_y) {
   grid_.updateOrigin(origin_x, origin_y);
   rollCells(mark_time_, int(grid_.sizeX()), int(grid_.sizeY()), dx, dy, 0.f);
   rollCells(mark_decay_, int(grid_.sizeX()), int(grid_.sizeY()), dx, dy, 0.f);
+  rollCells(marked_by_, int(grid_.sizeX()), int(grid_.sizeY()), dx, dy, 0u);
 }
 
-void ObstacleLayer::clear() { grid_.reset(); }
+void ObstacleLayer::clear() {
+  grid_.reset();
+  std::fill(marked_by_.begin(), marked_by_.end(), 0u);
+}
 
 void ObstacleLayer::clearBeyond(double x, double y, double distance) {
   for (unsigned my = 0; my < grid_.sizeY(); ++my)
     for (unsigned mx = 0; mx < grid_.sizeX(); ++mx) {
       double wx, wy;
       grid_.mapToWorld(mx, my, wx, wy);
-      if (std::hypot(wx - x, wy - y) > distance) grid_.setCost(mx, my, NO_INFORMATION);
+      if (std::hypot(wx - x, wy - y) > distance) grid_.setCost(mx, my, NO_INFORMATION), marked_by_[grid_.index(mx, my)] = 0;
     }
 }
 

@@ -1,6 +1,8 @@
 // footpath_nav/Costmap: a rolling-window local costmap (costmap_2d's obstacle and inflation
 // layers, parameter names and values) from LaserScan and PointCloud2 sources.
+#include <algorithm>
 #include <deque>
+#include <iterator>
 #include <memory>
 #include <mutex>
 #include <sstream>
@@ -50,6 +52,7 @@ class CostmapNodelet : public nodelet::Nodelet {
   struct Source {
     ObservationSourceConfig config;
     std::string topic, data_type, sensor_frame;
+    std::string cleared_by;  // names of the sources whose rays may clear this one's marks; "" = all
     bool inf_is_valid = false;
     double persistence = 0.0, expected_update_rate = 0.0;
     std::unique_ptr<message_filters::SubscriberBase> sub;
@@ -140,12 +143,28 @@ class CostmapNodelet : public nodelet::Nodelet {
       snh.param("expected_update_rate", s->expected_update_rate, 0.0);
       snh.param("clear_endpoints", s->config.clear_endpoints, false);
       snh.param("decay_time", s->config.decay_time, 0.0);
+      snh.param<std::string>("cleared_by", s->cleared_by, "");
       if (s->config.max_obstacle_height < s->config.min_obstacle_height)
         throw std::invalid_argument("source '" + name + "': max_obstacle_height < min_obstacle_height");
       sources_.push_back(std::move(s));
     }
     if (sources_.empty())
       throw std::invalid_argument("obstacles/observation_sources is empty: name at least one sensor");
+    if (sources_.size() > 32) throw std::invalid_argument("obstacles/observation_sources: at most 32 sources");
+    // cleared_by: which sources' rays may clear each source's marks (default: all, as costmap_2d).
+    for (std::size_t k = 0; k < sources_.size(); ++k) sources_[k]->config.bit = 1u << k;
+    for (auto& clearing : sources_) clearing->config.clears = 0;
+    for (auto& marking : sources_) {
+      std::istringstream names(marking->cleared_by);
+      std::vector<std::string> allowed(std::istream_iterator<std::string>(names), {});
+      for (const auto& name : allowed)
+        if (std::none_of(sources_.begin(), sources_.end(), [&](const auto& o) { return o->config.name == name; }))
+          throw std::invalid_argument("source '" + marking->config.name + "': cleared_by names '" + name +
+                                      "', which is not in observation_sources");
+      for (auto& clearing : sources_)
+        if (allowed.empty() || std::find(allowed.begin(), allowed.end(), clearing->config.name) != allowed.end())
+          clearing->config.clears |= marking->config.bit;
+    }
 
     const unsigned cells_x = unsigned(std::lround(width_ / resolution_)), cells_y = unsigned(std::lround(height_ / resolution_));
     layer_ = std::make_unique<ObstacleLayer>(cells_x, cells_y, resolution_, -width_ / 2, -height_ / 2);

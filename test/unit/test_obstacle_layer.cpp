@@ -140,6 +140,41 @@ TEST(ObstacleLayer, FootpathPointClearsItsCellEvenAfterAShortRayEndedThere) {
   EXPECT_EQ(at(layer, 2.01, 0.02), FREE_SPACE);
 }
 
+TEST(ObstacleLayer, MarksKeptFromOtherSourcesClearing) {
+  // The camera marks the lawn edge at x = 2; the LiDAR's ray to a tree at x = 4 passes over it.
+  auto layer = window();
+  auto camera = lidar(), velodyne = lidar();
+  camera.name = "footpath_scan", camera.min_obstacle_height = -0.5, camera.bit = 1u;
+  velodyne.name = "velodyne", velodyne.bit = 2u;
+  const Observation edge = reading(camera, {{2.0f, 0.02f, 0.0f}});
+  const Observation tree = reading(velodyne, {{4.0f, 0.02f, 0.5f}});
+  layer.update({edge}, 1.0);
+  ASSERT_EQ(at(layer, 2.0, 0.02), LETHAL_OBSTACLE);
+
+  // costmap_2d: any clearing ray frees the cell.
+  layer.update({tree}, 2.0);
+  EXPECT_EQ(at(layer, 2.0, 0.02), FREE_SPACE);
+  EXPECT_EQ(at(layer, 4.0, 0.02), LETHAL_OBSTACLE);
+
+  // cleared_by: footpath_scan -> the LiDAR may clear only its own marks; the camera still may.
+  velodyne.clears = velodyne.bit;
+  camera.clears = camera.bit | velodyne.bit;
+  layer.update({edge}, 3.0);
+  layer.update({tree}, 4.0);
+  EXPECT_EQ(at(layer, 2.0, 0.02), LETHAL_OBSTACLE) << "the LiDAR erased the camera's edge";
+  // A cell both marked: the LiDAR's ray clears its own mark, the camera's keeps the cell lethal.
+  layer.update({edge, reading(velodyne, {{2.0f, 0.02f, 0.5f}})}, 5.0);
+  layer.update({tree}, 6.0);
+  EXPECT_EQ(at(layer, 2.0, 0.02), LETHAL_OBSTACLE);
+  // The camera's own ray past the edge (it now sees footpath there) clears it.
+  layer.update({reading(camera, {{3.0f, 0.02f, 0.0f}})}, 7.0);
+  EXPECT_EQ(at(layer, 2.0, 0.02), FREE_SPACE);
+  // A LiDAR-only mark is cleared by the camera too (the camera sees what the LiDAR sees).
+  layer.update({reading(velodyne, {{2.5f, 0.02f, 0.5f}})}, 8.0);
+  layer.update({reading(camera, {{3.0f, 0.02f, 0.0f}})}, 9.0);
+  EXPECT_EQ(at(layer, 2.5, 0.02), FREE_SPACE);
+}
+
 TEST(ObstacleLayer, MarksDecayWhenTheSourceSaysSo) {
   auto layer = window();
   auto s = lidar();

@@ -1,9 +1,13 @@
 // costmap_2d's obstacle layer: sensor points mark cells lethal, rays from the sensor through them
 // clear the cells they cross. Two extensions, both off by default: a source can clear the cells
 // its points land on too (the camera's footpath points are free space, not obstacles), and marks
-// can decay after a time (a cell wrongly marked is not blocked forever).
+// can decay after a time (a cell wrongly marked is not blocked forever). A third, for fusing
+// sensors that see different things: a source's marks can be kept from other sources' clearing
+// (the LiDAR, blind to where footpath ends and lawn begins, must not erase the camera's edges
+// when its rays to a tree pass over them).
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -24,6 +28,11 @@ struct ObservationSourceConfig {
   double max_obstacle_height = 2.0;
   bool clear_endpoints = false;  // extension: the cell a point lands on is cleared, not only the ray
   double decay_time = 0.0;       // extension: s after which this source's marks expire; 0 = never
+  // Extension: `bit` is this source's own bit (1 << its index; 0 = marks not tracked), and
+  // `clears` the bits of the sources whose marks this source's rays may clear (default: all, as
+  // costmap_2d). A cell stays lethal while a mark its clearing ray may not clear remains.
+  std::uint32_t bit = 0;
+  std::uint32_t clears = ~std::uint32_t(0);
 };
 
 // One sensor reading in the global frame.
@@ -51,11 +60,14 @@ class ObstacleLayer {
   const CostmapGrid& grid() const { return grid_; }
 
  private:
-  void raytrace(const Eigen::Vector3f& origin, const Eigen::Vector3f& end, double range, bool clear_end);
+  void raytrace(const Eigen::Vector3f& origin, const Eigen::Vector3f& end, double range, bool clear_end,
+                std::uint32_t clears);
+  void clearCell(std::size_t i, std::uint32_t clears);
 
   CostmapGrid grid_;             // FREE_SPACE, LETHAL_OBSTACLE or NO_INFORMATION
   std::vector<float> mark_time_; // per cell, when it was last marked
   std::vector<float> mark_decay_;  // per cell, the decay_time of the source that marked it
+  std::vector<std::uint32_t> marked_by_;  // per cell, the bits of the sources whose marks it holds
   std::vector<unsigned> seen_;   // per cell, the pass that last raytraced to it (dedups rays)
   unsigned pass_ = 0;
   double time_base_ = 0.0;       // mark times are stored as float seconds since this
