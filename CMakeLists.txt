@@ -140,6 +140,7 @@ if(CATKIN_ENABLE_TESTING)
     test/rostest/test_bad_input.py test/rostest/test_costmap.py test/rostest/test_planner.py test/rostest/test_unload.py
     test/rostest/test_footpath_nav_launch.py test/rostest/test_move_base_config.py
     test/rostest/test_nav_bad_config.py test/rostest/test_sim_topics.py test/rostest/test_time_jump.py
+    test/rostest/test_sim_bag_costmap.py
     test/rostest/fake_jackal.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   add_rostest(test/rostest/perception_chain.test)
   add_rostest(test/rostest/perception_nodes.test)
@@ -155,4 +156,5 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/rostest/sim.test)
   add_rostest(test/rostest/time_jump.test)
   add_rostest(test/rostest/costmap_velodyne_scan.test)
+  add_rostest(test/rostest/sim_bag_costmap.test)
 endif()

@@ -1,0 +1,51 @@
+#!/usr/bin/env python3
+"""rosbags/sim_outdoor_grass.bag (the simulator: the Jackal driving along a 1.6 m concrete path
+bordered by lawn, worlds/outdoor_grass.yaml) through the perception and navigation nodelets:
+cells along both lawn edges ahead are lethal, the path between them is not."""
+import os
+import sys
+import unittest
+
+import numpy as np
+import rospy
+import rostest
+from nav_msgs.msg import OccupancyGrid
+
+sys.path.insert(0, os.path.join(sys.argv[sys.argv.index('--source-dir') + 1], 'test', 'rostest'))
+import perception_test_tools as tools  # noqa: E402
+
+HALF_WIDTH = 0.8  # worlds/outdoor_grass.yaml: the path is 1.6 m wide along y = 0 up to x = 12
+
+
+class SimBagCostmap(unittest.TestCase):
+    def test_lawn_edges_lethal_path_free(self):
+        rospy.init_node('sim_bag_costmap_test')
+        grids = tools.Collector('/costmap/costmap', OccupancyGrid)
+        # The bag is 2.5 s of sim time played at half speed after a 4 s delay.
+        tools.wait_for(lambda: grids.count() > 0 and grids.messages[-1].header.stamp.to_sec() >= 5.9, 90,
+                       'a costmap from the end of the bag')
+        g = grids.messages[-1]
+        self.assertEqual(g.header.frame_id, 'odom')
+        cells = np.array(g.data, dtype=np.int16).reshape(g.info.height, g.info.width)
+        res, ox, oy = g.info.resolution, g.info.origin.position.x, g.info.origin.position.y
+
+        def lethal_near(x, y, tol=0.1):
+            i0, i1 = int((x - tol - ox) / res), int((x + tol - ox) / res)
+            j0, j1 = int((y - tol - oy) / res), int((y + tol - oy) / res)
+            return (cells[j0:j1 + 1, i0:i1 + 1] == 100).any()
+
+        # The robot drove from x ~2.3 to ~3.3 with three registered clouds; each scan beam marks
+        # the nearest edge point, so the marks thin out with range: check 3.3 m to 4.5 m.
+        xs = np.arange(3.3, 4.6, 0.1)
+        for side in (1, -1):
+            found = [lethal_near(x, side * HALF_WIDTH) for x in xs]
+            self.assertGreater(np.mean(found), 0.8, 'edge at y = %+.1f: %s' % (side * HALF_WIDTH, found))
+        # The path's middle third is never lethal (inflated near the edges, but no marks).
+        for x in xs:
+            j = int((0.0 - oy) / res)
+            i = int((x - ox) / res)
+            self.assertFalse((cells[j - 5:j + 6, i] == 100).any(), 'a mark on the path at x = %.2f' % x)
+
+
+if __name__ == '__main__':
+    rostest.rosrun('footpath_nav', 'sim_bag_costmap', SimBagCostmap)
