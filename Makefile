@@ -11,7 +11,7 @@ ROS_ENV := source install/setup.bash
 BAG := rosbags/footpath_scene.bag
 DEMO_OUT ?= output/perception_demo
 
-.PHONY: setup sim-setup build testdata test demo bench sim-bench sim-screenshots models clean
+.PHONY: setup sim-setup train-setup build testdata test demo bench sim-bench seg-bench sim-screenshots models clean
 
 setup:
 	bash scripts/setup_system.sh
@@ -19,6 +19,10 @@ setup:
 # The simulator's .venv (MuJoCo 4.0.1 over Debian's numpy/rospy/cv2); sim_node runs in it.
 sim-setup:
 	bash scripts/setup_python.sh
+
+# The segmentation tools (Debian's torch 1.13 + segmentation_models_pytorch) in the same .venv.
+train-setup: sim-setup
+	bash scripts/setup_training.sh
 
 build: setup sim-setup
 	colcon build $(COLCON_BUILD_ARGS)
@@ -39,12 +43,13 @@ testdata: setup sim-setup
 models: setup
 	/usr/bin/python3 scripts/make_test_models.py --output-dir models/test
 
-test: build testdata
+test: build testdata train-setup
 	rm -rf build/footpath_nav/test_results
 	colcon test --base-paths . --event-handlers console_direct+ --return-code-on-test-failure
 	colcon test-result --verbose --test-result-base build/footpath_nav/test_results | tee build/test-summary.txt
 	@grep -Eq '^Summary: [1-9][0-9]* tests' build/test-summary.txt || { echo "make test: no test ran"; exit 1; }
 	MUJOCO_GL=egl .venv/bin/python -m pytest -q -p no:cacheprovider test/sim
+	.venv/bin/python -m pytest -q -p no:cacheprovider test/training
 
 demo: build testdata
 	$(ROS_ENV) && bash scripts/run_perception_demo.sh $(BAG) $(DEMO_OUT)
@@ -52,6 +57,9 @@ demo: build testdata
 bench: build
 	$(ROS_ENV) && rosrun footpath_nav perception_bench
 	$(ROS_ENV) && rosrun footpath_nav costmap_bench
+
+seg-bench: train-setup
+	.venv/bin/python bench/segmentation_bench.py
 
 sim-bench: sim-setup
 	MUJOCO_GL=egl .venv/bin/python bench/sim_bench.py

@@ -1,0 +1,145 @@
+"""The training smoke run (two steps on tiny images), determinism, resume, and the export of its
+result with the parity check (OpenCV DNN vs PyTorch), then evaluation of the exported model."""
+
+import json
+import os
+import subprocess
+import sys
+
+import onnx
+import pytest
+import torch
+
+from seg_fixtures import REPO
+from segmentation_tools import evaluate as E
+from segmentation_tools import export as X
+from segmentation_tools import train as T
+from segmentation_tools.model import load_checkpoint
+
+SIZE = ["--height", "64", "--width", "96"]
+
+
+def train(data, out, *extra):
+    args = ["--data", data + ";split=train", "--val-data", data + ";split=val", "--output", str(out),
+            "--batch-size", "2", "--epochs", "2", "--seed", "1", "--threads", "1", "--no-progress",
+            "--log-every", "1", "--warmup-steps", "2", "--dice-weight", "1.0"] + SIZE + list(extra)
+    assert T.main(args) == 0
+    return out
+
+
+def weights(path):
+    return torch.load(path, map_location="cpu")["model"]
+
+
+def same_weights(a, b):
+    return all(torch.equal(a[k], b[k]) for k in a)
+
+
+@pytest.fixture(scope="module")
+def smoke(tmp_path_factory):
+    from seg_fixtures import write_dataset
+    root = tmp_path_factory.mktemp("smoke")
+    data = write_dataset(str(root / "data"))
+    out = train(data, root / "run", "--max-steps", "2")
+    return data, out
+
+
+def test_smoke_two_steps(smoke):
+    data, out = smoke
+    ckpt = torch.load(out / "last.pt", map_location="cpu")
+    assert ckpt["step"] == 2
+    assert ckpt["config"]["input_height"] == 64 and ckpt["config"]["decoder_channels"] == [64, 32, 16, 16, 8]
+    assert ckpt["config"]["pretrained"] is False
+    log = (out / "train.log").read_text()
+    assert "step 2/4" in log and "stopped by --max-steps 2" in log
+    assert json.loads((out / "history.json").read_text())[0]["step"] == 2   # the end of epoch 1 (2 steps)
+    assert (out / "best.pt").exists()
+
+
+def test_deterministic_and_resume_equals_uninterrupted(smoke, tmp_path):
+    data, out = smoke
+    again = train(data, tmp_path / "again", "--max-steps", "2")
+    assert same_weights(weights(out / "last.pt"), weights(again / "last.pt"))
+    part = train(data, tmp_path / "part", "--max-steps", "1")
+    assert torch.load(part / "last.pt")["step"] == 1
+    train(data, tmp_path / "part", "--max-steps", "2", "--resume", "auto")
+    assert "resumed from" in (part / "train.log").read_text()
+    assert same_weights(weights(out / "last.pt"), weights(part / "last.pt"))
+
+
+def test_resume_refuses_other_architecture(smoke, tmp_path):
+    data, out = smoke
+    args = ["--data", data, "--output", str(tmp_path / "x"), "--resume", str(out / "last.pt"),
+            "--decoder-channels", "default", "--no-progress"] + SIZE
+    assert T.main(args) == 2
+    assert "decoder_channels" in (tmp_path / "x" / "train.log").read_text()
+
+
+def test_export_passes_parity_and_evaluates(smoke, tmp_path, capsys):
+    data, out = smoke
+    onnx_path = tmp_path / "m.onnx"
+    report = tmp_path / "parity.json"
+    rc = X.main([str(out / "last.pt"), "--output", str(onnx_path), "--parity-data", data, "--report", str(report)])
+    assert rc == 0, capsys.readouterr().err
+    res = json.loads(report.read_text())
+    assert res["passed"] and res["images"] == 6
+    assert res["max_abs_logit_diff"] <= 1e-3 and res["mask_agreement"] >= 0.999
+    m = onnx.load(str(onnx_path))
+    assert not [n for n in m.graph.node if n.op_type == "Identity"]
+    assert all(i.data_type == onnx.TensorProto.FLOAT for i in m.graph.initializer)
+    dims = [d.dim_value for d in m.graph.input[0].type.tensor_type.shape.dim]
+    assert dims == [1, 3, 64, 96]
+    meta = json.loads({p.key: p.value for p in m.metadata_props}["footpath_nav"])
+    assert meta["input_width"] == 96 and meta["footpath_class"] == 1 and meta["pretrained"] is False
+
+    # evaluate the exported model through OpenCV DNN (the input size from its metadata)
+    ev = tmp_path / "eval.json"
+    assert E.main(["--model", str(onnx_path), "--data", data + ";split=val", "--json", str(ev), "--quiet"]) == 0
+    summary = json.loads(ev.read_text())
+    assert summary["overall"]["images"] == 2 and summary["info"]["input_width"] == 96
+    assert 0.0 <= summary["overall"]["pooled"]["pixel_accuracy"] <= 1.0
+    # a model exported at one size refuses another with a clear message
+    assert E.main(["--model", str(onnx_path), "--data", data, "--width", "128", "--height", "64"]) == 2
+    assert "fixed input of 96x64" in capsys.readouterr().err
+
+
+def test_export_fails_when_parity_fails(smoke, tmp_path, capsys):
+    data, out = smoke
+    onnx_path = tmp_path / "bad.onnx"
+    rc = X.main([str(out / "last.pt"), "--output", str(onnx_path), "--parity-data", data, "--max-logit-diff", "-1"])
+    assert rc == 1
+    assert "FAILED" in capsys.readouterr().err
+    assert not onnx_path.exists()
+
+
+def test_export_rejects_size_not_multiple_of_32(smoke, tmp_path, capsys):
+    data, out = smoke
+    rc = X.main([str(out / "last.pt"), "--output", str(tmp_path / "m.onnx"), "--parity-data", data,
+                 "--width", "100"])
+    assert rc == 1
+    assert "multiples of 32" in capsys.readouterr().err
+
+
+def test_export_at_other_size_and_cli_help(smoke, tmp_path):
+    """The exported size may differ from the training size (the U-Net is fully convolutional);
+    and the three executables answer --help (through the .venv re-exec)."""
+    data, out = smoke
+    onnx_path = tmp_path / "m128.onnx"
+    assert X.main([str(out / "last.pt"), "--output", str(onnx_path), "--parity-data", data,
+                   "--width", "128", "--height", "96", "--parity-images", "2"]) == 0
+    model, _ = load_checkpoint(str(out / "last.pt"))
+    assert not model.training
+    for name in ("train_segmentation", "export_onnx", "evaluate_segmentation"):
+        res = subprocess.run([os.path.join(REPO, "scripts", name), "--help"], capture_output=True, text=True,
+                             env=dict(os.environ, PATH="/usr/bin:" + os.environ.get("PATH", "")))
+        assert res.returncode == 0 and "usage: " + name in res.stdout, res.stderr
+
+
+def test_soft_dice_loss():
+    y = torch.tensor([[[1, 0], [255, 1]]])
+    perfect = torch.tensor([[[[-20.0, 20.0], [0.0, -20.0]], [[20.0, -20.0], [0.0, 20.0]]]])
+    assert float(T.soft_dice(perfect, y, torch)) == pytest.approx(0.0, abs=1e-6)
+    wrong = -perfect
+    # footpath pixels (0,0),(1,1) get p=0, background (0,1) p=1, the ignored one is left out:
+    # 1 - (2*0 + 1) / (1 + 2 + 1)
+    assert float(T.soft_dice(wrong, y, torch)) == pytest.approx(0.75, abs=1e-6)
