@@ -157,10 +157,13 @@ class CostmapNodelet : public nodelet::Nodelet {
     for (auto& marking : sources_) {
       std::istringstream names(marking->cleared_by);
       std::vector<std::string> allowed(std::istream_iterator<std::string>(names), {});
+      // A source configured but not in use (another mode's) is fine; a name with no config at
+      // all is a typo.
       for (const auto& name : allowed)
-        if (std::none_of(sources_.begin(), sources_.end(), [&](const auto& o) { return o->config.name == name; }))
+        if (std::none_of(sources_.begin(), sources_.end(), [&](const auto& o) { return o->config.name == name; }) &&
+            !onh.hasParam(name))
           throw std::invalid_argument("source '" + marking->config.name + "': cleared_by names '" + name +
-                                      "', which is not in observation_sources");
+                                      "', which is no source under " + onh.getNamespace());
       for (auto& clearing : sources_)
         if (allowed.empty() || std::find(allowed.begin(), allowed.end(), clearing->config.name) != allowed.end())
           clearing->config.clears |= marking->config.bit;
