@@ -35,7 +35,7 @@ add_library(footpath_nav_costmap
   src/costmap/costmap_grid.cpp
   src/costmap/footprint.cpp
   src/costmap/obstacle_layer.cpp
-  src/costmap/inflation_layer.cpp)
+  src/costmap/inflation_layer.cpp src/costmap/footpath_prior.cpp)
 target_link_libraries(footpath_nav_costmap ${OpenCV_LIBS})
 
 add_library(footpath_nav_planning
@@ -125,7 +125,7 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_scan_flattener gtest_main footpath_nav_perception)
 
   catkin_add_gtest(test_costmap test/unit/test_costmap_grid.cpp test/unit/test_footprint.cpp
-    test/unit/test_obstacle_layer.cpp test/unit/test_inflation_layer.cpp)
+    test/unit/test_obstacle_layer.cpp test/unit/test_inflation_layer.cpp test/unit/test_footpath_prior.cpp)
   target_link_libraries(test_costmap gtest_main footpath_nav_costmap)
 
   catkin_add_gtest(test_planning test/unit/test_global_planner.cpp test/unit/test_trajectory_rollout.cpp

@@ -45,6 +45,10 @@
     <rosparam command="load" file="$(find footpath_nav)/config/costmap.yaml"/>
     <rosparam command="load" file="$(find footpath_nav)/config/footprint.yaml"/>
     <param name="obstacles/observation_sources" value="$(arg sources)"/>
+    <!-- With the camera: free cells it has not seen as footpath cost 100, so plans keep to the
+         footpath it has seen (the lawn beside and behind the robot is otherwise as free as the
+         path). lidar_only: off, as costmap_2d. -->
+    <param name="unseen_footpath_cost" value="$(eval 0 if arg('mode') == 'lidar_only' else 100)"/>
     <param name="obstacles/velodyne/topic" value="$(eval '/velodyne/scan' if arg('velodyne_as_scan') else arg('velodyne_points'))"/>
     <param if="$(arg velodyne_as_scan)" name="obstacles/velodyne/data_type" value="LaserScan"/>
     <param if="$(arg velodyne_as_scan)" name="obstacles/velodyne/min_obstacle_height" value="-0.5"/>

@@ -28,6 +28,7 @@ ObstacleLayer::ObstacleLayer(unsigned size_x, unsigned size_y, double resolution
     : grid_(size_x, size_y, resolution, origin_x, origin_y, NO_INFORMATION),
       mark_time_(std::size_t(size_x) * size_y, 0.f),
       mark_decay_(std::size_t(size_x) * size_y, 0.f),
+      footpath_seen_(std::size_t(size_x) * size_y, 0u),
       marked_by_(std::size_t(size_x) * size_y, 0u),
       seen_(std::size_t(size_x) * size_y, 0u) {}
 
@@ -52,6 +53,7 @@ void ObstacleLayer::update(const std::vector<Observation>& observations, double 
       if (!grid_.worldToMap(p.x(), p.y(), mx, my)) continue;
       const std::size_t i = grid_.index(mx, my);
       grid_.cells()[i] = LETHAL_OBSTACLE;
+      footpath_seen_[i] = 0;
       marked_by_[i] |= s.bit;
       mark_time_[i] = stamp;
       mark_decay_[i] = float(s.decay_time);
@@ -100,7 +102,7 @@ void ObstacleLayer::raytrace(const Eigen::Vector3f& origin, const Eigen::Vector3
   if (seen_[end_index] == pass_) {
     // The cells before this end were cleared by an earlier ray of this observation; only the end
     // cell's own fate can still differ (an earlier ray may have stopped short of it).
-    if (clear_end && reaches_end) clearCell(end_index, clears);
+    if (clear_end && reaches_end) clearCell(end_index, clears), footpath_seen_[end_index] = 1;
     return;
   }
   seen_[end_index] = pass_;
@@ -114,7 +116,7 @@ void ObstacleLayer::raytrace(const Eigen::Vector3f& origin, const Eigen::Vector3
     if (e2 > -dy) err -= dy, cx += sx;
     if (e2 < dx) err += dx, cy += sy;
   }
-  if (clear_end && reaches_end) clearCell(end_index, clears);
+  if (clear_end && reaches_end) clearCell(end_index, clears), footpath_seen_[end_index] = 1;
 }
 
 void ObstacleLayer::decay(double now) {
@@ -133,11 +135,13 @@ void ObstacleLayer::roll(double origin_x, double origin_y) {
   rollCells(mark_time_, int(grid_.sizeX()), int(grid_.sizeY()), dx, dy, 0.f);
   rollCells(mark_decay_, int(grid_.sizeX()), int(grid_.sizeY()), dx, dy, 0.f);
   rollCells(marked_by_, int(grid_.sizeX()), int(grid_.sizeY()), dx, dy, 0u);
+  rollCells(footpath_seen_, int(grid_.sizeX()), int(grid_.sizeY()), dx, dy, std::uint8_t(0));
 }
 
 void ObstacleLayer::clear() {
   grid_.reset();
   std::fill(marked_by_.begin(), marked_by_.end(), 0u);
+  std::fill(footpath_seen_.begin(), footpath_seen_.end(), std::uint8_t(0));
 }
 
 void ObstacleLayer::clearBeyond(double x, double y, double distance) {
@@ -145,7 +149,8 @@ void ObstacleLayer::clearBeyond(double x, double y, double distance) {
     for (unsigned mx = 0; mx < grid_.sizeX(); ++mx) {
       double wx, wy;
       grid_.mapToWorld(mx, my, wx, wy);
-      if (std::hypot(wx - x, wy - y) > distance) grid_.setCost(mx, my, NO_INFORMATION), marked_by_[grid_.index(mx, my)] = 0;
+      if (std::hypot(wx - x, wy - y) > distance) grid_.setCost(mx, my, NO_INFORMATION), marked_by_[grid_.index(mx, my)] = 0,
+                                                 footpath_seen_[grid_.index(mx, my)] = 0;
     }
 }
 

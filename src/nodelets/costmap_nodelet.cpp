@@ -21,6 +21,7 @@
 #include <tf2_ros/transform_listener.h>
 
 #include "footpath_nav/costmap/cost_values.h"
+#include "footpath_nav/costmap/footpath_prior.h"
 #include "footpath_nav/costmap/footprint.h"
 #include "footpath_nav/costmap/inflation_layer.h"
 #include "footpath_nav/costmap/obstacle_layer.h"
@@ -109,6 +110,11 @@ class CostmapNodelet : public nodelet::Nodelet {
     pnh.param("reset_distance", reset_distance_, 3.0);  // move_base's conservative_reset_dist
     transform_tolerance_ = require(pnh, "transform_tolerance", 0.3, true);
     footprint_ = readFootprint(pnh);
+    int unseen_cost = 0;
+    pnh.param("unseen_footpath_cost", unseen_cost, 0);
+    if (unseen_cost < 0 || unseen_cost > 252)
+      throw std::invalid_argument("param " + pnh.resolveName("unseen_footpath_cost") + " must be in 0..252 (0 = off)");
+    unseen_footpath_cost_ = std::uint8_t(unseen_cost);
     inscribed_radius_ = inscribedRadius(footprint_);
 
     InflationConfig inflation;
@@ -293,6 +299,7 @@ class CostmapNodelet : public nodelet::Nodelet {
       layer_->update(observations, now.toSec());
       layer_->decay(now.toSec());
       inflation_->apply(layer_->grid(), master_);
+      priceUnseenFootpath(layer_->footpathSeen(), unseen_footpath_cost_, master_);
     }
     publishStatus(stale, now);
     if ((now - last_publish_).toSec() >= 1.0 / publish_frequency_ - 1e-3) {
@@ -391,6 +398,7 @@ class CostmapNodelet : public nodelet::Nodelet {
   ros::ServiceServer clear_srv_, reset_srv_;
   ros::Timer update_timer_;
   ros::Time last_publish_, last_update_;
+  std::uint8_t unseen_footpath_cost_ = 0;
 };
 
 }  // namespace footpath_nav

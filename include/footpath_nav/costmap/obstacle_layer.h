@@ -58,6 +58,9 @@ class ObstacleLayer {
   void clearBeyond(double x, double y, double distance);
 
   const CostmapGrid& grid() const { return grid_; }
+  // Per cell, 1 where a clear_endpoints source (the camera's footpath points) has seen footpath
+  // since the cell was last marked: lets the costmap price free cells nobody has seen as footpath.
+  const std::vector<std::uint8_t>& footpathSeen() const { return footpath_seen_; }
 
  private:
   void raytrace(const Eigen::Vector3f& origin, const Eigen::Vector3f& end, double range, bool clear_end,
@@ -67,6 +70,7 @@ class ObstacleLayer {
   CostmapGrid grid_;             // FREE_SPACE, LETHAL_OBSTACLE or NO_INFORMATION
   std::vector<float> mark_time_; // per cell, when it was last marked
   std::vector<float> mark_decay_;  // per cell, the decay_time of the source that marked it
+  std::vector<std::uint8_t> footpath_seen_;
   std::vector<std::uint32_t> marked_by_;  // per cell, the bits of the sources whose marks it holds
   std::vector<unsigned> seen_;   // per cell, the pass that last raytraced to it (dedups rays)
   unsigned pass_ = 0;
