@@ -108,9 +108,11 @@ class CostmapTest(unittest.TestCase):
             self.assertTrue(all(c < 99 for c in edge_cells), 'LiDAR alone must not see the lawn: %s' % edge_cells)
         else:
             self.assertTrue(all(c == 100 for c in edge_cells), edge_cells)
-        # The footpath between the edges is free in every mode that sees it.
+        # The footpath between the edges is no obstacle in any mode that sees it (with the camera,
+        # cells its scan cleared but no footpath point landed on cost unseen_footpath_cost: 100,
+        # 39 in the OccupancyGrid; this test feeds no footpath points).
         centre = self.cell(grid, 3.0, 0.2)
-        self.assertIn(centre, (0,) if MODE != 'lidar_only' else (0, -1))
+        self.assertIn(centre, (39,) if MODE != 'lidar_only' else (0, -1))
 
     def test_c_empty_rays_clear_and_clear_service(self):
         if MODE == 'lidar_only':
