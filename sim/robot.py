@@ -59,7 +59,7 @@ class EncoderOdometry:
     """Integrates noisy wheel encoder ticks in the odom frame (starts at the identity)."""
 
     def __init__(self, track=0.37559, wheel_radius=0.098, ticks_per_rev=78000 / 2 / math.pi,
-                 scale_error=(0.004, -0.003), track_error=0.01, noise=0.01, seed=0):
+                 scale_error=(0.0005, -0.0005), track_error=0.01, noise=0.01, seed=0):
         self.track, self.r = track, wheel_radius
         self.rng = np.random.default_rng(seed)
         self.scale = (1.0 + scale_error[0], 1.0 + scale_error[1])

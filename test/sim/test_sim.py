@@ -194,6 +194,19 @@ def test_diff_drive_kinematics():
     assert abs(sim.odom.x - (sim.robot.x - sim.world["start"][0])) > 0.0  # some drift
 
 
+def test_odometry_drift_is_realistic():
+    # Goals are given relative to the start in odom, as the paper's trials: over a 20 m drive the
+    # encoders must drift (heading and position) but by a wheeled robot's amount, not by metres.
+    sim = Simulator("indoor_corridors", camera=False, lidar=False, assist_timeout=0)
+    sim.set_robot_pose(0.0, 0.0, 0.0)
+    sim.odom.x = sim.odom.y = sim.odom.yaw = 0.0
+    sim.run(25.0, v=0.8, w=0.0)
+    err = math.hypot(sim.odom.x - sim.robot.x, sim.odom.y - sim.robot.y)
+    assert sim.robot.x > 15.0
+    assert 0.0 < err < 1.0
+    assert 0.0 < abs(sim.odom.yaw - sim.robot.yaw) < 0.1
+
+
 def test_unsafe_time_on_lawn():
     sim = Simulator("outdoor_grass", camera=False, lidar=False, assist_timeout=0)
     sim.set_robot_pose(2.0, 0.0, math.radians(90))  # turn off the 1.6 m path onto the lawn
