@@ -25,7 +25,7 @@ include_directories(include ${catkin_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS} ${EIGE
 # ROS-free cores: plain C++17 with OpenCV and Eigen.
 add_library(footpath_nav_perception
   src/perception/segmentation_io.cpp
-  src/perception/segmenter.cpp
+  src/perception/segmenter.cpp src/perception/onnx_input_shape.cpp
   src/perception/mask_cloud_splitter.cpp
   src/perception/scan_flattener.cpp)
 target_link_libraries(footpath_nav_perception ${OpenCV_LIBS})

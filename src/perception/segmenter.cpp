@@ -6,6 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "footpath_nav/perception/onnx_input_shape.h"
+
 namespace footpath_nav {
 namespace {
 
@@ -66,6 +68,15 @@ Segmenter::Segmenter(const SegmenterConfig& config) : config_(config) {
                              "opset 11-13, float32 weights and no Identity nodes");
   }
   if (net_.empty()) throw std::runtime_error("ONNX model '" + config.model + "' holds no network; re-export it");
+  // OpenCV runs a fully convolutional model at any size; the export's own size is the one it was
+  // trained and parity-checked at.
+  const std::vector<std::int64_t> shape = onnxInputShape(config.model);
+  if (shape.size() == 4 && shape[2] > 0 && shape[3] > 0 &&
+      (shape[2] != config.input_height || shape[3] != config.input_width))
+    throw std::runtime_error("model '" + config.model + "' was exported for a " + std::to_string(shape[3]) + "x" +
+                             std::to_string(shape[2]) + " input, not " + std::to_string(config.input_width) + "x" +
+                             std::to_string(config.input_height) + ": set input_width:=" + std::to_string(shape[3]) +
+                             " input_height:=" + std::to_string(shape[2]));
 
   if (backend != cv::dnn::DNN_BACKEND_DEFAULT) {
     const auto available = cv::dnn::getAvailableTargets(cv::dnn::Backend(backend));

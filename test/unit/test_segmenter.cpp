@@ -2,6 +2,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "footpath_nav/perception/onnx_input_shape.h"
 #include "footpath_nav/perception/segmenter.h"
 
 using namespace footpath_nav;
@@ -95,6 +96,10 @@ TEST(Segmenter, ConfigErrorsNameTheProblem) {
   c.input_width = 300;
   EXPECT_NE(errorOf(c).find("divisible by 32"), std::string::npos);
   c = configFor("grey_vs_green.onnx");
+  c.input_width = 256, c.input_height = 320;  // divisible by 32, runs in OpenCV, not the export's size
+  EXPECT_NE(errorOf(c).find("was exported for a 320x256 input, not 256x320: set input_width:=320 input_height:=256"),
+            std::string::npos) << errorOf(c);
+  c = configFor("grey_vs_green.onnx");
   c.rule.threshold = 1.5f;
   EXPECT_NE(errorOf(c).find("threshold"), std::string::npos);
   c = configFor("grey_vs_green.onnx");
@@ -103,6 +108,13 @@ TEST(Segmenter, ConfigErrorsNameTheProblem) {
   c = configFor("grey_vs_green.onnx");
   c.target = "gpu";
   EXPECT_NE(errorOf(c).find("use one of:"), std::string::npos);
+}
+
+TEST(OnnxInputShape, ReadsTheExportedInputShape) {
+  EXPECT_EQ(onnxInputShape((kModels + "grey_vs_green.onnx")),
+            (std::vector<std::int64_t>{1, 3, 256, 320}));
+  EXPECT_TRUE(onnxInputShape((kModels + "corrupt.onnx")).empty());
+  EXPECT_THROW(onnxInputShape((kModels + "does_not_exist.onnx")), std::runtime_error);
 }
 
 TEST(Segmenter, CudaWithoutACudaBuildFailsAtStart) {
