@@ -139,7 +139,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_install_python(PROGRAMS test/rostest/test_perception_chain.py test/rostest/test_lazy_subscription.py
     test/rostest/test_bad_input.py test/rostest/test_costmap.py test/rostest/test_planner.py test/rostest/test_unload.py
     test/rostest/test_footpath_nav_launch.py test/rostest/test_move_base_config.py
-    test/rostest/test_nav_bad_config.py test/rostest/test_sim_topics.py test/rostest/test_time_jump.py
+    test/rostest/test_nav_bad_config.py test/rostest/test_sim_topics.py test/rostest/test_time_jump.py test/rostest/test_closed_loop.py
     test/rostest/test_sim_bag_costmap.py
     test/rostest/fake_jackal.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   add_rostest(test/rostest/perception_chain.test)
@@ -157,4 +157,6 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/rostest/time_jump.test)
   add_rostest(test/rostest/costmap_velodyne_scan.test)
   add_rostest(test/rostest/sim_bag_costmap.test)
+  add_rostest(test/rostest/closed_loop.test)
+  add_rostest(test/rostest/closed_loop_lidar_only.test)
 endif()

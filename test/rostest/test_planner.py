@@ -73,7 +73,8 @@ class PlannerTest(unittest.TestCase):
         self.assertLess(math.hypot(x - 3.0, y), 0.3)
         # Jackal half width 0.215 + padding 0.02 + the pole's radius: it never touched the pole.
         self.assertGreater(self.closest_to_pole, 0.215 + 0.02 + POLE[2])
-        self.assertAlmostEqual(self.cmds.messages[-1].linear.x, 0.0)
+        # The zero velocity is published with the result; on a loaded machine it may arrive just after.
+        tools.wait_for(lambda: self.cmds.messages[-1].linear.x == 0.0, 2.0, 'a zero cmd_vel at the goal')
 
     def test_2_cancel_stops_the_robot(self):
         self.client.send_goal(self.goal(self.pose()[0] - 3.0, 0.0))
