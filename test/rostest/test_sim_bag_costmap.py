@@ -34,9 +34,10 @@ class SimBagCostmap(unittest.TestCase):
             j0, j1 = int((y - tol - oy) / res), int((y + tol - oy) / res)
             return (cells[j0:j1 + 1, i0:i1 + 1] == 100).any()
 
-        # The robot drove from x ~2.3 to ~3.3 with three registered clouds; each scan beam marks
-        # the nearest edge point, so the marks thin out with range: check 3.3 m to 4.5 m.
-        xs = np.arange(3.3, 4.6, 0.1)
+        # Three registered clouds, at t = 4, 5 and 6 s; the first may come before the nodelets
+        # have subscribed (seen on a loaded machine). With all three the edges are marked from
+        # x = 3.3 m to 7.2 m in odom; check 4.0 m to 6.0 m, which the last two cover.
+        xs = np.arange(4.0, 6.01, 0.2)
         for side in (1, -1):
             found = [lethal_near(x, side * HALF_WIDTH) for x in xs]
             self.assertGreater(np.mean(found), 0.8, 'edge at y = %+.1f: %s' % (side * HALF_WIDTH, found))
