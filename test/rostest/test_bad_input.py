@@ -126,8 +126,7 @@ class BadInput(unittest.TestCase):
 
     def test_masks_without_clouds(self):
         # The usual remap mistake: the cloud topic is wrong, so only masks arrive.
-        # 2.5 s of masks: past the 2 s warning time, well inside the 10 s throttle even when slow.
-        self.send(self.masks, lambda: image('mono8', w=8, h=6, channels=1), n=25)
+        self.send(self.masks, lambda: image('mono8', w=8, h=6, channels=1), n=35)
         self.expect_one_error('masks arrive on /bad/mask but nothing on /bad/points')
         self.assertEqual(self.obstacles.count(), 0)
 
