@@ -288,24 +288,29 @@ class PlannerNodelet : public nodelet::Nodelet {
 
   Twist2 velocity() const { return have_odom_ ? velocity_ : last_cmd_; }
 
+  // The first lethal cell under the robot's body (the unpadded footprint) at `pose`, if any.
+  bool bodyOnLethal(const Pose2& pose, double* wx = nullptr, double* wy = nullptr) const {
+    for (const auto& c : costmap::footprintCells(costs_, costmap::placeFootprint(body_, pose.x, pose.y, pose.yaw)))
+      if (costs_.cost(c.first, c.second) == costmap::LETHAL_OBSTACLE) {
+        if (wx && wy) costs_.mapToWorld(c.first, c.second, *wx, *wy);
+        return true;
+      }
+    return false;
+  }
+
   // Turning in place at the recovery's speed for sim_time keeps the robot's body off lethal cells.
   bool rotationClear(const Pose2& pose) const {
     for (const Pose2& p : rollout_->simulate(pose, Twist2{0.0, rotate_speed_}))
-      for (const auto& c : costmap::footprintCells(costs_, costmap::placeFootprint(body_, p.x, p.y, p.yaw)))
-        if (costs_.cost(c.first, c.second) == costmap::LETHAL_OBSTACLE) return false;
+      if (bodyOnLethal(p)) return false;
     return true;
   }
 
   bool footprintInLethal(const Pose2& pose) const {
-    for (const auto& c : costmap::footprintCells(costs_, costmap::placeFootprint(body_, pose.x, pose.y, pose.yaw)))
-      if (costs_.cost(c.first, c.second) == costmap::LETHAL_OBSTACLE) {
-        double wx, wy;
-        costs_.mapToWorld(c.first, c.second, wx, wy);
-        NODELET_WARN_THROTTLE(2.0, "Planner: the robot at (%.2f, %.2f) touches the lethal cell at (%.2f, %.2f)",
-                              pose.x, pose.y, wx, wy);
-        return true;
-      }
-    return false;
+    double wx, wy;
+    if (!bodyOnLethal(pose, &wx, &wy)) return false;
+    NODELET_WARN_THROTTLE(2.0, "Planner: the robot at (%.2f, %.2f) touches the lethal cell at (%.2f, %.2f)", pose.x,
+                          pose.y, wx, wy);
+    return true;
   }
 
   void replan(const SupervisorInputs& in) {
