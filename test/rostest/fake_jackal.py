@@ -4,15 +4,15 @@
 (x, y, radius in odom) that lie within 5 m. /fake_jackal/sensors (std_msgs/Bool) switches the
 cloud off, to test the planner's stale-data stop."""
 import math
-import struct
 import threading
 
 import rospy
 import tf2_ros
 from geometry_msgs.msg import TransformStamped, Twist
 from nav_msgs.msg import Odometry
-from sensor_msgs.msg import PointCloud2, PointField
-from std_msgs.msg import Bool
+from sensor_msgs import point_cloud2
+from sensor_msgs.msg import PointCloud2
+from std_msgs.msg import Bool, Header
 
 
 class FakeJackal(object):
@@ -78,12 +78,7 @@ class FakeJackal(object):
                 bx, by = c * dx + s * dy, -s * dx + c * dy
                 for z in (0.1, 0.3, 0.5, 0.7, 0.9):
                     pts.append((bx, by, z - 0.4))
-        msg = PointCloud2(height=1, width=len(pts), point_step=12, row_step=12 * len(pts), is_dense=True)
-        msg.header.stamp, msg.header.frame_id = stamp, 'velodyne'
-        msg.fields = [PointField(name=n, offset=4 * i, datatype=PointField.FLOAT32, count=1)
-                      for i, n in enumerate('xyz')]
-        msg.data = b''.join(struct.pack('<3f', *p) for p in pts)
-        return msg
+        return point_cloud2.create_cloud_xyz32(Header(stamp=stamp, frame_id='velodyne'), pts)
 
     def run(self):
         rate, k = rospy.Rate(20), 0

@@ -4,7 +4,6 @@ them, in fused mode a footpath edge seen only by the camera is lethal while in l
 is not, empty camera rays clear, and bad input is reported without stopping the costmap."""
 import math
 import os
-import struct
 import sys
 import unittest
 
@@ -12,7 +11,9 @@ import rospy
 import rostest
 from diagnostic_msgs.msg import DiagnosticStatus
 from nav_msgs.msg import OccupancyGrid
-from sensor_msgs.msg import LaserScan, PointCloud2, PointField
+from sensor_msgs import point_cloud2
+from sensor_msgs.msg import LaserScan, PointCloud2
+from std_msgs.msg import Header
 from std_srvs.srv import Empty
 
 sys.path.insert(0, os.path.join(sys.argv[sys.argv.index('--source-dir') + 1], 'test', 'rostest'))
@@ -45,11 +46,7 @@ def velodyne_cloud(stamp, frame='velodyne'):
     pts = [(POLE[0] + dx, POLE[1] + dy, z - 0.4) for z in (0.2, 0.5, 0.8) for dx in (-0.02, 0.02)
            for dy in (-0.02, 0.02)]
     pts += [(x * 0.5, y * 0.5, -0.4) for x in range(1, 8) for y in range(-4, 5)]  # ground, z = 0
-    cloud = PointCloud2(height=1, width=len(pts), point_step=12, row_step=12 * len(pts), is_dense=True)
-    cloud.header.stamp, cloud.header.frame_id = stamp, frame
-    cloud.fields = [PointField(name=n, offset=4 * i, datatype=PointField.FLOAT32, count=1) for i, n in enumerate('xyz')]
-    cloud.data = b''.join(struct.pack('<3f', *p) for p in pts)
-    return cloud
+    return point_cloud2.create_cloud_xyz32(Header(stamp=stamp, frame_id=frame), pts)
 
 
 class CostmapTest(unittest.TestCase):
