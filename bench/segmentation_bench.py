@@ -51,13 +51,7 @@ def load_net(path, h, w):
 def time_model(path, h, w, threads, runs):
     """One model alone (used by ad-hoc checks)."""
     cv2.setNumThreads(threads)
-    net = cv2.dnn.readNetFromONNX(path)
-    net.setPreferableBackend(cv2.dnn.DNN_BACKEND_OPENCV)
-    net.setPreferableTarget(cv2.dnn.DNN_TARGET_CPU)
-    blob = np.random.default_rng(0).standard_normal((1, 3, h, w)).astype(np.float32)
-    for _ in range(3):
-        net.setInput(blob)
-        net.forward()
+    net, blob = load_net(path, h, w)
     times = []
     for _ in range(runs):
         net.setInput(blob)
