@@ -84,7 +84,7 @@ install(DIRECTORY launch config models DESTINATION ${CATKIN_PACKAGE_SHARE_DESTIN
 
 # The simulator (Python, sim/ and worlds/ in the source tree, run in the .venv that
 # scripts/setup_python.sh makes there): the installed sim_node finds the tree through this file.
-catkin_install_python(PROGRAMS scripts/sim_node scripts/make_dataset scripts/sim_screenshots.py
+catkin_install_python(PROGRAMS scripts/sim_node scripts/make_dataset scripts/sim_screenshots.py scripts/trial_runner
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/sim_source_dir "${PROJECT_SOURCE_DIR}")
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/sim_source_dir DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
@@ -140,7 +140,7 @@ if(CATKIN_ENABLE_TESTING)
     test/rostest/test_bad_input.py test/rostest/test_costmap.py test/rostest/test_planner.py test/rostest/test_unload.py
     test/rostest/test_footpath_nav_launch.py test/rostest/test_move_base_config.py
     test/rostest/test_nav_bad_config.py test/rostest/test_sim_topics.py test/rostest/test_time_jump.py test/rostest/test_closed_loop.py
-    test/rostest/test_sim_bag_costmap.py
+    test/rostest/test_sim_bag_costmap.py test/rostest/test_shipped_models.py
     test/rostest/fake_jackal.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   add_rostest(test/rostest/perception_chain.test)
   add_rostest(test/rostest/perception_nodes.test)
@@ -157,6 +157,8 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/rostest/time_jump.test)
   add_rostest(test/rostest/costmap_velodyne_scan.test)
   add_rostest(test/rostest/sim_bag_costmap.test)
+  add_rostest(test/rostest/shipped_models.test)
+  add_rostest(test/rostest/shipped_models.test ARGS bag:=indoor_glass environment:=indoor)
   add_rostest(test/rostest/closed_loop.test)
   add_rostest(test/rostest/closed_loop_lidar_only.test)
 endif()

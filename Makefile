@@ -11,7 +11,7 @@ ROS_ENV := source install/setup.bash
 BAG := rosbags/footpath_scene.bag
 DEMO_OUT ?= output/perception_demo
 
-.PHONY: setup sim-setup train-setup build testdata test demo bench sim-bench seg-bench sim-screenshots models clean
+.PHONY: setup sim-setup train-setup build testdata test demo demo-bag eval bench sim-bench seg-bench sim-screenshots models train-models clean
 
 setup:
 	bash scripts/setup_system.sh
@@ -51,8 +51,19 @@ test: build testdata train-setup
 	MUJOCO_GL=egl .venv/bin/python -m pytest -q -p no:cacheprovider test/sim
 	.venv/bin/python -m pytest -q -p no:cacheprovider test/training
 
-demo: build testdata
+# The main job: the simulated Jackal in outdoor_grass, perception + navigation in one manager,
+# fused mode, the shipped outdoor model, a goal relative to the start. One result line, PNGs.
+demo: build
+	$(ROS_ENV) && scripts/run_trial --world outdoor_grass --mode fused --out output/demo
+
+# The perception chain on the replayed procedural RealSense bag (the first stage's demo).
+demo-bag: build testdata
 	$(ROS_ENV) && bash scripts/run_perception_demo.sh $(BAG) $(DEMO_OUT)
+
+# The paper's experiment (docs/results.md); EVAL_ARGS="--worlds outdoor_grass --trials 1" for a subset.
+EVAL_ARGS ?=
+eval: build
+	$(ROS_ENV) && scripts/evaluate_navigation --out output/eval $(EVAL_ARGS)
 
 bench: build
 	$(ROS_ENV) && rosrun footpath_nav perception_bench
@@ -67,6 +78,10 @@ sim-bench: sim-setup
 # docs/images/sim/: a camera view and a top-down view of each scenario.
 sim-screenshots: sim-setup
 	MUJOCO_GL=egl .venv/bin/python scripts/sim_screenshots.py
+
+# Retrains the shipped models from scratch (hours on 2 cores; models/README.md).
+train-models: train-setup
+	bash scripts/train_shipped_models.sh all
 
 clean:
 	rm -rf build install log output $(BAG)

@@ -23,10 +23,11 @@
   <arg name="fps" default="15"/>
 
   <!-- segmentation -->
-  <arg name="model" default="$(find footpath_nav)/models/test/grey_vs_green.onnx"
-       doc="ONNX segmentation model"/>
-  <arg name="input_width" default="320"/>
-  <arg name="input_height" default="256"/>
+  <arg name="environment" default="outdoor" doc="outdoor | indoor: which shipped model (models/README.md)"/>
+  <arg name="model" default="$(find footpath_nav)/models/footpath_$(arg environment).onnx"
+       doc="ONNX segmentation model; input_width/height must be its export size"/>
+  <arg name="input_width" default="224" doc="the shipped models' export size"/>
+  <arg name="input_height" default="160"/>
   <arg name="footpath_class" default="1"/>
   <arg name="backend" default="default" doc="OpenCV DNN backend: default, opencv, cuda"/>
   <arg name="target" default="cpu" doc="OpenCV DNN target: cpu, opencl, cuda, cuda_fp16"/>
@@ -52,6 +53,7 @@
 
   <include file="$(find footpath_nav)/launch/perception.launch">
     <arg name="manager" value="/$(arg manager)"/>
+    <arg name="environment" value="$(arg environment)"/>
     <arg name="model" value="$(arg model)"/>
     <arg name="input_width" value="$(arg input_width)"/>
     <arg name="input_height" value="$(arg input_height)"/>

@@ -7,7 +7,10 @@
 <launch>
   <arg name="perception" default="true" doc="start the perception chain (camera -> footpath/scan)"/>
   <arg name="manager" default="" doc="nodelet manager for perception (e.g. the camera's)"/>
-  <arg name="model" default="$(find footpath_nav)/models/test/grey_vs_green.onnx"/>
+  <arg name="environment" default="outdoor" doc="outdoor | indoor: which shipped model"/>
+  <arg name="model" default="$(find footpath_nav)/models/footpath_$(arg environment).onnx"/>
+  <arg name="input_width" default="224"/>
+  <arg name="input_height" default="160"/>
   <arg name="image" default="/camera/color/image_raw"/>
   <arg name="points" default="/camera/depth_registered/points"/>
   <arg name="velodyne_points" default="/velodyne_points" doc="Jackal: /mid/points"/>
@@ -17,6 +20,8 @@
   <include if="$(arg perception)" file="$(find footpath_nav)/launch/perception.launch">
     <arg name="manager" value="$(arg manager)"/>
     <arg name="model" value="$(arg model)"/>
+    <arg name="input_width" value="$(arg input_width)"/>
+    <arg name="input_height" value="$(arg input_height)"/>
     <arg name="image" value="$(arg image)"/>
     <arg name="points" value="$(arg points)"/>
   </include>

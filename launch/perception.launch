@@ -3,10 +3,11 @@
      (e.g. the camera's, so the colour image and cloud are not copied either). -->
 <launch>
   <arg name="manager" default="" doc="nodelet manager to join; empty starts /perception_manager"/>
-  <arg name="model" default="$(find footpath_nav)/models/test/grey_vs_green.onnx"
-       doc="ONNX segmentation model (the stand-in test model until the trained models land)"/>
-  <arg name="input_width" default="320"/>
-  <arg name="input_height" default="256"/>
+  <arg name="environment" default="outdoor" doc="outdoor | indoor: which shipped model (models/README.md)"/>
+  <arg name="model" default="$(find footpath_nav)/models/footpath_$(arg environment).onnx"
+       doc="ONNX segmentation model; input_width/height must be its export size"/>
+  <arg name="input_width" default="224" doc="the shipped models' export size"/>
+  <arg name="input_height" default="160"/>
   <arg name="footpath_class" default="1"/>
   <arg name="threshold" default="0.5"/>
   <arg name="backend" default="default" doc="OpenCV DNN backend: default, opencv, cuda, ..."/>

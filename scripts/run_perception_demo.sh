@@ -123,7 +123,9 @@ master_up() { need_alive roscore "$LOGDIR/roscore.log"; rosparam get /run_id >/d
 wait_until 20 "roscore on port $PORT" master_up
 rosparam set /use_sim_time true
 
+# The procedural bag's scene is made for the hand-built stand-in model (models/test).
 start_bg launch "$LOGDIR/perception_launch.log" roslaunch --wait footpath_nav perception.launch \
+  model:="$(rospack find footpath_nav)/models/test/grey_vs_green.onnx" input_width:=320 input_height:=256 \
   ${LAUNCH_ARGS[@]+"${LAUNCH_ARGS[@]}"}
 nodelets_loaded() {
   need_alive launch "$LOGDIR/perception_launch.log"

@@ -190,7 +190,9 @@ master_up() { need_alive roscore "$LOGDIR/roscore.log"; rosparam get /run_id >/d
 wait_until 30 "roscore on port $PORT" master_up
 rosparam set /use_sim_time true
 
-start_bg perception "$LOGDIR/perception_launch.log" roslaunch --wait footpath_nav perception.launch
+# The procedural bag's scene is made for the hand-built stand-in model (models/test).
+start_bg perception "$LOGDIR/perception_launch.log" roslaunch --wait footpath_nav perception.launch \
+  model:="$(rospack find footpath_nav)/models/test/grey_vs_green.onnx" input_width:=320 input_height:=256
 start_bg navigation "$LOGDIR/navigation_launch.log" roslaunch --wait footpath_nav navigation.launch mode:=ss_only
 nodelets_loaded() {  # manager count
   need_alive perception "$LOGDIR/perception_launch.log"

@@ -12,12 +12,11 @@ sys.path.insert(0, ROOT)
 os.environ.setdefault("MUJOCO_GL", "egl")
 
 import cv2  # noqa: E402
-import mujoco  # noqa: E402
 import numpy as np  # noqa: E402
 
 from sim import known_scenarios, load_world  # noqa: E402
-from sim.camera import RGBDCamera  # noqa: E402
 from sim.core import Simulator  # noqa: E402
+from sim.topdown import TopDownView  # noqa: E402
 
 
 def main():
@@ -35,33 +34,14 @@ def main():
         cv2.imwrite(os.path.join(a.out, f"{name}_camera.jpg"), cv2.cvtColor(f["rgb"], cv2.COLOR_RGB2BGR),
                     [cv2.IMWRITE_JPEG_QUALITY, 85])
         sim.close()
-        # Top-down: fit the route, obstacles and surfaces in a 4:3 view.
-        pts = [p for s in w["surfaces"] for poly in s["polygons"] for p in poly] + list(w["route"])
-        pts += [o.get("pos") or o["p0"] for o in w["obstacles"]]
-        pts = np.array(pts)
-        lo, hi = pts.min(0) - 1.5, pts.max(0) + 1.5
-        c = (lo + hi) / 2
-        span = max((hi - lo)[0] / (4 / 3), (hi - lo)[1])
-        sim = Simulator(w, 640, 480, camera=False, lidar=False, noise=False)
-        cam_id = mujoco.mj_name2id(sim.m, mujoco.mjtObj.mjOBJ_CAMERA, "topdown")
-        fovy = sim.m.cam_fovy[cam_id]
-        height = span / 2 / np.tan(np.radians(fovy) / 2)
-        sim.m.cam_pos[cam_id] = [c[0], c[1], height]
-        mujoco.mj_forward(sim.m, sim.d)
-        top = RGBDCamera(sim.m, 640, 480, camera="topdown", noise=False, hide_groups=())
-        fr = top.render(sim.d, segmentation=False)
-        img = cv2.cvtColor(fr["rgb"], cv2.COLOR_RGB2BGR)
-        # Route (yellow) and goal (red) drawn over the view.
-        fx = (480 / 2) / np.tan(np.radians(fovy) / 2)
-
-        def px(x, y):
-            return int(round(320 + (x - c[0]) * fx / height)), int(round(240 - (y - c[1]) * fx / height))
+        top = TopDownView(w)
+        img = cv2.cvtColor(top.rgb, cv2.COLOR_RGB2BGR)
+        px = top.px
         route = [px(x, y) for x, y in w["route"]]
         cv2.polylines(img, [np.array(route, np.int32)], False, (0, 220, 255), 1, cv2.LINE_AA)
         cv2.circle(img, px(*w["goal"]), 6, (0, 0, 255), 2, cv2.LINE_AA)
         cv2.putText(img, name, (8, 22), cv2.FONT_HERSHEY_SIMPLEX, 0.6, (255, 255, 255), 2, cv2.LINE_AA)
         cv2.imwrite(os.path.join(a.out, f"{name}_top.jpg"), img, [cv2.IMWRITE_JPEG_QUALITY, 80])
-        top.close()
         print(f"sim_screenshots: {name}")
 
 

@@ -216,7 +216,8 @@ class Simulator:
         s = self.metrics.summary(self.t)
         s.update(t=round(self.t, 3), x=r.x, y=r.y, yaw=r.yaw,
                  corners=[dict(material=m, footpath=fp) for m, fp, _ in self.metrics.corner_surfaces],
-                 off_footpath=self.metrics.off_path, touching=self.touching)
+                 off_footpath=self.metrics.off_path, touching=self.touching,
+                 pedestrians=[[round(v, 3) for v in p.pose(self.t)[:2]] for p in self.peds])
         return s
 
     def close(self):

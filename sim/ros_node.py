@@ -19,7 +19,7 @@ from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import CameraInfo, Image, PointCloud2, PointField
 from std_msgs.msg import Header, String
 
-from .core import Simulator
+from .core import LABEL_FOOTPATH, Simulator
 from .mjcf import JACKAL
 from .world import WorldError, load_world
 
@@ -86,6 +86,11 @@ def static_transforms(stamp):
 def color_image(rgb, header):
     h, w = rgb.shape[:2]
     return Image(header=header, height=h, width=w, encoding="rgb8", is_bigendian=0, step=3 * w, data=rgb.tobytes())
+
+
+def mono8_image(mask, header):
+    h, w = mask.shape
+    return Image(header=header, height=h, width=w, encoding="mono8", is_bigendian=0, step=w, data=mask.tobytes())
 
 
 def depth_image(depth, header):
@@ -155,6 +160,7 @@ class SimNode:
         self.pub_odom = rospy.Publisher("/odom", Odometry, queue_size=10)
         self.pub_gt = rospy.Publisher("~ground_truth", String, queue_size=2)
         self.pub_gt_odom = rospy.Publisher("~ground_truth_odom", Odometry, queue_size=10)
+        self.pub_gt_mask = rospy.Publisher("~ground_truth_mask", Image, queue_size=2)
         self.tfb = tf2_ros.TransformBroadcaster()
         self.static_tfb = tf2_ros.StaticTransformBroadcaster()
         rospy.Subscriber("/cmd_vel", Twist, self._on_cmd, queue_size=1)
@@ -173,8 +179,11 @@ class SimNode:
         self.static_tfb.sendTransform(static_transforms(stamp))
 
     def _publish_camera(self, stamp):
-        f = self.sim.camera_frame(segmentation=False)  # labels are not published
+        want_labels = self.pub_gt_mask.get_num_connections() > 0  # the label pass only when asked
+        f = self.sim.camera_frame(segmentation=want_labels)
         h = Header(stamp=stamp, frame_id="camera_color_optical_frame")
+        if want_labels:
+            self.pub_gt_mask.publish(mono8_image(np.where(f["label"] == LABEL_FOOTPATH, 255, 0).astype(np.uint8), h))
         self.pub_img.publish(color_image(f["rgb"], h))
         self.pub_info.publish(self._camera_info(h))
         if self.pub_cloud.get_num_connections() > 0:

@@ -238,7 +238,8 @@ def _polygon_area(poly):
 
 
 def load_world(scenario, worlds_dir=WORLDS_DIR, seed=None, pedestrians=True):
-    """Scenario name or file -> validated world dict. seed randomises textures and lighting."""
+    """Scenario name or file -> validated world dict. seed randomises textures and lighting, the
+    start pose a little and the pedestrians' timing (randomize_appearance, randomize_trial)."""
     path = resolve(scenario, worlds_dir)
     with open(path) as f:
         text = f.read()
@@ -381,7 +382,22 @@ def parse_world(text, filename="<string>", seed=None, pedestrians=True):
     w["seed"] = seed
     if seed is not None:
         randomize_appearance(w, seed)
+        randomize_trial(w, seed)
     return w
+
+
+def randomize_trial(world, seed):
+    """What varies between the trials of one scenario besides appearance: the start pose
+    (+-0.15 m along and across the start heading, +-0.15 rad) and when each pedestrian sets off
+    (+0-3 s). The goal stays where it is in the world."""
+    rng = random.Random(seed * 7919 + 1)
+    x, y, yaw = world["start"]
+    a, b = rng.uniform(-0.15, 0.15), rng.uniform(-0.15, 0.15)
+    world["start"] = (x + a * math.cos(yaw) - b * math.sin(yaw), y + a * math.sin(yaw) + b * math.cos(yaw),
+                      yaw + rng.uniform(-0.15, 0.15))
+    for p in world["pedestrians"]:
+        p["delay"] = p["delay"] + rng.uniform(0.0, 3.0)
+    return world
 
 
 def randomize_appearance(world, seed):

@@ -1,0 +1,38 @@
+<!-- One trial of the paper's experiment: the simulator, the robot's nodelets (footpath_nav.launch,
+     one manager) and scripts/trial_runner, which sends the goal relative to the start, records
+     the ground truth and ends the launch. scripts/run_trial starts it on its own ROS master.
+
+       roslaunch -p 11999 footpath_nav trial.launch world:=outdoor_grass mode:=fused out:=/tmp/t -->
+<launch>
+  <arg name="world" default="outdoor_grass"/>
+  <arg name="mode" default="fused" doc="fused | lidar_only | ss_only"/>
+  <arg name="pedestrians" default="false"/>
+  <arg name="seed" default="0"/>
+  <arg name="randomize" default="false" doc="random textures and lighting by seed"/>
+  <arg name="environment" default="$(eval 'indoor' if arg('world').startswith('indoor') else 'outdoor')"
+       doc="which shipped segmentation model"/>
+  <arg name="model" default="$(find footpath_nav)/models/footpath_$(arg environment).onnx"/>
+  <arg name="input_width" default="224"/>
+  <arg name="input_height" default="160"/>
+  <arg name="out" doc="folder for trial.json, camera_strip.png"/>
+  <arg name="time_limit" default="150" doc="s of sim time after the goal"/>
+
+  <include file="$(find footpath_nav)/launch/sim.launch">
+    <arg name="world" value="$(arg world)"/>
+    <arg name="pedestrians" value="$(arg pedestrians)"/>
+    <arg name="seed" value="$(arg seed)"/>
+    <arg name="randomize" value="$(arg randomize)"/>
+    <arg name="trial_log" value="$(arg out)/sim_log.json"/>
+  </include>
+  <include file="$(find footpath_nav)/launch/footpath_nav.launch">
+    <arg name="mode" value="$(arg mode)"/>
+    <arg name="environment" value="$(arg environment)"/>
+    <arg name="model" value="$(arg model)"/>
+    <arg name="input_width" value="$(arg input_width)"/>
+    <arg name="input_height" value="$(arg input_height)"/>
+  </include>
+  <node pkg="footpath_nav" type="trial_runner" name="trial_runner" output="screen" required="true">
+    <param name="out" value="$(arg out)"/>
+    <param name="time_limit" value="$(arg time_limit)"/>
+  </node>
+</launch>

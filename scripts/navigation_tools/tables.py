@@ -1,0 +1,61 @@
+"""The paper's result tables from trial results: per scenario kind (outdoor, indoor), for each
+mode and pedestrian condition, success rate % and the average and SD of trial duration, unsafe
+time, collisions and assists (sample SD, n-1, as a table of 3 trials per cell would)."""
+import csv
+import math
+
+from .trial import MODES
+
+COLUMNS = ("world", "mode", "pedestrians", "seed", "success", "goal_reached", "duration", "unsafe_time",
+           "collisions", "assists", "route_progress", "end", "wall_s", "error")
+
+
+def mean_sd(values):
+    if not values:
+        return float("nan"), float("nan")
+    m = sum(values) / len(values)
+    if len(values) < 2:
+        return m, 0.0
+    return m, math.sqrt(sum((v - m) ** 2 for v in values) / (len(values) - 1))
+
+
+def cell(results):
+    """Statistics of the trials of one cell. Failed runs (error) count as failures."""
+    ok = [r for r in results if not r.get("error")]
+    stat = dict(n=len(results), success=100.0 * sum(bool(r.get("success")) for r in results) / max(1, len(results)))
+    for key in ("duration", "unsafe_time", "collisions", "assists"):
+        stat[key] = mean_sd([float(r.get(key) or 0.0) for r in ok])
+    return stat
+
+
+def tables_markdown(results):
+    """Markdown tables, one per kind present, rows = mode x pedestrians, as the paper's."""
+    out = []
+    for kind in ("outdoor", "indoor"):
+        rs = [r for r in results if r["world"].startswith(kind)]
+        if not rs:
+            continue
+        worlds = sorted({r["world"] for r in rs})
+        out.append("### %s (%s)\n" % (kind.capitalize(), ", ".join(worlds)))
+        out.append("| mode | pedestrians | trials | success % | duration s | unsafe time s | collisions | assists |")
+        out.append("|---|---|---|---|---|---|---|---|")
+        for mode in MODES:
+            for peds in (False, True):
+                c = [r for r in rs if r["mode"] == mode and bool(r["pedestrians"]) == peds]
+                if not c:
+                    continue
+                s = cell(c)
+                fmt = lambda k: "%.1f ± %.1f" % s[k]  # noqa: E731
+                out.append("| %s | %s | %d | %.1f | %s | %s | %s | %s |" % (
+                    mode, "yes" if peds else "no", s["n"], s["success"], fmt("duration"), fmt("unsafe_time"),
+                    fmt("collisions"), fmt("assists")))
+        out.append("")
+    return "\n".join(out)
+
+
+def write_csv(results, path):
+    with open(path, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=COLUMNS, extrasaction="ignore")
+        w.writeheader()
+        for r in results:
+            w.writerow({k: r.get(k, "") for k in COLUMNS})

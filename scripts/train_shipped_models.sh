@@ -1,0 +1,100 @@
+#!/usr/bin/env bash
+# Reproduces the shipped models/footpath_{outdoor,indoor}.onnx and every number of models/README.md:
+# the synthetic data sets, training, export (with its parity gate) and evaluation.
+#
+#   bash scripts/train_shipped_models.sh [datasets|train|export|evaluate|all] [outdoor|indoor|both]
+#
+# Work goes to $WORK (default output/shipped_models); models/ is written only by `export`.
+# Training is CPU-bound and long on 2 cores (about an hour per model): it runs at nice 10 with one
+# torch thread per model so that both models train side by side; a GPU is used when present.
+set -eo pipefail
+cd "$(dirname "$0")/.."
+STAGE=${1:-all}
+WHICH=${2:-both}
+WORK=${WORK:-output/shipped_models}
+CAMVID=${CAMVID:-../shared/data/camvid}
+H=${H:-160}
+W=${W:-224}
+DECODER=${DECODER:-64,32,16,16,8}
+THREADS=${THREADS:-1}
+OUTDOOR_EPOCHS=${OUTDOOR_EPOCHS:-15}   # ~136 steps per epoch (720 synthetic + 367 CamVid images)
+INDOOR_EPOCHS=${INDOOR_EPOCHS:-22}     # ~90 steps per epoch (720 synthetic images)
+TIME_LIMIT=${TIME_LIMIT:-100}          # minutes: a cap for a machine slower than planned
+CV='labels=4:1,11:ignore,*:0'   # CamVid: pavement = footpath, unlabelled ignored, all else background
+D=$WORK/datasets
+PY=.venv/bin/python
+export MUJOCO_GL=egl
+
+kinds() { case $WHICH in both) echo outdoor indoor;; outdoor|indoor) echo "$WHICH";; *) echo "unknown: $WHICH" >&2; exit 2;; esac; }
+
+datasets() {
+  # Training worlds (seeds 1, 2) and held-out test worlds (seeds 101, 102: other layouts, widths,
+  # materials, shadows, patches), and the seven scenarios with random textures (never trained on).
+  mk() { [ -f "$D/$1/splits.txt" ] || $PY scripts/make_dataset --out "$D/$1" "${@:2}"; }
+  mk outdoor_train --kind outdoor --count 800 --seed 1 --val-fraction 0.1
+  mk indoor_train --kind indoor --count 800 --seed 2 --val-fraction 0.1
+  mk outdoor_test --kind outdoor --count 240 --seed 101 --val-fraction 0
+  mk indoor_test --kind indoor --count 240 --seed 102 --val-fraction 0
+  mk outdoor_scenarios_test --kind scenarios --scenarios outdoor --count 200 --per-world 25 --seed 201 --val-fraction 0
+  mk indoor_scenarios_test --kind scenarios --scenarios indoor --count 210 --per-world 30 --seed 202 --val-fraction 0
+}
+
+train_args() {
+  case $1 in
+    outdoor) echo --data "$D/outdoor_train;split=train" --data "$CAMVID;split=train;$CV" \
+                  --val-data "$D/outdoor_train;split=val" --val-data "$CAMVID;split=val;$CV" \
+                  --epochs "$OUTDOOR_EPOCHS";;
+    indoor) echo --data "$D/indoor_train;split=train" --val-data "$D/indoor_train;split=val" \
+                 --epochs "$INDOOR_EPOCHS";;
+  esac
+}
+
+train() {
+  local pids=()
+  for k in $(kinds); do
+    # Word splitting of train_args is wanted (the specs hold no spaces).
+    # shellcheck disable=SC2046
+    nice -n 10 scripts/train_segmentation $(train_args "$k") --output "$WORK/$k" --height "$H" --width "$W" \
+      --decoder-channels "$DECODER" --batch-size 8 --lr 2e-3 --dice-weight 1.0 --seed 0 \
+      --threads "$THREADS" --time-limit "$TIME_LIMIT" --ckpt-every 50 --no-progress --resume auto > "$WORK/$k.train.out" 2>&1 &
+    pids+=($!)
+    echo "train_shipped_models: training $k (log $WORK/$k/train.log)"
+  done
+  for p in "${pids[@]}"; do wait "$p"; done
+}
+
+test_specs() {
+  case $1 in
+    outdoor) echo "$D/outdoor_test" "$D/outdoor_scenarios_test" "$CAMVID;split=val;$CV";;
+    indoor) echo "$D/indoor_test" "$D/indoor_scenarios_test";;
+  esac
+}
+
+export_models() {
+  # The last checkpoint, not the best on val (val does not select the model). The parity check
+  # runs on real camera images (CamVid val) for both models.
+  for k in $(kinds); do
+    scripts/export_onnx "$WORK/$k/last.pt" --output "models/footpath_$k.onnx" \
+      --parity-data "$CAMVID;split=val;$CV" --parity-images 16 --report "$WORK/$k.export.json"
+  done
+}
+
+evaluate() {
+  for k in $(kinds); do
+    for spec in $(test_specs "$k"); do
+      name=$(basename "${spec%%;*}"); [ "$name" = camvid ] && name=camvid_val
+      scripts/evaluate_segmentation --model "models/footpath_$k.onnx" --data "$spec" --quiet \
+        --json "$WORK/eval_${k}_on_$name.json" | tee "$WORK/eval_${k}_on_$name.txt"
+    done
+  done
+}
+
+mkdir -p "$WORK"
+case $STAGE in
+  datasets) datasets;;
+  train) train;;
+  export) export_models;;
+  evaluate) evaluate;;
+  all) datasets; train; export_models; evaluate;;
+  *) echo "usage: $0 [datasets|train|export|evaluate|all] [outdoor|indoor|both]" >&2; exit 2;;
+esac

@@ -1,0 +1,87 @@
+"""The trial tools without ROS: the paper's tables from trial results, the result line, the
+goal relative to the start, and the trajectory plot's colours on a made-up track."""
+import importlib.machinery
+import importlib.util
+import math
+import os
+
+import cv2
+import numpy as np
+import pytest
+
+from conftest import ROOT
+from navigation_tools.tables import cell, mean_sd, tables_markdown, write_csv
+from navigation_tools.trial import result_line
+
+
+def trial(world="outdoor_grass", mode="fused", peds=False, seed=0, **kw):
+    r = dict(world=world, mode=mode, pedestrians=peds, seed=seed, success=True, goal_reached=True, duration=60.0,
+             unsafe_time=0.0, collisions=0, assists=0, end="goal reached")
+    r.update(kw)
+    return r
+
+
+def test_mean_sd_is_the_sample_sd():
+    m, sd = mean_sd([1.0, 2.0, 3.0])
+    assert m == 2.0 and sd == pytest.approx(1.0)
+    assert mean_sd([5.0]) == (5.0, 0.0)
+
+
+def test_cell_counts_errors_as_failures_and_leaves_them_out_of_averages():
+    rs = [trial(duration=50.0), trial(success=False, duration=70.0, unsafe_time=4.0),
+          dict(world="outdoor_grass", mode="fused", pedestrians=False, seed=2, error="no trial.json")]
+    c = cell(rs)
+    assert c["n"] == 3
+    assert c["success"] == pytest.approx(100.0 / 3)
+    assert c["duration"][0] == pytest.approx(60.0)
+    assert c["unsafe_time"][0] == pytest.approx(2.0)
+
+
+def test_tables_split_outdoor_and_indoor_rows_per_mode_and_pedestrians(tmp_path):
+    rs = [trial(), trial(mode="lidar_only", success=False, unsafe_time=12.0),
+          trial(world="indoor_glass", mode="lidar_only", peds=True, success=False, collisions=1),
+          trial(world="indoor_glass", mode="fused", peds=True)]
+    md = tables_markdown(rs)
+    outdoor, indoor = md.split("### Indoor")
+    assert "| fused | no | 1 | 100.0 |" in outdoor and "| lidar_only | no | 1 | 0.0 |" in outdoor
+    assert "12.0 ± 0.0" in outdoor
+    assert "| lidar_only | yes | 1 | 0.0 |" in indoor and "| 1.0 ± 0.0 |" in indoor
+    write_csv(rs, str(tmp_path / "t.csv"))
+    lines = (tmp_path / "t.csv").read_text().splitlines()
+    assert lines[0].startswith("world,mode,pedestrians,seed,success") and len(lines) == 5
+
+
+def test_result_line_says_success_and_the_numbers():
+    line = result_line(trial(duration=72.94))
+    assert "outdoor_grass fused pedestrians=no seed=0: SUCCESS in 72.9 s, unsafe 0.0 s, collisions 0" in line
+    assert "ERROR" in result_line(dict(world="w", mode="fused", error="no trial.json"))
+
+
+def load_trial_runner():
+    loader = importlib.machinery.SourceFileLoader("trial_runner", os.path.join(ROOT, "scripts", "trial_runner"))
+    spec = importlib.util.spec_from_loader("trial_runner", loader)
+    mod = importlib.util.module_from_spec(spec)
+    loader.exec_module(mod)
+    return mod
+
+
+def test_goal_is_given_relative_to_the_start_pose():
+    tr = load_trial_runner()
+    # Start at (2, 1) facing +y; the goal 3 m ahead of it in the world is (2, 4): 3 m forward in odom.
+    gx, gy = tr.relative_goal(dict(goal=[2.0, 4.0], x=2.0, y=1.0, yaw=math.pi / 2))
+    assert (gx, gy) == pytest.approx((3.0, 0.0))
+    gx, gy = tr.relative_goal(dict(goal=[1.0, 1.0], x=2.0, y=1.0, yaw=math.pi / 2))
+    assert (gx, gy) == pytest.approx((0.0, 1.0))  # 1 m to the robot's left
+
+
+def test_trajectory_plot_colours_the_off_footpath_part_red(tmp_path):
+    from navigation_tools.plot import OFF, ON, trajectory_plot
+    track = [[0.1 * i, 0.2 * i, 0.0, 0.0, i >= 20, []] for i in range(40)]  # 8 m along x, off after 4 m
+    r = trial(track=track, success=False, unsafe_time=2.0)
+    path = trajectory_plot(r, str(tmp_path / "t.png"))
+    img = cv2.imread(path)
+    assert img.shape == (600, 800, 3)
+    near = lambda col: np.all(np.abs(img.astype(int) - col) < 30, axis=2)  # noqa: E731
+    assert near(ON).sum() > 50 and near(OFF).sum() > 50
+    # The red part lies to the right (larger x) of the green part.
+    assert np.nonzero(near(OFF))[1].mean() > np.nonzero(near(ON))[1].mean()
