@@ -50,6 +50,7 @@ test: build testdata train-setup
 	@grep -Eq '^Summary: [1-9][0-9]* tests' build/test-summary.txt || { echo "make test: no test ran"; exit 1; }
 	MUJOCO_GL=egl .venv/bin/python -m pytest -q -p no:cacheprovider test/sim
 	.venv/bin/python -m pytest -q -p no:cacheprovider test/training
+	MUJOCO_GL=egl .venv/bin/python -m pytest -q -p no:cacheprovider test/navigation
 
 # The main job: the simulated Jackal in outdoor_grass, perception + navigation in one manager,
 # fused mode, the shipped outdoor model, a goal relative to the start. One result line, PNGs.

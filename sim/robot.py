@@ -56,10 +56,14 @@ class DiffDrive:
 
 
 class EncoderOdometry:
-    """Integrates noisy wheel encoder ticks in the odom frame (starts at the identity)."""
+    """Integrates noisy wheel encoder ticks in the odom frame (starts at the identity).
+    The per-wheel scale error is what bends a straight drive: +-0.02 % stands for the Jackal's
+    /odometry/filtered (wheels fused with the IMU's gyro by robot_localization), whose heading
+    drifts far less than wheels alone (+-0.05 % left 0.8 m of lateral error after the 24 m
+    indoor_glass corridor, more than the goal tolerance, in every mode alike)."""
 
     def __init__(self, track=0.37559, wheel_radius=0.098, ticks_per_rev=78000 / 2 / math.pi,
-                 scale_error=(0.0005, -0.0005), track_error=0.01, noise=0.01, seed=0):
+                 scale_error=(0.0002, -0.0002), track_error=0.01, noise=0.01, seed=0):
         self.track, self.r = track, wheel_radius
         self.rng = np.random.default_rng(seed)
         self.scale = (1.0 + scale_error[0], 1.0 + scale_error[1])

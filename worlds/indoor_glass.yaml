@@ -1,6 +1,8 @@
-# A corridor with glass walls and glass doors: the LiDAR sees only their frames.
+# A corridor with glass walls and a frameless glass door: the LiDAR sees only the walls' frames,
+# and nothing at all of the door leaf that stands half closed across the corridor (the paper's
+# LiDAR-only failure); the camera sees the glass.
 name: indoor_glass
-description: corridor with glass walls and open glass doors
+description: corridor with glass walls and a half-closed frameless glass door
 kind: indoor
 ground: floor
 size: 40
@@ -14,8 +16,8 @@ obstacles:
   - {type: glass, from: [6.1, 1.4], to: [14, 1.4]}        # glass wall on the left
   - {type: glass, from: [14.1, 1.4], to: [15.0, 1.4]}
   - {type: wall, from: [15.1, 1.4], to: [27, 1.4]}
-  - {type: glass, from: [18, -1.35], to: [18, -0.45]}     # an open glass door leaf (half width)
-  - {type: glass, from: [18, 1.35], to: [18, 0.45]}       # and its partner
+  - {type: glass, from: [18, -1.35], to: [18, 0.15], frame: false}  # door leaf, half closed, frameless
+  - {type: glass, from: [18.05, 1.33], to: [18.85, 1.33], frame: false}  # its partner, open against the wall
   - {type: wall, from: [6.1, 6], to: [14, 6]}             # the room behind the glass wall
   - {type: wall, from: [6.1, 1.45], to: [6.1, 6]}
   - {type: wall, from: [14, 1.45], to: [14, 6]}

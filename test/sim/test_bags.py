@@ -54,6 +54,7 @@ def check_bag(path, seconds, cloud_rate, lidar_rate, max_mb=12.0):
         "/velodyne_points": ("sensor_msgs/PointCloud2", int(seconds * lidar_rate + 1e-9) + 1),
         "/footpath_sim/ground_truth": ("std_msgs/String", n_cam),
         "/footpath_sim/ground_truth_odom": ("nav_msgs/Odometry", n_cam),
+        "/footpath_sim/ground_truth_mask": ("sensor_msgs/Image", n_cam),
     }
     assert topics == expect
     clock = []
@@ -87,6 +88,10 @@ def check_bag(path, seconds, cloud_rate, lidar_rate, max_mb=12.0):
             assert msg.header.frame_id == "camera_color_optical_frame"
         if topic == "/camera/color/image_raw":
             assert (msg.width, msg.height, msg.encoding, msg.step, len(msg.data)) == (W, H, "rgb8", 3 * W, 3 * W * H)
+        elif topic == "/footpath_sim/ground_truth_mask":
+            assert (msg.width, msg.height, msg.encoding, len(msg.data)) == (W, H, "mono8", W * H)
+            m = np.frombuffer(msg.data, np.uint8)
+            assert set(np.unique(m)) <= {0, 255} and 0.05 < (m == 255).mean() < 0.95  # the path ahead
         elif topic == "/camera/aligned_depth_to_color/image_raw":
             assert (msg.width, msg.height, msg.encoding, len(msg.data)) == (W, H, "16UC1", 2 * W * H)
             mm = np.frombuffer(msg.data, np.uint16)
