@@ -2,7 +2,7 @@
 # Reproduces the shipped models/footpath_{outdoor,indoor}.onnx and every number of models/README.md:
 # the synthetic data sets, training, export (with its parity gate) and evaluation.
 #
-#   bash scripts/train_shipped_models.sh [datasets|train|export|evaluate|all] [outdoor|indoor|both]
+#   bash scripts/train_shipped_models.sh [datasets|train|finetune|export|evaluate|all] [outdoor|indoor|both]
 #
 # Work goes to $WORK (default output/shipped_models); models/ is written only by `export`.
 # Training is CPU-bound and long on 2 cores (about an hour per model): it runs at nice 10 with one
@@ -63,6 +63,18 @@ train() {
   for p in "${pids[@]}"; do wait "$p"; done
 }
 
+# Stage 2 of the outdoor model: the synthetic + CamVid run learnt the synthetic paths and almost
+# none of CamVid's pavement (val IoU 0.04: 367 real images drowned among the synthetic ones), so
+# it is fine-tuned from its weights with CamVid three times over (fresh optimizer and schedule).
+finetune() {
+  nice -n 10 scripts/train_segmentation --init-from "$WORK/outdoor/last.pt" \
+    --data "$D/outdoor_train;split=train" --data "$CAMVID;split=train;$CV" --data "$CAMVID;split=train;$CV" \
+    --data "$CAMVID;split=train;$CV" --val-data "$D/outdoor_train;split=val" --val-data "$CAMVID;split=val;$CV" \
+    --output "$WORK/outdoor_ft" --height "$H" --width "$W" --decoder-channels "$DECODER" --epochs "${FT_EPOCHS:-3}" \
+    --batch-size 8 --lr 1e-3 --warmup-steps 20 --dice-weight 1.0 --seed 1 --threads "$THREADS" \
+    --time-limit "$TIME_LIMIT" --ckpt-every 50 --no-progress --resume auto > "$WORK/outdoor_ft.train.out" 2>&1
+}
+
 test_specs() {
   case $1 in
     outdoor) echo "$D/outdoor_test" "$D/outdoor_scenarios_test" "$CAMVID;split=val;$CV";;
@@ -74,7 +86,8 @@ export_models() {
   # The last checkpoint, not the best on val (val does not select the model). The parity check
   # runs on real camera images (CamVid val) for both models.
   for k in $(kinds); do
-    scripts/export_onnx "$WORK/$k/last.pt" --output "models/footpath_$k.onnx" \
+    ckpt=$WORK/$k/last.pt; [ "$k" = outdoor ] && ckpt=$WORK/outdoor_ft/last.pt
+    scripts/export_onnx "$ckpt" --output "models/footpath_$k.onnx" \
       --parity-data "$CAMVID;split=val;$CV" --parity-images 16 --report "$WORK/$k.export.json"
   done
 }
@@ -93,8 +106,9 @@ mkdir -p "$WORK"
 case $STAGE in
   datasets) datasets;;
   train) train;;
+  finetune) finetune;;
   export) export_models;;
   evaluate) evaluate;;
-  all) datasets; train; export_models; evaluate;;
-  *) echo "usage: $0 [datasets|train|export|evaluate|all] [outdoor|indoor|both]" >&2; exit 2;;
+  all) datasets; train; finetune; export_models; evaluate;;
+  *) echo "usage: $0 [datasets|train|finetune|export|evaluate|all] [outdoor|indoor|both]" >&2; exit 2;;
 esac

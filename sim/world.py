@@ -379,11 +379,24 @@ def parse_world(text, filename="<string>", seed=None, pedestrians=True):
             radius=c.number(p, "radius", 0.25, 0.1, 1, where)))
     if not pedestrians:
         w["pedestrians"] = []
+    grow_to_contents(w)
     w["seed"] = seed
     if seed is not None:
         randomize_appearance(w, seed)
         randomize_trial(w, seed)
     return w
+
+
+def grow_to_contents(world, margin=12.0):
+    """The ground plane (and the ground-truth raster) is world["size"] square about the origin; a
+    size smaller than the world's contents left the far end of a route with no ground under it
+    (no floor labelled footpath, nothing for the depth camera). Grow it to the contents + margin."""
+    pts = [p for s in world["surfaces"] for poly in s["polygons"] for p in poly] + list(world["route"])
+    pts += [o[k] for o in world["obstacles"] for k in ("pos", "p0", "p1") if o.get(k) is not None]
+    pts += [p for ped in world["pedestrians"] for p in ped["waypoints"]]
+    extent = max(max(abs(float(c)) for c in p[:2]) for p in pts) if pts else 0.0
+    world["size"] = max(world["size"], 2.0 * (extent + margin))
+    return world
 
 
 def randomize_trial(world, seed):

@@ -60,6 +60,9 @@ def parse_args(argv):
     ap.add_argument("--time-limit", type=float, default=None, metavar="MIN",
                     help="stop (with a checkpoint) after this many minutes of this run")
     ap.add_argument("--resume", default=None, metavar="CKPT", help="checkpoint to continue from, or 'auto'")
+    ap.add_argument("--init-from", default=None, metavar="CKPT",
+                    help="start from this checkpoint's weights with a fresh optimizer and schedule (fine-tuning "
+                         "on other data); ignored when the run resumes")
     ap.add_argument("--ckpt-every", type=int, default=100, metavar="STEPS")
     ap.add_argument("--device", default="auto", help="auto (cuda when available), cpu, cuda, cuda:1, ...")
     ap.add_argument("--threads", type=int, default=0, help="torch CPU threads (0: torch's default)")
@@ -225,14 +228,19 @@ def main(argv=None):
         resume = os.path.join(args.output, "last.pt")
         if not os.path.exists(resume):
             resume = None
-    if resume:
-        ckpt = torch.load(resume, map_location=device)
+    start_from = resume or args.init_from
+    if start_from:
+        ckpt = torch.load(start_from, map_location=device)
         for key in ("decoder_channels", "input_height", "input_width", "encoder"):
             if ckpt["config"].get(key) != config[key]:
-                say("error: --resume %s was trained with %s=%s, this run has %s", resume, key,
+                say("error: %s was trained with %s=%s, this run has %s", start_from, key,
                     ckpt["config"].get(key), config[key])
                 return 2
         model.load_state_dict(ckpt["model"])
+        if not resume:
+            say("initialised from the weights of %s (step %d there); fresh optimizer and schedule",
+                start_from, ckpt["step"])
+    if resume:
         opt.load_state_dict(ckpt["optimizer"])
         sched.load_state_dict(ckpt["scheduler"])
         step, best_iou, history = ckpt["step"], ckpt.get("best_iou", -1.0), ckpt.get("history", [])
