@@ -28,9 +28,10 @@ def result_line(r):
 
 
 def run_trial(world, mode, out, pedestrians=False, seed=0, time_limit=150.0, randomize=None, wall_limit=None,
-              quiet=True):
+              model=None):
     """Runs one trial into folder out and returns its result dict (trial.json plus the settings).
-    randomize defaults to seed != 0 (seed 0 is the scenario as written)."""
+    randomize defaults to seed != 0 (seed 0 is the scenario as written). model: (onnx path,
+    width, height) instead of the shipped model of the world's kind."""
     os.makedirs(out, exist_ok=True)
     if randomize is None:
         randomize = seed != 0
@@ -41,6 +42,8 @@ def run_trial(world, mode, out, pedestrians=False, seed=0, time_limit=150.0, ran
            "pedestrians:=" + str(bool(pedestrians)).lower(), "seed:=%d" % seed,
            "randomize:=" + str(bool(randomize)).lower(), "out:=" + os.path.abspath(out),
            "time_limit:=%g" % time_limit]
+    if model:
+        cmd += ["model:=" + os.path.abspath(model[0]), "input_width:=%d" % model[1], "input_height:=%d" % model[2]]
     for f in ("trial.json", "camera_strip.png", "sim_log.json"):
         if os.path.exists(os.path.join(out, f)):
             os.remove(os.path.join(out, f))
@@ -61,7 +64,7 @@ def run_trial(world, mode, out, pedestrians=False, seed=0, time_limit=150.0, ran
                     os.killpg(p.pid, signal.SIGKILL)
                     p.wait()
     r = dict(world=world, mode=mode, pedestrians=bool(pedestrians), seed=seed, randomize=bool(randomize),
-             wall_s=round(time.time() - t0, 1))
+             model=model[0] if model else "shipped", wall_s=round(time.time() - t0, 1))
     path = os.path.join(out, "trial.json")
     if not os.path.exists(path):
         r["error"] = "no trial.json after %.0f s (see %s)" % (r["wall_s"], os.path.join(out, "launch.log"))
