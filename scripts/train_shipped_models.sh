@@ -33,6 +33,8 @@ datasets() {
   mk() { [ -f "$D/$1/splits.txt" ] || $PY scripts/make_dataset --out "$D/$1" "${@:2}"; }
   mk outdoor_train --kind outdoor --count 800 --seed 1 --val-fraction 0.1
   mk indoor_train --kind indoor --count 800 --seed 2 --val-fraction 0.1
+  # Glass leaves across the corridor (three per world, half frameless): stage 2 of the indoor model.
+  mk indoor_glass_train --kind indoor --count 480 --seed 3 --glass-doors 3 --val-fraction 0.1
   mk outdoor_test --kind outdoor --count 240 --seed 101 --val-fraction 0
   mk indoor_test --kind indoor --count 240 --seed 102 --val-fraction 0
   mk outdoor_scenarios_test --kind scenarios --scenarios outdoor --count 200 --per-world 25 --seed 201 --val-fraction 0
@@ -66,13 +68,30 @@ train() {
 # Stage 2 of the outdoor model: the synthetic + CamVid run learnt the synthetic paths and almost
 # none of CamVid's pavement (val IoU 0.04: 367 real images drowned among the synthetic ones), so
 # it is fine-tuned from its weights with CamVid three times over (fresh optimizer and schedule).
+# Stage 2 of the indoor model: stage 1 never saw a pane across the corridor (random worlds had
+# glass side walls only) and labelled the floor seen through indoor_glass's door leaf footpath, so
+# the robot drove into it; it is fine-tuned with the glass-door set added.
+finetune_args() {
+  case $1 in
+    outdoor) echo --init-from "$WORK/outdoor/last.pt" \
+                  --data "$D/outdoor_train;split=train" --data "$CAMVID;split=train;$CV" \
+                  --data "$CAMVID;split=train;$CV" --data "$CAMVID;split=train;$CV" \
+                  --val-data "$D/outdoor_train;split=val" --val-data "$CAMVID;split=val;$CV" \
+                  --epochs "${FT_EPOCHS:-3}";;
+    indoor) echo --init-from "$WORK/indoor/last.pt" \
+                 --data "$D/indoor_train;split=train" --data "$D/indoor_glass_train;split=train" \
+                 --val-data "$D/indoor_train;split=val" --val-data "$D/indoor_glass_train;split=val" \
+                 --epochs "${INDOOR_FT_EPOCHS:-6}";;
+  esac
+}
+
 finetune() {
-  nice -n 10 scripts/train_segmentation --init-from "$WORK/outdoor/last.pt" \
-    --data "$D/outdoor_train;split=train" --data "$CAMVID;split=train;$CV" --data "$CAMVID;split=train;$CV" \
-    --data "$CAMVID;split=train;$CV" --val-data "$D/outdoor_train;split=val" --val-data "$CAMVID;split=val;$CV" \
-    --output "$WORK/outdoor_ft" --height "$H" --width "$W" --decoder-channels "$DECODER" --epochs "${FT_EPOCHS:-3}" \
-    --batch-size 8 --lr 1e-3 --warmup-steps 20 --dice-weight 1.0 --seed 1 --threads "$THREADS" \
-    --time-limit "$TIME_LIMIT" --ckpt-every 50 --no-progress --resume auto > "$WORK/outdoor_ft.train.out" 2>&1
+  for k in $(kinds); do
+    # shellcheck disable=SC2046
+    nice -n 10 scripts/train_segmentation $(finetune_args "$k") --output "$WORK/${k}_ft" --height "$H" --width "$W" \
+      --decoder-channels "$DECODER" --batch-size 8 --lr 1e-3 --warmup-steps 20 --dice-weight 1.0 --seed 1 \
+      --threads "$THREADS" --time-limit "$TIME_LIMIT" --ckpt-every 50 --no-progress --resume auto > "$WORK/${k}_ft.train.out" 2>&1
+  done
 }
 
 test_specs() {
@@ -86,7 +105,7 @@ export_models() {
   # The last checkpoint, not the best on val (val does not select the model). The parity check
   # runs on real camera images (CamVid val) for both models.
   for k in $(kinds); do
-    ckpt=$WORK/$k/last.pt; [ "$k" = outdoor ] && ckpt=$WORK/outdoor_ft/last.pt
+    ckpt=$WORK/${k}_ft/last.pt
     scripts/export_onnx "$ckpt" --output "models/footpath_$k.onnx" \
       --parity-data "$CAMVID;split=val;$CV" --parity-images 16 --report "$WORK/$k.export.json"
   done

@@ -429,8 +429,27 @@ def randomize_appearance(world, seed):
     return world
 
 
-def random_world(kind, seed):
-    """A wholly random world (layout, widths, materials) for training data."""
+def _add_glass_doors(w, pts, width, count, rng):
+    """Leaves across the corridor from one wall, covering 35-70 % of its width (a gap stays)."""
+    for _ in range(count):
+        i = rng.randrange(1, len(pts) - 1)
+        (x0, y0), (x1, y1) = pts[i], pts[i + 1]
+        d = math.dist(pts[i], pts[i + 1])
+        t = rng.uniform(0.2, 0.8)
+        cx, cy = x0 + t * (x1 - x0), y0 + t * (y1 - y0)
+        nx, ny = -(y1 - y0) / d, (x1 - x0) / d
+        side = rng.choice([-1, 1])
+        a = side * width / 2
+        b = a - side * width * rng.uniform(0.35, 0.7)
+        w["obstacles"].append(dict(type="glass", p0=(cx + nx * a, cy + ny * a), p1=(cx + nx * b, cy + ny * b),
+                                   height=2.2, thickness=0.02, material="glass", frame=rng.random() < 0.5))
+
+
+def random_world(kind, seed, glass_doors=0):
+    """A wholly random world (layout, widths, materials) for training data. glass_doors (indoor):
+    that many glass leaves standing part-way across the corridor, half of them frameless (what
+    indoor_glass's door is like; side walls alone never teach that a pane across the floor is
+    not floor). They draw from their own generator, so worlds without them are unchanged."""
     rng = random.Random(seed)
     w = dict(file=f"<random {kind} {seed}>", name=f"random_{kind}_{seed}", description="random",
              kind=kind, size=60.0, start=(0.0, 0.0, 0.0), goal_tolerance=0.5, pedestrians=[],
@@ -489,6 +508,8 @@ def random_world(kind, seed):
                              plant=("plant", (0.3, 0.0, 0.6)))[o["type"]]
             o["material"], o["size"] = mat, size
         o["line"] = 0
+    if kind == "indoor" and glass_doors > 0:
+        _add_glass_doors(w, pts, width, glass_doors, random.Random(seed * 31 + 7))
     w["route"] = pts[1:]
     w["goal"] = pts[-1]
     w["goal_relative"] = (math.dist(pts[1], pts[-1]), 0.0)

@@ -1,13 +1,12 @@
 """The trial tools without ROS: the paper's tables from trial results, the result line, the
 goal relative to the start, and the trajectory plot's colours on a made-up track."""
-import importlib.machinery
-import importlib.util
 import math
 import os
 
 import cv2
 import numpy as np
 import pytest
+from script_module import load_script
 
 from conftest import ROOT
 from navigation_tools.tables import cell, mean_sd, tables_markdown, write_csv
@@ -58,11 +57,7 @@ def test_result_line_says_success_and_the_numbers():
 
 
 def load_trial_runner():
-    loader = importlib.machinery.SourceFileLoader("trial_runner", os.path.join(ROOT, "scripts", "trial_runner"))
-    spec = importlib.util.spec_from_loader("trial_runner", loader)
-    mod = importlib.util.module_from_spec(spec)
-    loader.exec_module(mod)
-    return mod
+    return load_script("trial_runner")
 
 
 def test_goal_is_given_relative_to_the_start_pose():

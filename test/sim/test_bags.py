@@ -2,13 +2,12 @@
 sizes and consistent sim-time stamps (a short one is generated here; rosbags/sim_*.bag, when
 present, are checked too)."""
 import glob
-import importlib.machinery
-import importlib.util
 import json
 import os
 
 import numpy as np
 import pytest
+from script_module import load_script
 
 rosbag = pytest.importorskip("rosbag")
 
@@ -17,12 +16,7 @@ W, H = 424, 240
 
 
 def _load_script():
-    path = os.path.join(ROOT, "scripts", "make_sim_bags")
-    loader = importlib.machinery.SourceFileLoader("make_sim_bags", path)
-    spec = importlib.util.spec_from_loader("make_sim_bags", loader)
-    mod = importlib.util.module_from_spec(spec)
-    loader.exec_module(mod)
-    return mod
+    return load_script("make_sim_bags")
 
 
 @pytest.fixture(scope="module")

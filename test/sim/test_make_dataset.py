@@ -1,7 +1,5 @@
 """scripts/make_dataset: image/mask pairs in the training tools' folder format, the mask the
 segmentation pass's footpath, deterministic by seed, and the scenario filter of the test sets."""
-import importlib.machinery
-import importlib.util
 import os
 import subprocess
 import sys
@@ -9,17 +7,14 @@ import sys
 import cv2
 import numpy as np
 import pytest
+from script_module import load_script
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 SCRIPT = os.path.join(ROOT, "scripts", "make_dataset")
 
 
 def load():
-    loader = importlib.machinery.SourceFileLoader("make_dataset", SCRIPT)
-    spec = importlib.util.spec_from_loader("make_dataset", loader)
-    mod = importlib.util.module_from_spec(spec)
-    loader.exec_module(mod)
-    return mod
+    return load_script("make_dataset")
 
 
 def test_scenario_filter_by_kind_and_name():

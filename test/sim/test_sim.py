@@ -287,3 +287,34 @@ def test_randomisation_is_deterministic():
     a, b, c = load_world("outdoor_grass", seed=5), load_world("outdoor_grass", seed=5), load_world("outdoor_grass", seed=6)
     assert a["materials"] == b["materials"] and a["sun"] == b["sun"]
     assert a["materials"] != c["materials"]
+
+
+def test_random_indoor_glass_doors_stand_across_the_corridor():
+    """make_dataset --glass-doors: leaves part-way across the corridor that the camera sees and
+    labels background; without them the world is the same as before (old data sets reproduce)."""
+    from sim.world import random_world
+    for seed in range(4):
+        plain, doors = random_world("indoor", seed), random_world("indoor", seed, glass_doors=3)
+        added = doors["obstacles"][len(plain["obstacles"]):]
+        assert doors["obstacles"][:len(plain["obstacles"])] == plain["obstacles"]
+        assert random_world("indoor", seed, glass_doors=0) == plain
+        assert len(added) == 3 and all(o["type"] == "glass" for o in added)
+        route = doors["route"]
+        for o in added:
+            c = np.add(o["p0"], o["p1"]) / 2
+            # On the route (within the corridor), shorter than the corridor is wide: a gap stays.
+            d = min(np.linalg.norm(np.cross(np.subtract(b, a), np.subtract(a, c))) / math.dist(a, b)
+                    for a, b in zip(route[:-1], route[1:]))
+            assert d < 1.8
+            assert 0.3 < math.dist(o["p0"], o["p1"]) < 0.75 * 3.5
+    w = random_world("indoor", 0, glass_doors=1)
+    o = w["obstacles"][-1]
+    c = np.add(o["p0"], o["p1"]) / 2
+    along = math.atan2(o["p1"][1] - o["p0"][1], o["p1"][0] - o["p0"][0]) + math.pi / 2
+    sim = Simulator(w, noise=False)
+    sim.set_robot_pose(c[0] - 1.5 * math.cos(along), c[1] - 1.5 * math.sin(along), along)
+    f = sim.camera_frame()
+    seen = np.isin(f["geom"], [i for i, k in enumerate(sim.geom_kind) if k == "glass"])
+    assert seen.mean() > 0.1
+    assert np.all(f["label"][seen] != LABEL_FOOTPATH)
+    sim.close()
