@@ -15,6 +15,9 @@
   <arg name="threads" default="2"/>
   <arg name="image" default="/camera/color/image_raw"/>
   <arg name="points" default="/camera/depth_registered/points"/>
+  <arg name="camera_info" default="/camera/color/camera_info"
+       doc="intrinsics of the cloud's pixels, for putting background pixels without depth (glass) on the ground"/>
+  <arg name="fill_holes_on_ground" default="true"/>
   <arg name="approximate_sync" default="false"/>
   <arg name="scan_frame" default="base_link"/>
   <arg name="min_height" default="-0.2" doc="height band of the scan in scan_frame, metres"/>
@@ -49,7 +52,10 @@
           type="$(eval 'mask_to_cloud_node' if arg('standalone') else 'nodelet')"
           args="$(eval '' if arg('standalone') else 'load footpath_nav/MaskToCloud ' + arg('manager_name'))" output="screen">
       <remap from="points" to="$(arg points)"/>
+      <remap from="camera_info" to="$(arg camera_info)"/>
       <param name="approximate_sync" value="$(arg approximate_sync)"/>
+      <param name="fill_holes_on_ground" value="$(arg fill_holes_on_ground)"/>
+      <param name="ground_frame" value="$(arg scan_frame)"/>
       <param name="queue_size" value="5"/>
     </node>
 

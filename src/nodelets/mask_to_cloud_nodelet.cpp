@@ -1,7 +1,12 @@
 // footpath_nav/MaskToCloud: footpath mask + registered organized cloud -> obstacle_points
-// (background pixels) and footpath_points (footpath pixels).
+// (background pixels) and footpath_points (footpath pixels). With fill_holes_on_ground, background
+// pixels without depth go where their rays meet the ground (glass, see ground_ray_fill.h), which
+// needs camera_info (the intrinsics) and tf from ground_frame to the cloud's frame.
 #include <atomic>
+#include <memory>
 #include <mutex>
+#include <stdexcept>
+#include <string>
 
 #include <message_filters/subscriber.h>
 #include <message_filters/sync_policies/approximate_time.h>
@@ -10,15 +15,20 @@
 #include <nodelet/nodelet.h>
 #include <ros/ros.h>
 #include <pluginlib/class_list_macros.hpp>
+#include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
 #include <sensor_msgs/PointCloud2.h>
 #include <sensor_msgs/image_encodings.h>
+#include <tf2_eigen/tf2_eigen.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
 
 #include "footpath_nav/perception/mask_cloud_splitter.h"
 #include "footpath_nav/ros/point_cloud2_view.h"
 
 namespace footpath_nav {
 
+using sensor_msgs::CameraInfo;
 using sensor_msgs::Image;
 using sensor_msgs::PointCloud2;
 
@@ -33,6 +43,20 @@ class MaskToCloudNodelet : public nodelet::Nodelet {
     pnh.param("queue_size", queue_size_, 5);
     pnh.param("approximate_sync", approximate_, false);
     pnh.param("unmatched_warning_time", unmatched_warning_time_, 5.0);
+    pnh.param("fill_holes_on_ground", fill_holes_, true);
+    pnh.param("ground_frame", ground_frame_, std::string("base_link"));
+    pnh.param("ground_height", ground_height_, 0.0);
+    pnh.param("fill_range", fill_range_, 5.0);
+    if (fill_holes_ && !(fill_range_ > 0)) {
+      NODELET_FATAL("MaskToCloud: bad parameter: fill_range must be > 0 m (got %.3f; it is how far from the "
+                    "camera a hole pixel's ground point may be, e.g. the costmap's obstacle_range); nothing will "
+                    "be published", fill_range_);
+      return;
+    }
+    if (fill_holes_) {
+      tf_buffer_ = std::make_shared<tf2_ros::Buffer>();
+      tf_listener_ = std::make_shared<tf2_ros::TransformListener>(*tf_buffer_);
+    }
 
     if (approximate_) {
       approximate_sync_ = std::make_unique<message_filters::Synchronizer<ApproximatePolicy>>(
@@ -59,11 +83,13 @@ class MaskToCloudNodelet : public nodelet::Nodelet {
     if (obstacle_pub_.getNumSubscribers() == 0 && footpath_pub_.getNumSubscribers() == 0) {
       mask_sub_.unsubscribe();
       points_sub_.unsubscribe();
+      info_sub_.shutdown();
       subscribed_ = false;
     } else if (!subscribed_) {
       ros::NodeHandle& nh = getNodeHandle();
       mask_sub_.subscribe(nh, "mask", queue_size_);
       points_sub_.subscribe(nh, "points", queue_size_);
+      if (fill_holes_) info_sub_ = nh.subscribe("camera_info", 1, &MaskToCloudNodelet::infoCb, this);
       subscribed_ = true;
       last_pair_wall_ = ros::WallTime::now();
       masks_ = clouds_ = 0;
@@ -94,6 +120,44 @@ class MaskToCloudNodelet : public nodelet::Nodelet {
     masks_ = clouds_ = 0;
   }
 
+  void infoCb(const CameraInfo::ConstPtr& info) {
+    std::lock_guard<std::mutex> lock(info_mutex_);
+    info_ = info;
+  }
+
+  // The ground seen from this cloud's camera, or null (then holes are dropped, with a warning).
+  std::unique_ptr<GroundRayFill> groundFill(const PointCloud2& cloud) {
+    CameraInfo::ConstPtr info;
+    {
+      std::lock_guard<std::mutex> lock(info_mutex_);
+      info = info_;
+    }
+    if (!info) {
+      NODELET_WARN_THROTTLE(10.0, "MaskToCloud: no camera_info on %s yet; background pixels without depth "
+                                  "(glass) are dropped until it comes. Remap camera_info to the colour camera's, "
+                                  "or set fill_holes_on_ground:=false", info_sub_.getTopic().c_str());
+      return nullptr;
+    }
+    try {
+      // The camera's mount is rigid: the latest transform is as good as the stamp's.
+      const Eigen::Isometry3d cloud_from_ground = tf2::transformToEigen(
+          tf_buffer_->lookupTransform(cloud.header.frame_id, ground_frame_, ros::Time(0)));
+      const Eigen::Vector3d n = cloud_from_ground.linear() * Eigen::Vector3d::UnitZ();
+      const Eigen::Vector3d on_ground = cloud_from_ground * Eigen::Vector3d(0, 0, ground_height_);
+      return std::make_unique<GroundRayFill>(GroundRayFill::forGrid(
+          info->K[0], info->K[4], info->K[2], info->K[5], int(info->width), int(info->height), int(cloud.width),
+          int(cloud.height), n.cast<float>(), float(n.dot(on_ground)), float(fill_range_)));
+    } catch (const tf2::TransformException& e) {
+      NODELET_WARN_THROTTLE(10.0, "MaskToCloud: no transform from ground_frame '%s' to the cloud's frame '%s' (%s); "
+                                  "background pixels without depth are dropped until tf has it",
+                            ground_frame_.c_str(), cloud.header.frame_id.c_str(), e.what());
+    } catch (const std::invalid_argument& e) {
+      NODELET_ERROR_THROTTLE(10.0, "MaskToCloud: cannot fill depth holes: %s; background pixels without depth "
+                                   "are dropped", e.what());
+    }
+    return nullptr;
+  }
+
   void syncedCb(const Image::ConstPtr& mask, const PointCloud2::ConstPtr& cloud) {
     last_pair_wall_ = ros::WallTime::now();
     masks_ = clouds_ = 0;
@@ -112,12 +176,13 @@ class MaskToCloudNodelet : public nodelet::Nodelet {
 
     auto obstacle = boost::make_shared<PointCloud2>();
     auto footpath = boost::make_shared<PointCloud2>();
+    const std::unique_ptr<GroundRayFill> fill = (fill_holes_ && want_obstacles) ? groundFill(*cloud) : nullptr;
     try {
       const PointCloudView view = viewOf(*cloud);
       const cv::Mat mask_view(int(mask->height), int(mask->width), CV_8UC1,
                               const_cast<std::uint8_t*>(mask->data.data()), mask->step);
       splitter_.split(mask_view, view, want_obstacles ? &obstacle->data : nullptr,
-                      want_footpath ? &footpath->data : nullptr);
+                      want_footpath ? &footpath->data : nullptr, fill.get());
     } catch (const std::exception& e) {
       NODELET_ERROR_THROTTLE(5.0, "MaskToCloud: %s; dropping frames", e.what());
       return;
@@ -143,6 +208,15 @@ class MaskToCloudNodelet : public nodelet::Nodelet {
   bool approximate_ = false;
   double unmatched_warning_time_ = 5.0;
   MaskCloudSplitter splitter_;
+
+  bool fill_holes_ = true;
+  std::string ground_frame_;
+  double ground_height_ = 0.0, fill_range_ = 5.0;
+  ros::Subscriber info_sub_;
+  std::mutex info_mutex_;
+  CameraInfo::ConstPtr info_;
+  std::shared_ptr<tf2_ros::Buffer> tf_buffer_;
+  std::shared_ptr<tf2_ros::TransformListener> tf_listener_;
 
   ros::WallTimer watchdog_;
   ros::WallTime last_pair_wall_;

@@ -36,7 +36,8 @@ void MaskCloudSplitter::checkSizes(int mask_width, int mask_height, const PointC
 
 MaskCloudSplitter::Counts MaskCloudSplitter::split(const cv::Mat& mask, const PointCloudView& cloud,
                                                    std::vector<std::uint8_t>* obstacle,
-                                                   std::vector<std::uint8_t>* footpath) {
+                                                   std::vector<std::uint8_t>* footpath,
+                                                   const GroundRayFill* fill) {
   if (mask.type() != CV_8UC1) throw std::invalid_argument("the mask must be mono8");
   checkSizes(mask.cols, mask.rows, cloud);
 
@@ -70,11 +71,12 @@ MaskCloudSplitter::Counts MaskCloudSplitter::split(const cv::Mat& mask, const Po
     for (std::uint32_t u = 0; u < cloud.width; ++u, p += cloud.point_step) {
       float xyz[3];
       cloud.xyz(p, xyz[0], xyz[1], xyz[2]);
+      const int is_footpath = mask_row[column_lut_[u]] != 0;
       if (!isValidPoint(xyz[0], xyz[1], xyz[2])) {
         ++counts.invalid;
-        continue;
+        if (is_footpath || !fill || !fill->groundPoint(int(u), int(v), xyz)) continue;
+        ++counts.filled;
       }
-      const int is_footpath = mask_row[column_lut_[u]] != 0;
       if (out[is_footpath]) {
         std::memcpy(out[is_footpath] + written[is_footpath], xyz, kPointStep);
         written[is_footpath] += kPointStep;

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Each nodelet subscribes upstream only while someone uses its output, so a robot that nobody
+"""Each nodelet subscribes upstream (camera_info included) only while someone uses its output, so a robot that nobody
 watches spends no CPU on segmentation (seen from the master, as `rostopic info` would)."""
 import os
 import sys
@@ -14,9 +14,10 @@ import perception_test_tools as tools  # noqa: E402
 
 IMAGE = '/camera/color/image_raw'
 POINTS = '/camera/depth_registered/points'
+INFO = '/camera/color/camera_info'  # MaskToCloud's intrinsics for filling depth holes
 MASK = '/footpath/mask'
 OBSTACLES = '/footpath/obstacle_points'
-INPUTS = {IMAGE, POINTS, MASK, OBSTACLES}
+INPUTS = {IMAGE, POINTS, INFO, MASK, OBSTACLES}
 
 
 class LazySubscription(unittest.TestCase):
@@ -55,8 +56,8 @@ class LazySubscription(unittest.TestCase):
         self.use('/footpath/overlay', Image, {IMAGE}, 'an overlay subscriber')
 
     def test_mask_to_cloud_subscribes_mask_and_points(self):
-        self.use('/footpath/footpath_points', PointCloud2, {IMAGE, POINTS, MASK}, 'a footpath_points subscriber')
-        self.use(OBSTACLES, PointCloud2, {IMAGE, POINTS, MASK}, 'an obstacle_points subscriber')
+        self.use('/footpath/footpath_points', PointCloud2, {IMAGE, POINTS, INFO, MASK}, 'a footpath_points subscriber')
+        self.use(OBSTACLES, PointCloud2, {IMAGE, POINTS, INFO, MASK}, 'an obstacle_points subscriber')
 
     def test_cloud_to_scan_subscribes_the_obstacle_cloud(self):
         self.use('/footpath/scan', LaserScan, INPUTS, 'a scan subscriber')

@@ -7,6 +7,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "footpath_nav/perception/ground_ray_fill.h"
 #include "footpath_nav/perception/point_cloud_view.h"
 
 namespace footpath_nav {
@@ -16,7 +17,8 @@ class MaskCloudSplitter {
   struct Counts {
     std::size_t obstacle = 0;
     std::size_t footpath = 0;
-    std::size_t invalid = 0;  // NaN, inf or all-zero points
+    std::size_t invalid = 0;  // NaN, inf or all-zero points (those filled included)
+    std::size_t filled = 0;   // background pixels without depth put on the ground (in obstacle)
   };
 
   // Bytes per output point: packed float32 x, y, z (what the scan and the costmap read).
@@ -27,9 +29,10 @@ class MaskCloudSplitter {
   static void checkSizes(int mask_width, int mask_height, const PointCloudView& cloud);
 
   // mask: CV_8UC1, nonzero = footpath. Either output may be null when nobody needs it. Outputs
-  // are overwritten with kPointStep-byte points.
+  // are overwritten with kPointStep-byte points. fill (optional): background pixels without depth
+  // become obstacle points where their rays meet the ground (ground_ray_fill.h says why).
   Counts split(const cv::Mat& mask, const PointCloudView& cloud, std::vector<std::uint8_t>* obstacle,
-               std::vector<std::uint8_t>* footpath);
+               std::vector<std::uint8_t>* footpath, const GroundRayFill* fill = nullptr);
 
   // The mask pixel that decides cloud pixel `cloud_index` along one axis: the one under the
   // centre of the cloud pixel. Exposed for tests.
