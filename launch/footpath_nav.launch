@@ -18,6 +18,7 @@
   <arg name="camera" default="camera" doc="the RealSense's namespace"/>
   <arg name="image" default="/$(arg camera)/color/image_raw"/>
   <arg name="points" default="/$(arg camera)/depth_registered/points"/>
+  <arg name="camera_info" default="/$(arg camera)/color/camera_info" doc="the colour camera's intrinsics"/>
   <arg name="color_width" default="640"/>
   <arg name="color_height" default="480"/>
   <arg name="fps" default="15"/>
@@ -63,6 +64,7 @@
     <arg name="threads" value="$(arg threads)"/>
     <arg name="image" value="$(arg image)"/>
     <arg name="points" value="$(arg points)"/>
+    <arg name="camera_info" value="$(arg camera_info)"/>
   </include>
 
   <include file="$(find footpath_nav)/launch/navigation.launch">

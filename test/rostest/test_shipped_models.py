@@ -17,10 +17,10 @@ sys.path.insert(0, os.path.join(sys.argv[sys.argv.index('--source-dir') + 1], 't
 import perception_test_tools as tools  # noqa: E402
 
 ENV = sys.argv[sys.argv.index('--environment') + 1]
-# Issue 5 asks >= 97 % of the outdoor model on the outdoor bag. The indoor bag drives at the
-# half-closed glass door, whose pane the model partly calls floor; it is held to 95 % (measured
-# 96.6 % on the commit that shipped it, models/README.md).
-MIN_AGREEMENT = {'outdoor': 0.97, 'indoor': 0.95}[ENV]
+# Issue 5 asks >= 97 % of the outdoor model on the outdoor bag; the indoor model, fine-tuned with
+# glass doors, is held to the same on the indoor bag, which drives at the half-closed glass door
+# (measured 98.7 %; stage 1 called part of the pane floor and reached 96.6 %, models/README.md).
+MIN_AGREEMENT = {'outdoor': 0.97, 'indoor': 0.97}[ENV]
 
 
 def mono8(msg):

@@ -1,0 +1,58 @@
+#!/usr/bin/env python3
+"""rosbags/sim_indoor_glass.bag (worlds/indoor_glass.yaml: a frameless glass leaf standing across
+the corridor from its right wall to y = 0.15, the left half open) through the perception and
+navigation nodelets. In odom (the bag starts at world (13.8, 0.1)) the leaf is the line x = 4.2,
+y from -1.45 to 0.05. fused: the camera's marks make it lethal, and the open half stays free for
+the robot to pass. lidar_only: the LiDAR shoots through the glass and nothing is marked there."""
+import os
+import sys
+import unittest
+
+import numpy as np
+import rospy
+import rostest
+from nav_msgs.msg import OccupancyGrid
+
+sys.path.insert(0, os.path.join(sys.argv[sys.argv.index('--source-dir') + 1], 'test', 'rostest'))
+import perception_test_tools as tools  # noqa: E402
+
+MODE = sys.argv[sys.argv.index('--mode') + 1]
+LEAF_X = 18.0 - 13.8             # the leaf's plane, odom
+LEAF_Y = (-1.35 - 0.1, 0.15 - 0.1)  # from the right wall to its free edge, odom
+OPEN_Y = (0.45, 1.0)             # the open half, clear of the free edge by more than the robot's half width
+
+
+class GlassDoor(unittest.TestCase):
+    def test_leaf_marked_only_by_the_camera(self):
+        rospy.init_node('glass_door_test')
+        grids = tools.Collector('/costmap/costmap', OccupancyGrid)
+        # 2.5 s of sim time played at half speed after a 4 s delay; clouds at t = 0, 1, 2 s.
+        tools.wait_for(lambda: grids.count() > 0 and grids.messages[-1].header.stamp.to_sec() >= 2.4, 90,
+                       'a costmap from the end of the bag')
+        g = grids.messages[-1]
+        cells = np.array(g.data, dtype=np.int16).reshape(g.info.height, g.info.width)
+        res, ox, oy = g.info.resolution, g.info.origin.position.x, g.info.origin.position.y
+
+        def lethal_near(x, y, tol=0.15):
+            i0, i1 = int((x - tol - ox) / res), int((x + tol - ox) / res)
+            j0, j1 = int((y - tol - oy) / res), int((y + tol - oy) / res)
+            return bool((cells[j0:j1 + 1, i0:i1 + 1] == 100).any())
+
+        # The part of the leaf in the robot's way (it drives at y = 0 +- 0.3 m). Towards the right
+        # wall the model calls the pane's foot floor for a few pixel rows (the floor continues
+        # behind the glass), which puts the marks there 0.2-2.7 m behind the leaf from 2-4 m away
+        # (measured on the shipped model); they come right as the robot closes in.
+        leaf_ys = np.arange(-0.5, LEAF_Y[1] + 1e-6, 0.1)
+        marked = [lethal_near(LEAF_X, y) for y in leaf_ys]
+        open_cells = [lethal_near(LEAF_X, y, tol=0.05) for y in np.arange(OPEN_Y[0], OPEN_Y[1] + 1e-6, 0.1)]
+        print('glass door, %s: leaf lethal at %s of y = %s; open half lethal at %s'
+              % (MODE, marked, np.round(leaf_ys, 2).tolist(), open_cells), flush=True)
+        if MODE == 'fused':
+            self.assertGreaterEqual(np.mean(marked), 0.8, 'the glass leaf must be lethal: %s' % marked)
+            self.assertFalse(any(open_cells), 'the open half of the door must stay passable: %s' % open_cells)
+        else:
+            self.assertFalse(any(marked), 'the LiDAR should not see frameless glass: %s' % marked)
+
+
+if __name__ == '__main__':
+    rostest.rosrun('footpath_nav', 'glass_door', GlassDoor)
