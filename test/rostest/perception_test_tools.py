@@ -4,6 +4,7 @@ import sys
 import threading
 import time
 
+import numpy as np
 import rosbag
 import rosgraph
 import rospy
@@ -96,3 +97,19 @@ def manager_subscriptions(manager='/perception_manager'):
     """Topics the manager node subscribes to, from the master."""
     _, subscribers, _ = rosgraph.Master('/perception_test').getSystemState()
     return set(topic for topic, nodes in subscribers if manager in nodes)
+
+
+class Grid(object):
+    """An OccupancyGrid's cells, looked up by position in its frame."""
+
+    def __init__(self, msg):
+        self.cells = np.array(msg.data, dtype=np.int16).reshape(msg.info.height, msg.info.width)
+        self.res, self.ox, self.oy = msg.info.resolution, msg.info.origin.position.x, msg.info.origin.position.y
+
+    def index(self, x, y):
+        return int((x - self.ox) / self.res), int((y - self.oy) / self.res)
+
+    def lethal_near(self, x, y, tol):
+        i0, j0 = self.index(x - tol, y - tol)
+        i1, j1 = self.index(x + tol, y + tol)
+        return bool((self.cells[j0:j1 + 1, i0:i1 + 1] == 100).any())

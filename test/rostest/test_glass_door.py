@@ -12,6 +12,7 @@ import numpy as np
 import rospy
 import rostest
 from nav_msgs.msg import OccupancyGrid
+from sensor_msgs.msg import LaserScan
 
 sys.path.insert(0, os.path.join(sys.argv[sys.argv.index('--source-dir') + 1], 'test', 'rostest'))
 import perception_test_tools as tools  # noqa: E402
@@ -26,25 +27,25 @@ class GlassDoor(unittest.TestCase):
     def test_leaf_marked_only_by_the_camera(self):
         rospy.init_node('glass_door_test')
         grids = tools.Collector('/costmap/costmap', OccupancyGrid)
-        # 2.5 s of sim time played at half speed after a 4 s delay; clouds at t = 0, 1, 2 s.
-        tools.wait_for(lambda: grids.count() > 0 and grids.messages[-1].header.stamp.to_sec() >= 2.4, 90,
+        scans = tools.Collector('/footpath/scan', LaserScan)
+        # 2.5 s of sim time played at half speed after a 4 s delay; clouds at t = 0, 1, 2 s. The
+        # costmap updates at 5 Hz, so its last update comes in [2.3, 2.5) s, after the last cloud.
+        tools.wait_for(lambda: grids.count() > 0 and grids.messages[-1].header.stamp.to_sec() >= 2.25, 90,
                        'a costmap from the end of the bag')
-        g = grids.messages[-1]
-        cells = np.array(g.data, dtype=np.int16).reshape(g.info.height, g.info.width)
-        res, ox, oy = g.info.resolution, g.info.origin.position.x, g.info.origin.position.y
-
-        def lethal_near(x, y, tol=0.15):
-            i0, i1 = int((x - tol - ox) / res), int((x + tol - ox) / res)
-            j0, j1 = int((y - tol - oy) / res), int((y + tol - oy) / res)
-            return bool((cells[j0:j1 + 1, i0:i1 + 1] == 100).any())
+        grid = tools.Grid(grids.messages[-1])
 
         # The part of the leaf in the robot's way (it drives at y = 0 +- 0.3 m). Towards the right
         # wall the model calls the pane's foot floor for a few pixel rows (the floor continues
         # behind the glass), which puts the marks there 0.2-2.7 m behind the leaf from 2-4 m away
         # (measured on the shipped model); they come right as the robot closes in.
         leaf_ys = np.arange(-0.5, LEAF_Y[1] + 1e-6, 0.1)
-        marked = [lethal_near(LEAF_X, y) for y in leaf_ys]
-        open_cells = [lethal_near(LEAF_X, y, tol=0.05) for y in np.arange(OPEN_Y[0], OPEN_Y[1] + 1e-6, 0.1)]
+        marked = [grid.lethal_near(LEAF_X, y, 0.15) for y in leaf_ys]
+        open_cells = [grid.lethal_near(LEAF_X, y, 0.05) for y in np.arange(OPEN_Y[0], OPEN_Y[1] + 1e-6, 0.1)]
+        stamps = [round(m.header.stamp.to_sec(), 2) for m in scans.messages]
+        print('footpath scans at %s' % stamps, flush=True)
+        if MODE == 'fused':  # the clouds of t = 1 and 2 s (the first may precede the subscriptions)
+            self.assertTrue(any(1.0 <= t < 1.5 for t in stamps) and any(t >= 2.0 for t in stamps),
+                            'footpath scans of the clouds at 1 and 2 s: got %s' % stamps)
         print('glass door, %s: leaf lethal at %s of y = %s; open half lethal at %s'
               % (MODE, marked, np.round(leaf_ys, 2).tolist(), open_cells), flush=True)
         if MODE == 'fused':

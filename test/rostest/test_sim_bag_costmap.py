@@ -26,26 +26,19 @@ class SimBagCostmap(unittest.TestCase):
                        'a costmap from the end of the bag')
         g = grids.messages[-1]
         self.assertEqual(g.header.frame_id, 'odom')
-        cells = np.array(g.data, dtype=np.int16).reshape(g.info.height, g.info.width)
-        res, ox, oy = g.info.resolution, g.info.origin.position.x, g.info.origin.position.y
-
-        def lethal_near(x, y, tol=0.1):
-            i0, i1 = int((x - tol - ox) / res), int((x + tol - ox) / res)
-            j0, j1 = int((y - tol - oy) / res), int((y + tol - oy) / res)
-            return (cells[j0:j1 + 1, i0:i1 + 1] == 100).any()
+        grid = tools.Grid(g)
 
         # Three registered clouds, at t = 4, 5 and 6 s; the first may come before the nodelets
         # have subscribed (seen on a loaded machine). With all three the edges are marked from
         # x = 3.3 m to 7.2 m in odom; check 4.0 m to 6.0 m, which the last two cover.
         xs = np.arange(4.0, 6.01, 0.2)
         for side in (1, -1):
-            found = [lethal_near(x, side * HALF_WIDTH) for x in xs]
+            found = [grid.lethal_near(x, side * HALF_WIDTH, 0.1) for x in xs]
             self.assertGreater(np.mean(found), 0.8, 'edge at y = %+.1f: %s' % (side * HALF_WIDTH, found))
         # The path's middle third is never lethal (inflated near the edges, but no marks).
         for x in xs:
-            j = int((0.0 - oy) / res)
-            i = int((x - ox) / res)
-            self.assertFalse((cells[j - 5:j + 6, i] == 100).any(), 'a mark on the path at x = %.2f' % x)
+            i, j = grid.index(x, 0.0)
+            self.assertFalse((grid.cells[j - 5:j + 6, i] == 100).any(), 'a mark on the path at x = %.2f' % x)
 
 
 if __name__ == '__main__':
