@@ -1,6 +1,8 @@
 // footpath_nav/Planner: move_base's interfaces (the move_base action, move_base_simple/goal,
 // cmd_vel, ~plan, ~local_plan) over the rolling costmap: A* towards the goal, trajectory rollout
 // to follow it, move_base's recoveries, and a zero-velocity stop when data is stale.
+#include <chrono>
+#include <future>
 #include <mutex>
 
 #include <actionlib/server/simple_action_server.h>
@@ -44,6 +46,7 @@ class PlannerNodelet : public nodelet::Nodelet {
     control_timer_.stop();
     for (auto* sub : {&costmap_sub_, &status_sub_, &odom_sub_, &simple_goal_sub_}) sub->shutdown();
     server_.reset();
+    if (reset_call_.valid()) reset_call_.wait();
   }
 
  private:
@@ -322,6 +325,22 @@ class PlannerNodelet : public nodelet::Nodelet {
     publishPath(plan_pub_, plan.poses);
   }
 
+  // The reset/clear service is called from its own thread. Called here, under mutex_, it
+  // deadlocked the manager: the costmap's service handler waits for a free worker thread while
+  // the others wait for mutex_ (odom and costmap callbacks), so the robot stood still forever
+  // after its first recovery (seen in a trial). One call at a time; a recovery that comes while
+  // one is in flight skips its call (the costmap is being reset anyway).
+  void callCostmap(ros::ServiceClient client) {
+    if (reset_call_.valid() && reset_call_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
+    const std::string name = getName();
+    reset_call_ = std::async(std::launch::async, [client, name]() mutable {
+      std_srvs::Empty e;
+      if (!client.call(e))
+        ROS_ERROR_THROTTLE_NAMED(5.0, name, "Planner: could not call %s; is the Costmap nodelet running?",
+                                 client.getService().c_str());
+    });
+  }
+
   void act(const Decision& d, const SupervisorInputs& in) {
     using A = Decision::Action;
     switch (d.action) {
@@ -336,11 +355,7 @@ class PlannerNodelet : public nodelet::Nodelet {
       case A::kAggressiveReset: {
         publishZero();
         NODELET_WARN("Planner: %s, %s", actionName(d.action), d.reason.c_str());
-        std_srvs::Empty e;
-        auto& client = d.action == A::kConservativeReset ? reset_client_ : clear_client_;
-        if (!client.call(e))
-          NODELET_ERROR_THROTTLE(5.0, "Planner: could not call %s; is the Costmap nodelet running?",
-                                 client.getService().c_str());
+        callCostmap(d.action == A::kConservativeReset ? reset_client_ : clear_client_);
         path_.clear();
         break;
       }
@@ -409,6 +424,7 @@ class PlannerNodelet : public nodelet::Nodelet {
   ros::Publisher cmd_pub_, plan_pub_, local_plan_pub_;
   ros::Subscriber costmap_sub_, status_sub_, odom_sub_, simple_goal_sub_;
   ros::ServiceClient reset_client_, clear_client_;
+  std::future<void> reset_call_;
   ros::Timer control_timer_;
 
   costmap::CostmapGrid costs_;

@@ -2,7 +2,8 @@
 """A kinematic Jackal for planner tests: integrates cmd_vel (stops on a 0.5 s timeout), publishes
 /odom and tf odom -> base_link -> velodyne, and a Velodyne-like cloud of the poles in ~poles
 (x, y, radius in odom) that lie within 5 m. /fake_jackal/sensors (std_msgs/Bool) switches the
-cloud off, to test the planner's stale-data stop."""
+cloud off, to test the planner's stale-data stop; /fake_jackal/stuck (Bool) makes the wheels slip
+(cmd_vel is ignored), to drive the planner into its recoveries."""
 import math
 import threading
 
@@ -21,6 +22,7 @@ class FakeJackal(object):
         self.x, self.y, self.yaw = 0.0, 0.0, 0.0
         self.v, self.w, self.last_cmd = 0.0, 0.0, rospy.Time(0)
         self.sensors = True
+        self.stuck = False
         self.lock = threading.Lock()
         self.tf = tf2_ros.TransformBroadcaster()
         self.static_tf = tf2_ros.StaticTransformBroadcaster()
@@ -28,6 +30,7 @@ class FakeJackal(object):
         self.cloud_pub = rospy.Publisher('/velodyne_points', PointCloud2, queue_size=2)
         rospy.Subscriber('/cmd_vel', Twist, self.on_cmd)
         rospy.Subscriber('/fake_jackal/sensors', Bool, self.on_sensors)
+        rospy.Subscriber('/fake_jackal/stuck', Bool, self.on_stuck)
         t = TransformStamped()
         t.header.stamp = rospy.Time.now()
         t.header.frame_id, t.child_frame_id = 'base_link', 'velodyne'
@@ -42,9 +45,12 @@ class FakeJackal(object):
     def on_sensors(self, msg):
         self.sensors = msg.data
 
+    def on_stuck(self, msg):
+        self.stuck = msg.data
+
     def step(self, dt):
         with self.lock:
-            if (rospy.Time.now() - self.last_cmd).to_sec() > 0.5:
+            if self.stuck or (rospy.Time.now() - self.last_cmd).to_sec() > 0.5:
                 self.v = self.w = 0.0
             self.yaw += self.w * dt
             self.x += self.v * dt * math.cos(self.yaw)

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """The Planner's move_base interface against a kinematic Jackal and the Costmap (lidar_only, one
 pole ahead): goals are reached around the pole, cancelled, preempted; bad goals are rejected
-with a reason; stale sensor data stops the robot until it comes back."""
+with a reason; stale sensor data stops the robot until it comes back; a robot stuck long enough
+for a recovery drives on once free (the recovery's costmap reset once froze the manager)."""
 import math
 import os
 import sys
@@ -33,6 +34,7 @@ class PlannerTest(unittest.TestCase):
         cls.listener = tf2_ros.TransformListener(cls.tf)
         cls.cmds = tools.Collector('/cmd_vel', Twist)
         cls.sensors = rospy.Publisher('/fake_jackal/sensors', Bool, queue_size=1, latch=True)
+        cls.stuck = rospy.Publisher('/fake_jackal/stuck', Bool, queue_size=1, latch=True)
         cls.simple_goal = rospy.Publisher('/move_base_simple/goal', PoseStamped, queue_size=1)
         cls.closest_to_pole = 1e9
         rospy.Timer(rospy.Duration(0.05), cls._watch_pole)
@@ -138,6 +140,21 @@ class PlannerTest(unittest.TestCase):
         self.simple_goal.publish(g)
         tools.wait_for(lambda: math.hypot(self.pose()[0] - x0 - 1.0, self.pose()[1] - y0) < 0.3, 30,
                        'the robot at the move_base_simple goal')
+
+
+    def test_9_recovery_resets_the_costmap_and_the_robot_drives_on(self):
+        x0, y0, _ = self.pose()
+        self.stuck.publish(Bool(True))
+        self.client.send_goal(self.goal(x0 - 2.0, y0))
+        # No progress for oscillation_timeout (10 s): the first recovery resets the costmap
+        # through its service, called from the control loop.
+        tools.wait_for(lambda: self.rosout.matching('conservative reset', 4), 25, 'the conservative reset')
+        tools.wait_for(lambda: self.rosout.matching('cleared on request', 2), 10, "the costmap's reset")
+        self.stuck.publish(Bool(False))
+        self.assertTrue(self.client.wait_for_result(rospy.Duration(40)),
+                        'the planner must drive on after its recovery (it froze once: the costmap reset '
+                        'service was called under the planner lock)')
+        self.assertEqual(self.client.get_state(), GoalStatus.SUCCEEDED, self.client.get_goal_status_text())
 
 
 if __name__ == '__main__':
