@@ -37,8 +37,9 @@ class GlassDoor(unittest.TestCase):
         # The part of the leaf in the robot's way (it drives at y = 0 +- 0.3 m). Towards the right
         # wall the model calls the pane's foot floor for a few pixel rows (the floor continues
         # behind the glass), which puts the marks there 0.2-2.7 m behind the leaf from 2-4 m away
-        # (measured on the shipped model); they come right as the robot closes in. From y = -0.4 m
-        # to the free edge the cloud of t = 1 s alone marks the leaf within 0.1 m (measured).
+        # (same one-off measurement); they come right as the robot closes in. From y = -0.4 m
+        # to the free edge the cloud of t = 1 s alone marks the leaf within 0.1 m (a one-off
+        # render of the bag's poses, not a project tool).
         leaf_ys = np.arange(-0.4, LEAF_Y[1] + 1e-6, 0.1)
         marked = [grid.lethal_near(LEAF_X, y, 0.15) for y in leaf_ys]
         open_cells = [grid.lethal_near(LEAF_X, y, 0.05) for y in np.arange(OPEN_Y[0], OPEN_Y[1] + 1e-6, 0.1)]
