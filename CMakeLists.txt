@@ -10,7 +10,7 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
 find_package(catkin REQUIRED COMPONENTS
   roscpp nodelet pluginlib sensor_msgs std_msgs geometry_msgs message_filters image_transport cv_bridge
-  tf2 tf2_ros tf2_eigen tf2_sensor_msgs tf2_geometry_msgs nav_msgs std_srvs diagnostic_msgs actionlib move_base_msgs)
+  tf2 tf2_ros tf2_eigen tf2_sensor_msgs tf2_geometry_msgs nav_msgs std_srvs diagnostic_msgs actionlib move_base_msgs visualization_msgs)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc dnn imgcodecs)
 find_package(Eigen3 REQUIRED)
 
@@ -36,7 +36,8 @@ add_library(footpath_nav_costmap
   src/costmap/costmap_grid.cpp
   src/costmap/footprint.cpp
   src/costmap/obstacle_layer.cpp
-  src/costmap/inflation_layer.cpp src/costmap/footpath_prior.cpp)
+  src/costmap/inflation_layer.cpp src/costmap/footpath_prior.cpp
+  src/costmap/moving_obstacle_tracker.cpp src/costmap/predicted_motion_layer.cpp)
 target_link_libraries(footpath_nav_costmap ${OpenCV_LIBS})
 
 add_library(footpath_nav_planning
@@ -128,7 +129,8 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_scan_flattener gtest_main footpath_nav_perception)
 
   catkin_add_gtest(test_costmap test/unit/test_costmap_grid.cpp test/unit/test_footprint.cpp
-    test/unit/test_obstacle_layer.cpp test/unit/test_inflation_layer.cpp test/unit/test_footpath_prior.cpp)
+    test/unit/test_obstacle_layer.cpp test/unit/test_inflation_layer.cpp test/unit/test_footpath_prior.cpp
+    test/unit/test_moving_obstacles.cpp)
   target_link_libraries(test_costmap gtest_main footpath_nav_costmap)
 
   catkin_add_gtest(test_planning test/unit/test_global_planner.cpp test/unit/test_trajectory_rollout.cpp

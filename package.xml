@@ -32,6 +32,7 @@
   <depend>actionlib</depend>
   <depend>move_base_msgs</depend>
   <depend>tf2_geometry_msgs</depend>
+  <depend>visualization_msgs</depend>
   <depend>eigen</depend>
   <depend>libopencv-dev</depend>
 

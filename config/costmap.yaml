@@ -22,6 +22,7 @@ obstacles:
     min_obstacle_height: 0.1   # ground returns (lawn included) are not obstacles to a LiDAR
     max_obstacle_height: 1.0
     expected_update_rate: 2.0  # Hz at least; the Velodyne runs at 10
+    track_motion: true         # extension: pedestrians tracked in its points (moving_obstacles)
   footpath_scan:          # the camera's footpath edges (footpath_nav/CloudToScan)
     topic: footpath/scan
     data_type: LaserScan
@@ -46,6 +47,23 @@ obstacles:
     raytrace_range: 6.0
     min_obstacle_height: -0.5
     max_obstacle_height: 0.3
+
+# Extension (no costmap_2d equivalent): moving clusters in the track_motion sources' points are
+# tracked; the cells each will cross over the next prediction_time cost `cost` (not lethal: the
+# planner checks walkers in space and time itself), so global plans go round their way.
+moving_obstacles:
+  cluster_cell: 0.1        # m: points in touching cells of this size are one object
+  min_points: 4
+  max_radius: 0.6          # m: larger clusters (walls, hedges, parked things) are not tracked
+  max_speed: 2.5           # m/s
+  min_speed: 0.35          # m/s: slower is static
+  history: 1.0             # s of positions the velocity is fitted over
+  min_history: 0.4         # s
+  track_timeout: 0.6       # s
+  prediction_time: 3.0     # s ahead that is marked
+  prediction_step: 0.1     # s
+  padding: 0.1             # m around each walker
+  cost: 200                # of a swept cell (1..252)
 
 inflation:
   inflation_radius: 0.5

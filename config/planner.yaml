@@ -30,3 +30,8 @@ TrajectoryPlannerROS:         # Jackal limits; rotation capped so the camera's v
   occdist_scale: 0.02
   xy_goal_tolerance: 0.25
   yaw_goal_tolerance: 3.1416  # any yaw: the paper's goals are positions
+  # Extension: samples held this long against the costmap's moving obstacles (walkers); one
+  # passing nearer than walker_clearance is dropped, standing still (yielding) is a candidate, and
+  # when even standing still would be walked into, the sample keeping most clearance is driven.
+  dynamic_sim_time: 3.0
+  walker_clearance: 0.15

@@ -71,6 +71,7 @@
     <remap from="costmap_status" to="costmap/status"/>
     <remap from="costmap_reset" to="costmap/reset"/>
     <remap from="costmap_clear" to="costmap/clear"/>
+    <remap from="moving_obstacles" to="costmap/moving_obstacles"/>
     <remap from="odom" to="$(arg odom)"/>
     <remap from="cmd_vel" to="$(arg cmd_vel)"/>
   </node>

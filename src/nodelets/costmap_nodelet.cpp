@@ -19,12 +19,15 @@
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/message_filter.h>
 #include <tf2_ros/transform_listener.h>
+#include <visualization_msgs/MarkerArray.h>
 
 #include "footpath_nav/costmap/cost_values.h"
 #include "footpath_nav/costmap/footpath_prior.h"
 #include "footpath_nav/costmap/footprint.h"
 #include "footpath_nav/costmap/inflation_layer.h"
+#include "footpath_nav/costmap/moving_obstacle_tracker.h"
 #include "footpath_nav/costmap/obstacle_layer.h"
+#include "footpath_nav/costmap/predicted_motion_layer.h"
 #include "footpath_nav/ros/footprint_param.h"
 #include "footpath_nav/ros/observations.h"
 
@@ -55,6 +58,8 @@ class CostmapNodelet : public nodelet::Nodelet {
     std::string topic, data_type, sensor_frame;
     std::string cleared_by;  // names of the sources whose rays may clear this one's marks; "" = all
     bool inf_is_valid = false;
+    bool track_motion = false;  // extension: its points feed the moving-obstacle tracker
+    double tracked_stamp = -1.0;  // of its last reading tracked
     double persistence = 0.0, expected_update_rate = 0.0;
     std::unique_ptr<message_filters::SubscriberBase> sub;
     std::unique_ptr<tf2_ros::MessageFilterBase> filter;
@@ -82,6 +87,7 @@ class CostmapNodelet : public nodelet::Nodelet {
     costmap_pub_ = pnh.advertise<nav_msgs::OccupancyGrid>("costmap", 1, true);
     footprint_pub_ = pnh.advertise<geometry_msgs::PolygonStamped>("footprint", 1);
     status_pub_ = pnh.advertise<diagnostic_msgs::DiagnosticStatus>("status", 1, true);
+    if (tracker_) moving_pub_ = pnh.advertise<visualization_msgs::MarkerArray>("moving_obstacles", 1);
     clear_srv_ = pnh.advertiseService("clear", &CostmapNodelet::clearCb, this);
     reset_srv_ = pnh.advertiseService("reset", &CostmapNodelet::resetCb, this);
     update_timer_ = nh.createTimer(ros::Duration(1.0 / update_frequency_), &CostmapNodelet::update, this);
@@ -150,6 +156,7 @@ class CostmapNodelet : public nodelet::Nodelet {
       snh.param("clear_endpoints", s->config.clear_endpoints, false);
       snh.param("decay_time", s->config.decay_time, 0.0);
       snh.param<std::string>("cleared_by", s->cleared_by, "");
+      snh.param("track_motion", s->track_motion, false);
       if (s->config.max_obstacle_height < s->config.min_obstacle_height)
         throw std::invalid_argument("source '" + name + "': max_obstacle_height < min_obstacle_height");
       sources_.push_back(std::move(s));
@@ -173,6 +180,36 @@ class CostmapNodelet : public nodelet::Nodelet {
       for (auto& clearing : sources_)
         if (allowed.empty() || std::find(allowed.begin(), allowed.end(), clearing->config.name) != allowed.end())
           clearing->config.clears |= marking->config.bit;
+    }
+
+    // Extension: moving obstacles (pedestrians) tracked in the track_motion sources' points, and
+    // where they are about to be marked lethal (moving_obstacle_tracker.h, predicted_motion_layer.h).
+    if (std::any_of(sources_.begin(), sources_.end(), [](const auto& s) { return s->track_motion; })) {
+      ros::NodeHandle mnh(pnh, "moving_obstacles");
+      MovingObstacleConfig tc;
+      mnh.param("cluster_cell", tc.cluster_cell, tc.cluster_cell);
+      mnh.param("min_points", tc.min_points, tc.min_points);
+      mnh.param("max_radius", tc.max_radius, tc.max_radius);
+      mnh.param("max_speed", tc.max_speed, tc.max_speed);
+      mnh.param("min_speed", tc.min_speed, tc.min_speed);
+      mnh.param("history", tc.history, tc.history);
+      mnh.param("min_history", tc.min_history, tc.min_history);
+      mnh.param("track_timeout", tc.track_timeout, tc.track_timeout);
+      mnh.param("prediction_time", prediction_.prediction_time, prediction_.prediction_time);
+      mnh.param("prediction_step", prediction_.time_step, prediction_.time_step);
+      mnh.param("padding", prediction_.padding, prediction_.padding);
+      int sweep_cost = prediction_.cost;
+      mnh.param("cost", sweep_cost, sweep_cost);
+      if (sweep_cost < 1 || sweep_cost > 252)
+        throw std::invalid_argument("moving_obstacles/cost must be in 1..252 (below inscribed)");
+      prediction_.cost = std::uint8_t(sweep_cost);
+      if (!(prediction_.prediction_time >= 0.0) || !(prediction_.time_step > 0.0) || !(prediction_.padding >= 0.0))
+        throw std::invalid_argument("moving_obstacles: need prediction_time >= 0, prediction_step > 0, padding >= 0");
+      try {
+        tracker_ = std::make_unique<MovingObstacleTracker>(tc);
+      } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument(std::string("moving_obstacles/") + e.what());
+      }
     }
 
     const unsigned cells_x = unsigned(std::lround(width_ / resolution_)), cells_y = unsigned(std::lround(height_ / resolution_));
@@ -265,7 +302,8 @@ class CostmapNodelet : public nodelet::Nodelet {
                  last_update_.toSec(), now.toSec());
     std::lock_guard<std::mutex> lock(mutex_);
     layer_->clear();
-    for (auto& s : sources_) s->readings.clear(), s->last_received = ros::Time(0);
+    if (tracker_) tracker_->clear();
+    for (auto& s : sources_) s->readings.clear(), s->last_received = ros::Time(0), s->tracked_stamp = -1.0;
     last_publish_ = ros::Time(0);
     tf_->clear();
   }
@@ -299,14 +337,72 @@ class CostmapNodelet : public nodelet::Nodelet {
       layer_->update(observations, now.toSec());
       layer_->decay(now.toSec());
       inflation_->apply(layer_->grid(), master_);
+      if (tracker_) {
+        trackMotion();
+        markPredictedMotion(tracker_->moving(), prediction_, now.toSec(), rx, ry, circumscribedRadius(footprint_),
+                            layer_->grid(), master_);
+      }
       priceUnseenFootpath(layer_->footpathSeen(), unseen_footpath_cost_, master_);
     }
     publishStatus(stale, now);
+    if (tracker_) publishMoving(now);
     if ((now - last_publish_).toSec() >= 1.0 / publish_frequency_ - 1e-3) {
       last_publish_ = now;
       publishCostmap(now);
       publishFootprint(robot, now);
     }
+  }
+
+  // The latest reading of each track_motion source, newer than the last one tracked, feeds the
+  // tracker (caller holds mutex_).
+  void trackMotion() {
+    for (auto& s : sources_) {
+      if (!s->track_motion || s->readings.empty()) continue;
+      const auto& [stamp, obs] = s->readings.back();
+      if (stamp.toSec() <= s->tracked_stamp) continue;
+      s->tracked_stamp = stamp.toSec();
+      std::vector<Eigen::Vector2f> points;
+      points.reserve(obs.points.size());
+      for (const auto& p : obs.points)
+        if (p.z() >= s->config.min_obstacle_height && p.z() <= s->config.max_obstacle_height) points.push_back(p.head<2>());
+      tracker_->update(points, stamp.toSec(), obs.origin.head<2>(), s->config.obstacle_range);
+    }
+  }
+
+  // ~moving_obstacles: one ARROW marker per moving track, from where it is now (moved on from
+  // its last scan) to where it will be in 1 s, as thick as the walker (scale.x = its diameter).
+  // rviz draws it; the planner reads velocity and radius from it.
+  void publishMoving(const ros::Time& now) {
+    auto msg = boost::make_shared<visualization_msgs::MarkerArray>();
+    visualization_msgs::Marker clear;
+    clear.header.frame_id = global_frame_;
+    clear.header.stamp = now;
+    clear.ns = "moving_obstacles";
+    clear.action = visualization_msgs::Marker::DELETEALL;
+    msg->markers.push_back(clear);
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      for (const auto& o : tracker_->moving()) {
+        visualization_msgs::Marker m;
+        m.header = clear.header;
+        m.ns = clear.ns;
+        m.id = o.id;
+        m.type = visualization_msgs::Marker::ARROW;
+        m.action = visualization_msgs::Marker::ADD;
+        m.pose.orientation.w = 1.0;
+        const float ahead = float(std::max(0.0, now.toSec() - o.last_seen));
+        const Eigen::Vector2f p = o.position + o.velocity * ahead, q = p + o.velocity;
+        geometry_msgs::Point a, b;
+        a.x = p.x(), a.y = p.y(), b.x = q.x(), b.y = q.y();
+        a.z = b.z = 0.5;
+        m.points = {a, b};
+        m.scale.x = 2.0 * o.radius, m.scale.y = 2.0 * o.radius + 0.1, m.scale.z = 0.2;
+        m.color.r = 1.0f, m.color.g = 0.4f, m.color.a = 0.8f;
+        m.lifetime = ros::Duration(1.0);
+        msg->markers.push_back(m);
+      }
+    }
+    moving_pub_.publish(msg);
   }
 
   void publishStatus(const std::string& stale, const ros::Time& now) {
@@ -362,6 +458,7 @@ class CostmapNodelet : public nodelet::Nodelet {
   bool clearCb(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
     std::lock_guard<std::mutex> lock(mutex_);
     layer_->clear();
+    if (tracker_) tracker_->clear();
     for (auto& s : sources_) s->readings.clear();
     NODELET_INFO("Costmap: obstacles cleared on request");
     return true;
@@ -391,10 +488,12 @@ class CostmapNodelet : public nodelet::Nodelet {
   std::vector<std::unique_ptr<Source>> sources_;
   std::unique_ptr<ObstacleLayer> layer_;
   std::unique_ptr<InflationLayer> inflation_;
+  std::unique_ptr<MovingObstacleTracker> tracker_;  // null unless a source has track_motion
+  PredictedMotionConfig prediction_;
   CostmapGrid master_;
   std::shared_ptr<tf2_ros::Buffer> tf_;
   std::shared_ptr<tf2_ros::TransformListener> listener_;
-  ros::Publisher costmap_pub_, footprint_pub_, status_pub_;
+  ros::Publisher costmap_pub_, footprint_pub_, status_pub_, moving_pub_;
   ros::ServiceServer clear_srv_, reset_srv_;
   ros::Timer update_timer_;
   ros::Time last_publish_, last_update_;

@@ -20,6 +20,7 @@
 #include <tf2_geometry_msgs/tf2_geometry_msgs.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
+#include <visualization_msgs/MarkerArray.h>
 
 #include "footpath_nav/costmap/cost_values.h"
 #include "footpath_nav/planning/global_planner.h"
@@ -76,6 +77,7 @@ class PlannerNodelet : public nodelet::Nodelet {
     status_sub_ = nh.subscribe("costmap_status", 1, &PlannerNodelet::statusCb, this);
     odom_sub_ = nh.subscribe("odom", 1, &PlannerNodelet::odomCb, this);
     simple_goal_sub_ = nh.subscribe("move_base_simple/goal", 1, &PlannerNodelet::simpleGoalCb, this);
+    moving_sub_ = nh.subscribe("moving_obstacles", 1, &PlannerNodelet::movingCb, this);
     reset_client_ = nh.serviceClient<std_srvs::Empty>("costmap_reset");
     clear_client_ = nh.serviceClient<std_srvs::Empty>("costmap_clear");
 
@@ -126,6 +128,10 @@ class PlannerNodelet : public nodelet::Nodelet {
     tnh.param("occdist_scale", t.occdist_scale, t.occdist_scale);
     tnh.param("xy_goal_tolerance", t.xy_goal_tolerance, t.xy_goal_tolerance);
     tnh.param("yaw_goal_tolerance", t.yaw_goal_tolerance, t.yaw_goal_tolerance);
+    tnh.param("dynamic_sim_time", t.dynamic_sim_time, t.dynamic_sim_time);
+    tnh.param("walker_clearance", t.walker_clearance, t.walker_clearance);
+    tnh.param("walker_comfort", t.walker_comfort, t.walker_comfort);
+    tnh.param("walker_distance_bias", t.walker_distance_bias, t.walker_distance_bias);
     t.controller_frequency = controller_frequency_;
     rollout_ = std::make_unique<TrajectoryRollout>(t);
 
@@ -283,13 +289,44 @@ class PlannerNodelet : public nodelet::Nodelet {
       if (path_.empty() || (now - last_plan_).toSec() >= 1.0 / planner_frequency_) replan(in);
       in.plan_usable = plan_usable_;
       in.plan_problem = plan_problem_;
-      if (!in.goal_reached) in.command = rollout_->compute(costs_, footprint_, in.pose, velocity(), path_);
+      if (!in.goal_reached) in.command = rollout_->compute(costs_, footprint_, in.pose, velocity(), path_, walkers(now));
     }
     const Decision d = supervisor_->step(in);
     act(d, in);
   }
 
   Twist2 velocity() const { return have_odom_ ? velocity_ : last_cmd_; }
+
+  // The costmap's moving obstacles (ARROW markers: from where a walker is to where it will be in
+  // 1 s, scale.x its diameter), moved on to `now`; none when the latest are over 1 s old.
+  void movingCb(const visualization_msgs::MarkerArray::ConstPtr& msg) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    moving_.clear();
+    for (const auto& m : msg->markers) {
+      if (m.action != visualization_msgs::Marker::ADD || m.type != visualization_msgs::Marker::ARROW ||
+          m.points.size() != 2)
+        continue;
+      if (m.header.frame_id != global_frame_) {
+        NODELET_ERROR_THROTTLE(5.0, "Planner: moving obstacles in '%s', not the planner's '%s'; ignoring them",
+                               m.header.frame_id.c_str(), global_frame_.c_str());
+        continue;
+      }
+      MovingDisc d;
+      d.x = m.points[0].x, d.y = m.points[0].y;
+      d.vx = m.points[1].x - m.points[0].x, d.vy = m.points[1].y - m.points[0].y;
+      d.radius = 0.5 * m.scale.x;
+      moving_.push_back(d);
+      moving_stamp_ = m.header.stamp;
+    }
+  }
+
+  std::vector<MovingDisc> walkers(const ros::Time& now) const {
+    const double age = (now - moving_stamp_).toSec();
+    if (moving_.empty() || age > 1.0 || age < -1.0) return {};
+    std::vector<MovingDisc> out = moving_;
+    for (auto& d : out) d.x += d.vx * std::max(0.0, age), d.y += d.vy * std::max(0.0, age);
+    return out;
+  }
 
   // The first lethal cell under the robot's body (the unpadded footprint) at `pose`, if any.
   bool bodyOnLethal(const Pose2& pose, double* wx = nullptr, double* wy = nullptr) const {
@@ -346,7 +383,15 @@ class PlannerNodelet : public nodelet::Nodelet {
     switch (d.action) {
       case A::kIdle: return;
       case A::kDrive:
-      case A::kRotate: publishVelocity(d.velocity); break;
+      case A::kRotate:
+        publishVelocity(d.velocity);
+        // Say when the walkers start and stop deciding what the robot does (once per change).
+        if (in.command.status != last_status_ &&
+            (in.command.status == Command::Status::kYielding || in.command.status == Command::Status::kEvading ||
+             last_status_ == Command::Status::kYielding || last_status_ == Command::Status::kEvading))
+          NODELET_INFO("Planner: %s", statusName(in.command.status));
+        last_status_ = in.command.status;
+        break;
       case A::kSafetyStop:
         publishZero();
         NODELET_WARN_THROTTLE(2.0, "Planner: stopped: %s", d.reason.c_str());
@@ -422,13 +467,16 @@ class PlannerNodelet : public nodelet::Nodelet {
   std::shared_ptr<tf2_ros::Buffer> tf_;
   std::shared_ptr<tf2_ros::TransformListener> listener_;
   ros::Publisher cmd_pub_, plan_pub_, local_plan_pub_;
-  ros::Subscriber costmap_sub_, status_sub_, odom_sub_, simple_goal_sub_;
+  ros::Subscriber costmap_sub_, status_sub_, odom_sub_, simple_goal_sub_, moving_sub_;
   ros::ServiceClient reset_client_, clear_client_;
   std::future<void> reset_call_;
   ros::Timer control_timer_;
 
   costmap::CostmapGrid costs_;
   ros::Time costmap_stamp_, last_plan_, last_control_;
+  Command::Status last_status_ = Command::Status::kEmptyPath;
+  std::vector<MovingDisc> moving_;  // the latest moving obstacles, at moving_stamp_
+  ros::Time moving_stamp_;
   bool sources_ok_ = true, have_odom_ = false, plan_usable_ = false;
   std::string sources_problem_, plan_problem_;
   Twist2 velocity_, last_cmd_;

@@ -80,7 +80,9 @@ Decision NavigationSupervisor::step(const SupervisorInputs& in) {
 
   madeProgress(in);
   if (in.plan_usable) last_plan_ok_ = in.now;
-  const bool control_ok = in.command.moving() && !in.footprint_in_collision;
+  // Standing still for a walker to pass is a valid command, not a failure to find one.
+  const bool control_ok = (in.command.moving() || in.command.status == Command::Status::kYielding) &&
+                          !in.footprint_in_collision;
   if (control_ok) last_control_ok_ = in.now;
 
   if (in.now - last_plan_ok_ > config_.planner_patience)

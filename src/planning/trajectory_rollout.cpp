@@ -99,6 +99,8 @@ double sample(const Window& w, int i, int count) {
 const char* statusName(Command::Status status) {
   switch (status) {
     case Command::Status::kFollowing: return "following the path";
+    case Command::Status::kYielding: return "yielding: waiting for a walker to pass";
+    case Command::Status::kEvading: return "evading a walker heading into the robot";
     case Command::Status::kRotatingToPath: return "turning in place towards the path";
     case Command::Status::kRotatingToGoalYaw: return "turning in place to the goal's yaw";
     case Command::Status::kGoalReached: return "goal reached";
@@ -110,6 +112,8 @@ const char* statusName(Command::Status status) {
 
 TrajectoryRollout::TrajectoryRollout(const TrajectoryRolloutConfig& c) : config_(c) {
   require(c.max_vel_x > 0.0, "max_vel_x must be > 0");
+  require(c.dynamic_sim_time >= 0.0, "dynamic_sim_time must be >= 0");
+  require(c.walker_clearance >= 0.0, "walker_clearance must be >= 0");
   require(c.min_vel_x <= c.max_vel_x, "min_vel_x must be <= max_vel_x");
   require(c.max_vel_theta > 0.0, "max_vel_theta must be > 0");
   require(c.min_in_place_vel_theta >= 0.0 && c.min_in_place_vel_theta <= c.max_vel_theta,
@@ -231,9 +235,70 @@ Command rotateTowards(const TrajectoryRollout& rollout, const costmap::CostmapGr
 
 }  // namespace
 
+double TrajectoryRollout::walkerClearance(const costmap::Polygon& footprint, const Pose2& pose,
+                                          const Twist2& velocity, const std::vector<MovingDisc>& walkers,
+                                          const costmap::CostmapGrid* costs) const {
+  double least = std::numeric_limits<double>::infinity();
+  if (walkers.empty() || footprint.empty()) return least;
+  // Where each walker will be, step by step; one that reaches a wall turns back.
+  std::vector<MovingDisc> at = walkers;
+  std::vector<int> stopped(walkers.size(), 0);
+  const double step = 0.1;  // s: at 1.5 m/s closing, 0.15 m between checks
+  const int n = std::max(1, int(std::ceil(config_.dynamic_sim_time / step)));
+  Pose2 p = pose;
+  for (int k = 0; k <= n; ++k) {
+    const double t = k * step;  // s from now
+    if (k > 0) {  // exact unicycle integration over one step; the turn is held for sim_time only,
+                  // then the path follower would straighten out
+      const double v = velocity.linear, w = t <= config_.sim_time + 1e-9 ? velocity.angular : 0.0;
+      if (std::abs(w) < 1e-6) {
+        p.x += v * step * std::cos(p.yaw), p.y += v * step * std::sin(p.yaw);
+      } else {
+        p.x += v / w * (std::sin(p.yaw + w * step) - std::sin(p.yaw));
+        p.y -= v / w * (std::cos(p.yaw + w * step) - std::cos(p.yaw));
+      }
+      p.yaw += w * step;
+    }
+    const double c = std::cos(p.yaw), s = std::sin(p.yaw);
+    for (std::size_t wi = 0; wi < at.size(); ++wi) {
+      auto& o = at[wi];
+      if (k > 0 && stopped[wi] < 2) {  // stopped: the walls it has met
+        const double nx = o.x + o.vx * step, ny = o.y + o.vy * step;
+        unsigned mx, my;
+        // Its own marks (within its radius and a margin of where it is now) are no wall.
+        const bool own = std::hypot(nx - walkers[wi].x, ny - walkers[wi].y) <= walkers[wi].radius + 0.25;
+        if (costs && !own && costs->worldToMap(nx, ny, mx, my) && costs->cost(mx, my) == costmap::LETHAL_OBSTACLE) {
+          // A walker meeting a wall turns back (pacing a corridor): the cautious guess, since one
+          // that stops or turns aside comes no nearer than one that returns.
+          o.vx = -o.vx, o.vy = -o.vy;
+          if (++stopped[wi] > 1) o.vx = o.vy = 0.0;  // boxed in: it stays
+        } else {
+          o.x = nx, o.y = ny;
+        }
+      }
+      // The walker's centre in the robot's frame, then its distance to the footprint polygon
+      // (0 inside).
+      const double wx = o.x - p.x, wy = o.y - p.y;
+      const double lx = c * wx + s * wy, ly = -s * wx + c * wy;
+      double d = std::numeric_limits<double>::infinity();
+      bool inside = false;
+      for (std::size_t i = 0, j = footprint.size() - 1; i < footprint.size(); j = i++) {
+        const auto& a = footprint[i];
+        const auto& b = footprint[j];
+        if ((a.y > ly) != (b.y > ly) && lx < (b.x - a.x) * (ly - a.y) / (b.y - a.y) + a.x) inside = !inside;
+        const double ex = b.x - a.x, ey = b.y - a.y, len2 = ex * ex + ey * ey;
+        const double u = len2 > 0 ? std::clamp(((lx - a.x) * ex + (ly - a.y) * ey) / len2, 0.0, 1.0) : 0.0;
+        d = std::min(d, std::hypot(lx - (a.x + u * ex), ly - (a.y + u * ey)));
+      }
+      least = std::min(least, (inside ? 0.0 : d) - o.radius);
+    }
+  }
+  return least;
+}
+
 Command TrajectoryRollout::compute(const costmap::CostmapGrid& costs, const costmap::Polygon& footprint,
                                    const Pose2& pose, const Twist2& current_velocity,
-                                   const Path& global_path) const {
+                                   const Path& global_path, const std::vector<MovingDisc>& walkers) const {
   Command result;
   if (global_path.empty()) return result;  // kEmptyPath
 
@@ -268,7 +333,10 @@ Command TrajectoryRollout::compute(const costmap::CostmapGrid& costs, const cost
          std::hypot(global_path[ahead].x - pose.x, global_path[ahead].y - pose.y) < config_.heading_lookahead)
     ++ahead;
   const double path_heading = std::atan2(global_path[ahead].y - pose.y, global_path[ahead].x - pose.x);
-  if (std::abs(normalizeAngle(path_heading - pose.yaw)) > config_.rotate_to_path_angle) {
+  // A turn in place stands in a walker's way as standing still does: not while one is coming.
+  const bool walker_coming = !walkers.empty() &&
+                             walkerClearance(footprint, pose, {0.0, 0.0}, walkers, &costs) < config_.walker_clearance;
+  if (std::abs(normalizeAngle(path_heading - pose.yaw)) > config_.rotate_to_path_angle && !walker_coming) {
     Command turn = rotateTowards(*this, costs, footprint, pose, current_velocity, path_heading,
                                  Command::Status::kRotatingToPath);
     if (turn.status != Command::Status::kNoValidTrajectory) return turn;
@@ -285,6 +353,25 @@ Command TrajectoryRollout::compute(const costmap::CostmapGrid& costs, const cost
 
   result.status = Command::Status::kNoValidTrajectory;
   double best_score = std::numeric_limits<double>::infinity();
+  // With walkers about: standing still is a candidate too (yielding), and the sample keeping the
+  // most clearance is kept in case every one would be walked into (evading).
+  Command evade;
+  double evade_clearance = -std::numeric_limits<double>::infinity();
+  const bool dynamic = !walkers.empty();
+  const bool walker_coming_near = walker_coming;
+  const double still_clearance = dynamic ? walkerClearance(footprint, pose, {0.0, 0.0}, walkers, &costs) : 0.0;
+  // Standing still only while the walkers stay a comfortable way off: a blind walker heading at
+  // the robot is not stopped for.
+  if (dynamic && still_clearance >= config_.walker_comfort) {
+    result.status = Command::Status::kYielding;
+    result.trajectory = {pose};
+    const double goal_distance = std::hypot(pose.x - global_path[local_goal].x, pose.y - global_path[local_goal].y);
+    double path_distance = std::hypot(pose.x - global_path[nearest].x, pose.y - global_path[nearest].y);
+    for (std::size_t k = nearest; k < local_goal; ++k)
+      path_distance = std::min(path_distance, distanceToSegment(pose.x, pose.y, global_path[k], global_path[k + 1]));
+    best_score = config_.path_distance_bias * path_distance + config_.goal_distance_bias * goal_distance;
+    result.score = best_score;
+  }
   for (int i = 0; i < config_.vx_samples; ++i) {
     const double speed = sample(v, i, config_.vx_samples);
     for (double turn : turns) {
@@ -293,13 +380,33 @@ Command TrajectoryRollout::compute(const costmap::CostmapGrid& costs, const cost
       Path trajectory = simulate(pose, {speed, turn});
       const double occupancy = trajectoryCost(costs, footprint, trajectory);
       if (occupancy < 0.0) continue;
+      const double clearance = dynamic ? walkerClearance(footprint, pose, {speed, turn}, walkers, &costs) : 0.0;
+      if (dynamic) {
+        if (clearance < config_.walker_clearance) {
+          if (clearance > evade_clearance) {
+            evade_clearance = clearance;
+            evade.status = Command::Status::kEvading;
+            evade.velocity = {speed, turn};
+            evade.trajectory = trajectory;
+            evade.score = clearance;
+          }
+          continue;
+        }
+      }
       const Pose2& end = trajectory.back();
       double path_distance = std::hypot(end.x - global_path[nearest].x, end.y - global_path[nearest].y);
       for (std::size_t k = nearest; k < local_goal; ++k)
         path_distance = std::min(path_distance, distanceToSegment(end.x, end.y, global_path[k], global_path[k + 1]));
       const double goal_distance = std::hypot(end.x - global_path[local_goal].x, end.y - global_path[local_goal].y);
-      const double score = config_.path_distance_bias * path_distance + config_.goal_distance_bias * goal_distance +
-                           config_.occdist_scale * occupancy;
+      double score = config_.path_distance_bias * path_distance + config_.goal_distance_bias * goal_distance +
+                     config_.occdist_scale * occupancy;
+      if (dynamic) {  // room to spare from walkers is worth leaving the path for
+        score += config_.walker_distance_bias * std::max(0.0, config_.walker_comfort - clearance);
+        // Keep passing on the side already chosen: re-deciding every period dithers left-right
+        // in front of a walker coming head-on.
+        if (walker_coming_near && turn * current_velocity.angular < 0.0 && std::abs(current_velocity.angular) > 0.05)
+          score += config_.walker_distance_bias * 0.5;
+      }
       if (score < best_score) {
         best_score = score;
         result.status = Command::Status::kFollowing;
@@ -308,6 +415,13 @@ Command TrajectoryRollout::compute(const costmap::CostmapGrid& costs, const cost
         result.score = score;
       }
     }
+  }
+  if (result.status == Command::Status::kNoValidTrajectory && evade.status == Command::Status::kEvading) {
+    // Standing still would be walked into: a sample keeping more clearance than that beats it.
+    if (evade_clearance > still_clearance) return evade;
+    result.status = Command::Status::kYielding;
+    result.trajectory = {pose};
+    return result;
   }
   if (result.status == Command::Status::kNoValidTrajectory) result.trajectory.clear();
   return result;

@@ -3,7 +3,9 @@
 /odom and tf odom -> base_link -> velodyne, and a Velodyne-like cloud of the poles in ~poles
 (x, y, radius in odom) that lie within 5 m. /fake_jackal/sensors (std_msgs/Bool) switches the
 cloud off, to test the planner's stale-data stop; /fake_jackal/stuck (Bool) makes the wheels slip
-(cmd_vel is ignored), to drive the planner into its recoveries."""
+(cmd_vel is ignored), to drive the planner into its recoveries; /fake_jackal/walker
+(std_msgs/Float64MultiArray [t0, x, y, vx, vy]) sends a blind walker (a 0.25 m cylinder) from
+(x, y) at t0 at (vx, vy) m/s through the cloud."""
 import math
 import threading
 
@@ -13,7 +15,7 @@ from geometry_msgs.msg import TransformStamped, Twist
 from nav_msgs.msg import Odometry
 from sensor_msgs import point_cloud2
 from sensor_msgs.msg import PointCloud2
-from std_msgs.msg import Bool, Header
+from std_msgs.msg import Bool, Float64MultiArray, Header
 
 
 class FakeJackal(object):
@@ -23,6 +25,7 @@ class FakeJackal(object):
         self.v, self.w, self.last_cmd = 0.0, 0.0, rospy.Time(0)
         self.sensors = True
         self.stuck = False
+        self.walker = None
         self.lock = threading.Lock()
         self.tf = tf2_ros.TransformBroadcaster()
         self.static_tf = tf2_ros.StaticTransformBroadcaster()
@@ -31,6 +34,7 @@ class FakeJackal(object):
         rospy.Subscriber('/cmd_vel', Twist, self.on_cmd)
         rospy.Subscriber('/fake_jackal/sensors', Bool, self.on_sensors)
         rospy.Subscriber('/fake_jackal/stuck', Bool, self.on_stuck)
+        rospy.Subscriber('/fake_jackal/walker', Float64MultiArray, self.on_walker)
         t = TransformStamped()
         t.header.stamp = rospy.Time.now()
         t.header.frame_id, t.child_frame_id = 'base_link', 'velodyne'
@@ -47,6 +51,9 @@ class FakeJackal(object):
 
     def on_stuck(self, msg):
         self.stuck = msg.data
+
+    def on_walker(self, msg):
+        self.walker = tuple(msg.data)
 
     def step(self, dt):
         with self.lock:
@@ -74,7 +81,12 @@ class FakeJackal(object):
     def cloud(self, stamp):
         pts = []
         c, s = math.cos(self.yaw), math.sin(self.yaw)
-        for px, py, r in self.poles:
+        poles = list(self.poles)
+        if self.walker:
+            t0, x, y, vx, vy = self.walker
+            dt = stamp.to_sec() - t0
+            poles.append((x + vx * dt, y + vy * dt, 0.25))
+        for px, py, r in poles:
             for k in range(24):  # the pole's surface, 0.1 .. 0.9 m up
                 a = 2 * math.pi * k / 24
                 wx, wy = px + r * math.cos(a), py + r * math.sin(a)

@@ -15,6 +15,7 @@ from sensor_msgs import point_cloud2
 from sensor_msgs.msg import LaserScan, PointCloud2
 from std_msgs.msg import Header
 from std_srvs.srv import Empty
+from visualization_msgs.msg import Marker, MarkerArray
 
 sys.path.insert(0, os.path.join(sys.argv[sys.argv.index('--source-dir') + 1], 'test', 'rostest'))
 import perception_test_tools as tools  # noqa: E402
@@ -41,10 +42,15 @@ def footpath_scan(stamp, frame='base_link', edge=EDGE, nan_beams=False):
     return scan
 
 
-def velodyne_cloud(stamp, frame='velodyne'):
-    """The pole as LiDAR points (the sensor 0.4 m up), plus ground returns the height band drops."""
+def velodyne_cloud(stamp, frame='velodyne', walker=None):
+    """The pole as LiDAR points (the sensor 0.4 m up), plus ground returns the height band drops;
+    with walker=(x, y), the near half of a person (radius 0.25 m) there too."""
     pts = [(POLE[0] + dx, POLE[1] + dy, z - 0.4) for z in (0.2, 0.5, 0.8) for dx in (-0.02, 0.02)
            for dy in (-0.02, 0.02)]
+    if walker:
+        towards = math.atan2(-walker[1], -walker[0])
+        pts += [(walker[0] + 0.25 * math.cos(a), walker[1] + 0.25 * math.sin(a), z - 0.4)
+                for a in (towards + math.pi * (k / 11.0 - 0.5) for k in range(12)) for z in (0.3, 0.6, 0.9)]
     pts += [(x * 0.5, y * 0.5, -0.4) for x in range(1, 8) for y in range(-4, 5)]  # ground, z = 0
     return point_cloud2.create_cloud_xyz32(Header(stamp=stamp, frame_id=frame), pts)
 
@@ -56,6 +62,7 @@ class CostmapTest(unittest.TestCase):
         cls.rosout = tools.RosoutWatcher()
         cls.grids = tools.Collector('/costmap/costmap', OccupancyGrid)
         cls.status = tools.Collector('/costmap/status', DiagnosticStatus)
+        cls.moving = tools.Collector('/costmap/moving_obstacles', MarkerArray)
         cls.scan_pub = rospy.Publisher('/footpath/scan', LaserScan, queue_size=5)
         cls.cloud_pub = rospy.Publisher('/velodyne_points', PointCloud2, queue_size=5)
         tools.wait_for(lambda: cls.grids.count() > 0, 60, 'the costmap')
@@ -137,6 +144,36 @@ class CostmapTest(unittest.TestCase):
         tools.wait_for(lambda: self.rosout.matching("no transform from 'nowhere' to 'odom'"), 10, 'the tf error')
         grid = self.feed()
         self.assertEqual(self.near(grid, 2.5, EDGE), 100, 'still updating')
+
+    def test_f_a_walker_marks_where_it_is_going(self):
+        if MODE == 'ss_only':
+            self.skipTest('the walker tracker runs on the LiDAR')
+        # A pedestrian crossing 2.5 m ahead at 1.2 m/s (+y): the cells it will cross in the next
+        # seconds cost moving_obstacles/cost (200: 77 in the OccupancyGrid) before it gets
+        # there, the same cells beside its line do not, and the static pole is no walker.
+        t0 = rospy.Time.now()
+        walker_y = lambda t: -2.5 + 1.2 * (t - t0).to_sec()  # noqa: E731
+        while (rospy.Time.now() - t0).to_sec() < 1.8:
+            stamp = rospy.Time.now()
+            self.cloud_pub.publish(velodyne_cloud(stamp, walker=(2.5, walker_y(stamp))))
+            self.scan_pub.publish(footpath_scan(stamp))
+            rospy.sleep(0.1)
+        arrows = lambda: [m for m in self.moving.messages[-1].markers if m.action == Marker.ADD]  # noqa: E731
+        tools.wait_for(lambda: self.moving.count() > 0 and arrows(), 5, 'a moving obstacle')
+        self.assertEqual(len(arrows()), 1, 'the pole is static')
+        a = arrows()[0]
+        self.assertEqual((a.type, a.header.frame_id), (Marker.ARROW, 'odom'))
+        p, q = a.points
+        self.assertAlmostEqual(p.x, 2.5, delta=0.2)
+        self.assertAlmostEqual(p.y, walker_y(a.header.stamp), delta=0.35)
+        self.assertAlmostEqual(q.x - p.x, 0.0, delta=0.25)  # m in 1 s: the velocity
+        self.assertAlmostEqual(q.y - p.y, 1.2, delta=0.25)
+        self.assertAlmostEqual(a.scale.x, 0.5, delta=0.2)  # as wide as the walker
+        grid = self.grids.messages[-1]
+        y = walker_y(grid.header.stamp)
+        for ahead in (0.8, 1.6, 2.4):
+            self.assertGreaterEqual(self.cell(grid, 2.5, y + ahead), 77, 'the walker will be %.1f m on' % ahead)
+        self.assertLess(self.cell(grid, 3.5, y + 1.6), 77, 'only its own lane')
 
 
 if __name__ == '__main__':

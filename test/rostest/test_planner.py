@@ -2,7 +2,8 @@
 """The Planner's move_base interface against a kinematic Jackal and the Costmap (lidar_only, one
 pole ahead): goals are reached around the pole, cancelled, preempted; bad goals are rejected
 with a reason; stale sensor data stops the robot until it comes back; a robot stuck long enough
-for a recovery drives on once free (the recovery's costmap reset once froze the manager)."""
+for a recovery drives on once free (the recovery's costmap reset once froze the manager); a blind
+walker crossing just ahead is let pass (the Costmap tracks it, the Planner yields or evades)."""
 import math
 import os
 import sys
@@ -15,7 +16,7 @@ import tf2_ros
 from actionlib_msgs.msg import GoalStatus
 from geometry_msgs.msg import PoseStamped, Twist
 from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
-from std_msgs.msg import Bool
+from std_msgs.msg import Bool, Float64MultiArray
 
 sys.path.insert(0, os.path.join(sys.argv[sys.argv.index('--source-dir') + 1], 'test', 'rostest'))
 import perception_test_tools as tools  # noqa: E402
@@ -36,6 +37,7 @@ class PlannerTest(unittest.TestCase):
         cls.sensors = rospy.Publisher('/fake_jackal/sensors', Bool, queue_size=1, latch=True)
         cls.stuck = rospy.Publisher('/fake_jackal/stuck', Bool, queue_size=1, latch=True)
         cls.simple_goal = rospy.Publisher('/move_base_simple/goal', PoseStamped, queue_size=1)
+        cls.walker = rospy.Publisher('/fake_jackal/walker', Float64MultiArray, queue_size=1, latch=True)
         cls.closest_to_pole = 1e9
         rospy.Timer(rospy.Duration(0.05), cls._watch_pole)
         rospy.sleep(2.0)  # let the costmap see the pole
@@ -155,6 +157,31 @@ class PlannerTest(unittest.TestCase):
                         'the planner must drive on after its recovery (it froze once: the costmap reset '
                         'service was called under the planner lock)')
         self.assertEqual(self.client.get_state(), GoalStatus.SUCCEEDED, self.client.get_goal_status_text())
+
+    def test_10_a_walker_crossing_ahead_is_let_pass(self):
+        x0, y0, yaw = self.pose()
+        c, s = math.cos(yaw), math.sin(yaw)
+        # Goal 4 m ahead; a walker from 3 m to the robot's right crosses 1.6 m ahead at 1 m/s,
+        # reaching the robot's line after 3 s, where the robot would be at full speed.
+        t0 = rospy.Time.now().to_sec()
+        wx, wy = x0 + 1.6 * c + 3.0 * s, y0 + 1.6 * s - 3.0 * c
+        wvx, wvy = -1.0 * s, 1.0 * c
+        self.walker.publish(Float64MultiArray(data=[t0, wx, wy, wvx, wvy]))
+        g = self.goal(x0 + 4.0 * c, y0 + 4.0 * s)
+        self.client.send_goal(g)
+        closest = 1e9
+        end = rospy.Time.now() + rospy.Duration(40)
+        while rospy.Time.now() < end and self.client.get_state() in (GoalStatus.PENDING, GoalStatus.ACTIVE):
+            x, y, _ = self.pose()
+            dt = rospy.Time.now().to_sec() - t0
+            closest = min(closest, math.hypot(x - (wx + wvx * dt), y - (wy + wvy * dt)))
+            rospy.sleep(0.05)
+        self.walker.publish(Float64MultiArray(data=[]))
+        self.assertEqual(self.client.get_state(), GoalStatus.SUCCEEDED, self.client.get_goal_status_text())
+        # The walker's radius + the Jackal's half width: it never touched the walker.
+        self.assertGreater(closest, 0.25 + 0.215, 'the robot came within %.2f m of the walker' % closest)
+        self.assertTrue(self.rosout.matching('Planner: yielding', 2) or self.rosout.matching('Planner: evading', 2),
+                        'the planner let the walker decide')
 
 
 if __name__ == '__main__':

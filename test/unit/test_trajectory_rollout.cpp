@@ -483,3 +483,111 @@ TEST(TrajectoryRollout, FootprintCostMatchesFootprintCells) {
       }
     }
 }
+
+// ---- walkers (moving obstacles the costmap tracked)
+
+namespace {
+using footpath_nav::planning::MovingDisc;
+
+// Distance from a walker's disc to the footprint placed at `pose` (negative: overlapping),
+// written independently of the rollout: sampled along the footprint's outline.
+double gap(const Polygon& footprint, const Pose2& pose, double wx, double wy, double r) {
+  const auto placed = cv::placeFootprint(footprint, pose.x, pose.y, pose.yaw);
+  double d = 1e9;
+  for (std::size_t i = 0; i < placed.size(); ++i) {
+    const auto& a = placed[i];
+    const auto& b = placed[(i + 1) % placed.size()];
+    for (int k = 0; k <= 50; ++k)
+      d = std::min(d, std::hypot(a.x + (b.x - a.x) * k / 50.0 - wx, a.y + (b.y - a.y) * k / 50.0 - wy));
+  }
+  const double lx = std::cos(pose.yaw) * (wx - pose.x) + std::sin(pose.yaw) * (wy - pose.y);
+  const double ly = -std::sin(pose.yaw) * (wx - pose.x) + std::cos(pose.yaw) * (wy - pose.y);
+  const bool inside = std::abs(lx) <= 0.21 && std::abs(ly) <= 0.165;
+  return (inside ? -d : d) - r;
+}
+
+// The robot and one blind walker (it never reacts) for `seconds` at 10 Hz; the rollout sees the
+// walker's true position and velocity. Returns the least gap; `pose` ends where the robot did.
+double closedLoopWithWalker(const CostmapGrid& g, const Path& path, MovingDisc walker, double seconds, Pose2& pose,
+                            bool* yielded = nullptr, double* widest = nullptr) {
+  TrajectoryRollout rollout;
+  Twist2 velocity;
+  double least = 1e9;
+  const double dt = 1.0 / rollout.config().controller_frequency;
+  for (int step = 0; step * dt < seconds && !rollout.goalReached(pose, path.back()); ++step) {
+    const Command cmd = rollout.compute(g, jackalFootprint(), pose, velocity, path, {walker});
+    if (yielded && cmd.velocity.linear < 0.1) *yielded = true;  // stopped or all but
+    velocity = cmd.velocity;
+    pose = drive(pose, velocity, dt);
+    walker.x += walker.vx * dt, walker.y += walker.vy * dt;
+    least = std::min(least, gap(jackalFootprint(), pose, walker.x, walker.y, walker.radius));
+    if (widest) *widest = std::max(*widest, std::abs(pose.y));
+  }
+  return least;
+}
+}  // namespace
+
+TEST(TrajectoryRollout, WalkerClearanceFollowsTheWalker) {
+  TrajectoryRollout rollout;  // dynamic_sim_time 3 s
+  const Polygon fp = jackalFootprint();
+  MovingDisc still{1.0, 0.0, 0.0, 0.0, 0.25};
+  EXPECT_NEAR(rollout.walkerClearance(fp, {0, 0, 0}, {0.0, 0.0}, {still}), 1.0 - 0.21 - 0.25, 1e-9);
+  // Driving at it at 0.5 m/s: it is reached within the horizon.
+  EXPECT_LT(rollout.walkerClearance(fp, {0, 0, 0}, {0.5, 0.0}, {still}), 0.0);
+  // Walking away faster than the robot follows: the gap only grows.
+  MovingDisc away{1.0, 0.0, 1.0, 0.0, 0.25};
+  EXPECT_NEAR(rollout.walkerClearance(fp, {0, 0, 0}, {0.5, 0.0}, {away}), 0.54, 1e-9);
+  EXPECT_TRUE(std::isinf(rollout.walkerClearance(fp, {0, 0, 0}, {0.5, 0.0}, {})));
+}
+
+TEST(TrajectoryRollout, YieldsToAWalkerCrossingAhead) {
+  const CostmapGrid g(300, 120, kRes, -3.0, -3.0, cv::FREE_SPACE);
+  const Path path = polyline({{0, 0}, {10, 0}});
+  // Crossing 1.2 m ahead at 1 m/s: at full speed the robot would meet it.
+  Pose2 pose{0, 0, 0};
+  bool yielded = false;
+  const double least = closedLoopWithWalker(g, path, {1.2, -1.8, 0.0, 1.0, 0.25}, 12.0, pose, &yielded);
+  EXPECT_GT(least, 0.1) << "the walker came within " << least << " m";
+  EXPECT_TRUE(yielded) << "it waited for the walker";
+  EXPECT_GT(pose.x, 4.0) << "and went on once it had passed";
+  // Without the walker in the rollout the same robot drives into it: the test can fail.
+  Pose2 blind{0, 0, 0};
+  TrajectoryRollout rollout;
+  Twist2 v;
+  MovingDisc w{1.2, -1.8, 0.0, 1.0, 0.25};
+  double blind_least = 1e9;
+  for (int step = 0; step < 120; ++step) {
+    v = rollout.compute(g, jackalFootprint(), blind, v, path).velocity;
+    blind = drive(blind, v, 0.1);
+    w.y += w.vy * 0.1;
+    blind_least = std::min(blind_least, gap(jackalFootprint(), blind, w.x, w.y, w.radius));
+  }
+  EXPECT_LT(blind_least, 0.0);
+}
+
+TEST(TrajectoryRollout, StepsOutOfTheLaneOfAWalkerComingHeadOn) {
+  // A 3 m wide corridor; a blind walker comes straight down the robot's lane at 1.3 m/s.
+  CostmapGrid g(300, 120, kRes, -3.0, -3.0, cv::FREE_SPACE);
+  addObstacle(g, [](double, double y) { return std::abs(y) >= 1.5; });
+  const Path path = polyline({{0, 0}, {10, 0}});
+  Pose2 pose{0, 0, 0};
+  double widest = 0.0;
+  const double least = closedLoopWithWalker(g, path, {7.0, 0.0, -1.3, 0.0, 0.25}, 14.0, pose, nullptr, &widest);
+  EXPECT_GT(least, 0.0) << "the walker came within " << least << " m";
+  EXPECT_GT(widest, 0.3) << "it left the walker's lane";
+  EXPECT_LT(widest, 1.5 - 0.165);
+  EXPECT_GT(pose.x, 4.0) << "and went on";
+}
+
+TEST(TrajectoryRollout, WalkersTurnBackAtWalls) {
+  // A walker 1.2 m ahead walking away from the robot into a wall 0.7 m beyond: it turns back, so
+  // driving on (or even standing) meets it within the horizon; without the costmap it would walk
+  // on through the wall.
+  CostmapGrid g = freeWindow();
+  addObstacle(g, [](double x, double) { return x >= 1.9 && x <= 2.0; });
+  TrajectoryRollout rollout;
+  const MovingDisc w{1.2, 0.0, 1.0, 0.0, 0.25};
+  EXPECT_LT(rollout.walkerClearance(jackalFootprint(), {0, 0, 0}, {0.5, 0.0}, {w}, &g), 0.0);
+  EXPECT_GT(rollout.walkerClearance(jackalFootprint(), {0, 0, 0}, {0.5, 0.0}, {w}), 0.3);
+  EXPECT_LT(rollout.walkerClearance(jackalFootprint(), {0, 0, 0}, {0.0, 0.0}, {w}, &g), 0.0);
+}

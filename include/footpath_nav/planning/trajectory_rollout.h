@@ -20,6 +20,12 @@ struct Twist2 {
   double linear = 0.0, angular = 0.0;
 };
 
+// A moving obstacle (a tracked pedestrian) in the costmap's frame: where it is now, its velocity
+// (held over the prediction) and its radius.
+struct MovingDisc {
+  double x = 0.0, y = 0.0, vx = 0.0, vy = 0.0, radius = 0.25;
+};
+
 // base_local_planner's parameter names. Limits after jackal_navigation's
 // base_local_planner_params.yaml, except where footpath following asks for less: no reversing
 // (the camera looks forward) and turns capped at 1 rad/s so the segmentation keeps up.
@@ -51,11 +57,23 @@ struct TrajectoryRolloutConfig {
   double heading_lookahead = 0.5;         // m from the robot to the path point whose bearing counts
   bool unknown_is_lethal = false;         // false: unseen cells (255) do not block a trajectory
                                           // (the window is unseen behind the camera)
+  // Extension, for moving obstacles: each sample is held for dynamic_sim_time against where the
+  // walkers will be; one passing nearer than walker_clearance to the footprint is dropped, and
+  // standing still becomes a candidate (yielding). When every sample, standing still included,
+  // would be walked into, the one keeping the most clearance is taken (evading): a blind walker
+  // heading down the robot's lane walks into a robot that stops.
+  double dynamic_sim_time = 3.0;          // s
+  double walker_clearance = 0.15;         // m between the footprint and a walker's disc
+  // cost += walker_distance_bias * (m short of walker_comfort of the trajectory's clearance)
+  double walker_comfort = 0.6;            // m
+  double walker_distance_bias = 32.0;     // as path_distance_bias: a metre off the path per metre
 };
 
 struct Command {
   enum class Status {
     kFollowing,          // driving along the path
+    kYielding,           // standing still while a walker crosses ahead
+    kEvading,            // leaving a walker's way (every sample would meet it; this one least)
     kRotatingToPath,     // turning in place towards the path's heading
     kRotatingToGoalYaw,  // at the goal position, turning to the goal's yaw
     kGoalReached,        // within tolerance: the velocity is zero
@@ -68,7 +86,7 @@ struct Command {
   double score = 0.0;  // its cost (lower is better); for turns in place, the heading error (rad) left
                        // at its end; 0 when stopped
 
-  bool moving() const { return status == Status::kFollowing || status == Status::kRotatingToPath ||
+  bool moving() const { return status == Status::kFollowing || status == Status::kEvading || status == Status::kRotatingToPath ||
                                status == Status::kRotatingToGoalYaw; }
 };
 
@@ -84,7 +102,15 @@ class TrajectoryRollout {
   // The velocity to command now. `global_path` is in the costmap's frame; the part used runs from
   // the point nearest the robot to the last point before it leaves the costmap (the local goal).
   Command compute(const costmap::CostmapGrid& costs, const costmap::Polygon& footprint, const Pose2& pose,
-                  const Twist2& current_velocity, const Path& global_path) const;
+                  const Twist2& current_velocity, const Path& global_path,
+                  const std::vector<MovingDisc>& walkers = {}) const;
+
+  // The least distance (m) between the footprint and any walker's disc over dynamic_sim_time from
+  // `pose`, (v, w) held for sim_time and v straight on after it, the walkers moving on at their
+  // velocities; +inf with no walkers.
+  // With `costs`, a walker whose centre would enter a lethal cell (not its own marks) turns back.
+  double walkerClearance(const costmap::Polygon& footprint, const Pose2& pose, const Twist2& velocity,
+                         const std::vector<MovingDisc>& walkers, const costmap::CostmapGrid* costs = nullptr) const;
 
   // Within xy_goal_tolerance of the goal, and within yaw_goal_tolerance of its yaw.
   bool goalReached(const Pose2& pose, const Pose2& goal) const;

@@ -1,0 +1,74 @@
+// Tracks moving obstacles (pedestrians) in a sensor's points: clusters the points on a ground
+// grid, follows each cluster from scan to scan and fits its velocity over a short history.
+// A costmap of the world as it is now lets a walker heading down the robot's lane walk into it:
+// the planner needs where the walker is about to be (predicted_motion_layer.h marks that).
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace footpath_nav {
+namespace costmap {
+
+struct MovingObstacleConfig {
+  double cluster_cell = 0.1;     // m: points in 8-connected cells of this size are one cluster
+  int min_points = 4;            // fewer points: noise, not tracked
+  double max_radius = 0.6;       // m from the centroid; larger clusters (walls, hedges) are static
+  double max_speed = 2.5;        // m/s: the association gate grows with it
+  double min_speed = 0.35;       // m/s: slower tracks are static (centroids drift as views change)
+  double history = 1.0;          // s of centroids the velocity is fitted over
+  double min_history = 0.4;      // s: a track younger than this has no velocity yet
+  double track_timeout = 0.6;    // s unseen before a track is dropped
+};
+
+struct MovingObstacle {
+  int id = 0;
+  Eigen::Vector2f position = Eigen::Vector2f::Zero();  // centroid now, global frame
+  Eigen::Vector2f velocity = Eigen::Vector2f::Zero();  // m/s, zero until min_history
+  float radius = 0.f;                                  // m, the cluster's extent about its centroid
+  double last_seen = 0.0;
+  bool moving = false;                                 // speed >= min_speed over >= min_history
+};
+
+class MovingObstacleTracker {
+ public:
+  explicit MovingObstacleTracker(const MovingObstacleConfig& config = {});  // throws std::invalid_argument
+
+  // One scan's obstacle points (global frame, already cut to the height band) at time `stamp`,
+  // seen from `origin` out to `range`: a cluster reaching the range's edge is dropped, as the
+  // visible piece of a wall would slide along with the robot and read as a walker. A scan older
+  // than the last one is ignored (returns false).
+  bool update(const std::vector<Eigen::Vector2f>& points, double stamp,
+              const Eigen::Vector2f& origin = Eigen::Vector2f::Zero(), double range = 1e9);
+  void clear();
+
+  const std::vector<MovingObstacle>& tracks() const { return tracks_; }
+  std::vector<MovingObstacle> moving() const;
+  const MovingObstacleConfig& config() const { return config_; }
+
+  struct Cluster {
+    Eigen::Vector2f centroid;
+    float radius;
+    int points;
+  };
+  // The clusters of one scan (exposed for tests).
+  std::vector<Cluster> cluster(const std::vector<Eigen::Vector2f>& points,
+                               const Eigen::Vector2f& origin = Eigen::Vector2f::Zero(), double range = 1e9) const;
+
+ private:
+  struct Track {
+    MovingObstacle state;
+    std::vector<std::pair<double, Eigen::Vector2f>> history;
+  };
+  void fit(Track& t) const;
+
+  MovingObstacleConfig config_;
+  std::vector<Track> track_state_;
+  std::vector<MovingObstacle> tracks_;
+  double last_stamp_ = -1e18;
+  int next_id_ = 1;
+};
+
+}  // namespace costmap
+}  // namespace footpath_nav

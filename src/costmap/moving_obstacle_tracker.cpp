@@ -1,0 +1,170 @@
+#include "footpath_nav/costmap/moving_obstacle_tracker.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <tuple>
+#include <unordered_map>
+
+namespace footpath_nav {
+namespace costmap {
+
+MovingObstacleTracker::MovingObstacleTracker(const MovingObstacleConfig& c) : config_(c) {
+  if (!(c.cluster_cell > 0.0)) throw std::invalid_argument("cluster_cell must be > 0");
+  if (c.min_points < 1) throw std::invalid_argument("min_points must be >= 1");
+  if (!(c.max_radius > 0.0)) throw std::invalid_argument("max_radius must be > 0");
+  if (!(c.max_speed > 0.0)) throw std::invalid_argument("max_speed must be > 0");
+  if (!(c.min_speed >= 0.0)) throw std::invalid_argument("min_speed must be >= 0");
+  if (!(c.history > 0.0) || !(c.min_history > 0.0) || c.min_history > c.history)
+    throw std::invalid_argument("need 0 < min_history <= history");
+  if (!(c.track_timeout > 0.0)) throw std::invalid_argument("track_timeout must be > 0");
+}
+
+void MovingObstacleTracker::clear() {
+  track_state_.clear();
+  tracks_.clear();
+  last_stamp_ = -1e18;
+}
+
+std::vector<MovingObstacleTracker::Cluster> MovingObstacleTracker::cluster(
+    const std::vector<Eigen::Vector2f>& points, const Eigen::Vector2f& origin, double range) const {
+  // Cells keyed by (ix, iy); the value counts the points, then holds the cluster index.
+  const double s = config_.cluster_cell;
+  auto key = [](long long ix, long long iy) { return (ix << 32) ^ (iy & 0xffffffffLL); };
+  std::unordered_map<long long, int> count;
+  std::vector<std::pair<long long, long long>> cells;
+  const float range2 = float(range * range);
+  for (const auto& p : points) {
+    if (!std::isfinite(p.x()) || !std::isfinite(p.y()) || (p - origin).squaredNorm() > range2) continue;
+    const long long ix = std::llround(std::floor(p.x() / s)), iy = std::llround(std::floor(p.y() / s));
+    if (count[key(ix, iy)]++ == 0) cells.emplace_back(ix, iy);
+  }
+  std::unordered_map<long long, int> label;
+  std::vector<Cluster> out;
+  std::vector<std::pair<long long, long long>> stack, members;
+  for (const auto& c0 : cells) {
+    if (label.count(key(c0.first, c0.second))) continue;
+    // Flood fill over 8-neighbours.
+    members.clear();
+    stack.assign(1, c0);
+    label[key(c0.first, c0.second)] = 1;
+    int n = 0;
+    while (!stack.empty()) {
+      const auto c = stack.back();
+      stack.pop_back();
+      members.push_back(c);
+      n += count[key(c.first, c.second)];
+      for (int dx = -1; dx <= 1; ++dx)
+        for (int dy = -1; dy <= 1; ++dy) {
+          const long long k = key(c.first + dx, c.second + dy);
+          auto it = count.find(k);
+          if (it == count.end() || it->second == 0 || label.count(k)) continue;
+          label[k] = 1;
+          stack.emplace_back(c.first + dx, c.second + dy);
+        }
+    }
+    if (n < config_.min_points) continue;
+    const float edge = float(range - 2.0 * s);
+    if (std::any_of(members.begin(), members.end(), [&](const auto& m) {
+          return (Eigen::Vector2f(float((m.first + 0.5) * s), float((m.second + 0.5) * s)) - origin).norm() > edge;
+        }))
+      continue;  // cut by the range: its visible part moves with the sensor
+    // Centroid of the cells, not the points: near points are denser and would pull it.
+    Eigen::Vector2f centroid = Eigen::Vector2f::Zero();
+    for (const auto& m : members) centroid += Eigen::Vector2f(float((m.first + 0.5) * s), float((m.second + 0.5) * s));
+    centroid /= float(members.size());
+    float radius = 0.f;
+    for (const auto& m : members)
+      radius = std::max(radius, (Eigen::Vector2f(float((m.first + 0.5) * s), float((m.second + 0.5) * s)) - centroid).norm());
+    radius += float(s / 2);
+    if (radius > config_.max_radius) continue;
+    out.push_back({centroid, radius, n});
+  }
+  return out;
+}
+
+void MovingObstacleTracker::fit(Track& t) const {
+  auto& h = t.history;
+  const double span = h.back().first - h.front().first;
+  t.state.velocity.setZero();
+  t.state.moving = false;
+  if (h.size() < 3 || span < config_.min_history) return;
+  // Least-squares line through the centroids: one noisy centroid moves it little.
+  double mt = 0;
+  Eigen::Vector2d mp = Eigen::Vector2d::Zero();
+  for (const auto& e : h) mt += e.first, mp += e.second.cast<double>();
+  mt /= h.size(), mp /= double(h.size());
+  double stt = 0;
+  Eigen::Vector2d stp = Eigen::Vector2d::Zero();
+  for (const auto& e : h) {
+    const double dt = e.first - mt;
+    stt += dt * dt;
+    stp += dt * (e.second.cast<double>() - mp);
+  }
+  if (stt <= 0) return;
+  const Eigen::Vector2d v = stp / stt;
+  if (!(v.norm() <= config_.max_speed)) return;
+  t.state.velocity = v.cast<float>();
+  t.state.moving = v.norm() >= config_.min_speed;
+}
+
+bool MovingObstacleTracker::update(const std::vector<Eigen::Vector2f>& points, double stamp,
+                                   const Eigen::Vector2f& origin, double range) {
+  if (stamp <= last_stamp_) return false;
+  last_stamp_ = stamp;
+  const auto clusters = cluster(points, origin, range);
+
+  // Greedy nearest-first association inside a gate that grows with the time since each track
+  // was last seen.
+  std::vector<std::tuple<float, int, int>> pairs;
+  for (int ti = 0; ti < int(track_state_.size()); ++ti) {
+    const auto& st = track_state_[ti].state;
+    const double since = stamp - st.last_seen;
+    const Eigen::Vector2f predicted = st.position + st.velocity * float(since);
+    const float gate = float(0.3 + config_.max_speed * since);
+    for (int ci = 0; ci < int(clusters.size()); ++ci) {
+      const float d = (clusters[ci].centroid - predicted).norm();
+      if (d <= gate) pairs.emplace_back(d, ti, ci);
+    }
+  }
+  std::sort(pairs.begin(), pairs.end());
+  std::vector<char> track_used(track_state_.size(), 0), cluster_used(clusters.size(), 0);
+  for (const auto& [d, ti, ci] : pairs) {
+    if (track_used[ti] || cluster_used[ci]) continue;
+    track_used[ti] = cluster_used[ci] = 1;
+    auto& t = track_state_[ti];
+    t.state.position = clusters[ci].centroid;
+    t.state.radius = clusters[ci].radius;
+    t.state.last_seen = stamp;
+    t.history.emplace_back(stamp, clusters[ci].centroid);
+    while (t.history.size() > 2 && stamp - t.history.front().first > config_.history) t.history.erase(t.history.begin());
+    fit(t);
+  }
+  // Tracks unseen too long go; new clusters start tracks.
+  track_state_.erase(std::remove_if(track_state_.begin(), track_state_.end(),
+                                    [&](const Track& t) { return stamp - t.state.last_seen > config_.track_timeout; }),
+                     track_state_.end());
+  for (int ci = 0; ci < int(clusters.size()); ++ci) {
+    if (cluster_used[ci]) continue;
+    Track t;
+    t.state.id = next_id_++;
+    t.state.position = clusters[ci].centroid;
+    t.state.radius = clusters[ci].radius;
+    t.state.last_seen = stamp;
+    t.history.emplace_back(stamp, clusters[ci].centroid);
+    track_state_.push_back(std::move(t));
+  }
+  tracks_.clear();
+  for (const auto& t : track_state_) tracks_.push_back(t.state);
+  return true;
+}
+
+std::vector<MovingObstacle> MovingObstacleTracker::moving() const {
+  std::vector<MovingObstacle> out;
+  for (const auto& t : tracks_)
+    if (t.moving) out.push_back(t);
+  return out;
+}
+
+}  // namespace costmap
+}  // namespace footpath_nav

@@ -1,0 +1,169 @@
+// The moving-obstacle tracker and the predicted-motion marks: a walker's velocity from LiDAR-like
+// arcs of points, statics that stay static, and the swept cells a planner must keep out of.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "footpath_nav/costmap/cost_values.h"
+#include "footpath_nav/costmap/moving_obstacle_tracker.h"
+#include "footpath_nav/costmap/predicted_motion_layer.h"
+
+using namespace footpath_nav::costmap;
+using Eigen::Vector2f;
+
+namespace {
+
+// The half of a person-sized cylinder (radius r at c) that a sensor at `eye` sees, as points.
+std::vector<Vector2f> visibleArc(Vector2f c, float r, Vector2f eye, std::mt19937* rng = nullptr, int n = 24) {
+  std::vector<Vector2f> out;
+  const float towards = std::atan2(eye.y() - c.y(), eye.x() - c.x());
+  std::normal_distribution<float> noise(0.f, 0.01f);
+  for (int i = 0; i < n; ++i) {
+    const float a = towards - float(M_PI / 2) + float(M_PI) * float(i) / float(n - 1);
+    Vector2f p = c + r * Vector2f(std::cos(a), std::sin(a));
+    if (rng) p += Vector2f(noise(*rng), noise(*rng));
+    out.push_back(p);
+  }
+  return out;
+}
+
+std::vector<Vector2f> wall(Vector2f a, Vector2f b, float step = 0.03f) {
+  std::vector<Vector2f> out;
+  const int n = int((b - a).norm() / step);
+  for (int i = 0; i <= n; ++i) out.push_back(a + (b - a) * (float(i) / float(n)));
+  return out;
+}
+
+}  // namespace
+
+TEST(MovingObstacleTracker, ClustersPeopleAndSkipsWalls) {
+  MovingObstacleTracker tracker;
+  auto pts = visibleArc({3, 0}, 0.25f, {0, 0});
+  auto b = visibleArc({3, 1.0f}, 0.25f, {0, 0});
+  pts.insert(pts.end(), b.begin(), b.end());
+  auto w = wall({0, 1.55f}, {8, 1.55f});  // a wall 0.3 m beyond the second person's far side
+  pts.insert(pts.end(), w.begin(), w.end());
+  pts.push_back({6, -2});  // one stray return: too few points to be anything
+  // A wall seen only out to the range: its visible end moves with the sensor, not tracked.
+  auto far = wall({4.6f, -1.5f}, {6.f, -1.5f});  // 0.17 m of it inside 5 m
+  pts.insert(pts.end(), far.begin(), far.end());
+  const auto clusters = tracker.cluster(pts, {0, 0}, 5.0);
+  ASSERT_EQ(clusters.size(), 2u);
+  for (const auto& c : clusters) {
+    EXPECT_NEAR(c.centroid.x(), 2.9, 0.12);
+    EXPECT_TRUE(std::abs(c.centroid.y()) < 0.1 || std::abs(c.centroid.y() - 1.0) < 0.1) << c.centroid.transpose();
+    EXPECT_LT(c.radius, 0.45);
+  }
+}
+
+TEST(MovingObstacleTracker, WalkerGetsItsVelocityAndStaticsStayStatic) {
+  MovingObstacleTracker tracker;
+  std::mt19937 rng(7);
+  // A walker crossing at 1.2 m/s in +y, a pole, and a robot (the sensor) driving +x at 0.5 m/s:
+  // the pole's visible arc turns as the robot passes, its centroid must not read as motion.
+  for (int k = 0; k <= 12; ++k) {
+    const float t = 0.1f * float(k);
+    const Vector2f eye(0.5f * t, 0);
+    auto pts = visibleArc({4, -1.5f + 1.2f * t}, 0.25f, eye, &rng);
+    auto pole = visibleArc({2, 1.0f}, 0.1f, eye, &rng, 10);
+    pts.insert(pts.end(), pole.begin(), pole.end());
+    ASSERT_TRUE(tracker.update(pts, 100.0 + t));
+  }
+  const auto moving = tracker.moving();
+  ASSERT_EQ(moving.size(), 1u);
+  EXPECT_NEAR(moving[0].velocity.x(), 0.0, 0.15);
+  EXPECT_NEAR(moving[0].velocity.y(), 1.2, 0.15);
+  EXPECT_NEAR(moving[0].position.y(), -1.5 + 1.2 * 1.2, 0.1);
+  EXPECT_EQ(tracker.tracks().size(), 2u);
+  // An older scan (a bag looping) is ignored.
+  EXPECT_FALSE(tracker.update({}, 100.5));
+  // Unseen for longer than track_timeout: dropped.
+  tracker.update({}, 102.0);
+  EXPECT_TRUE(tracker.tracks().empty());
+}
+
+TEST(MovingObstacleTracker, YoungTracksHaveNoVelocity) {
+  MovingObstacleTracker tracker;
+  tracker.update(visibleArc({3, 0}, 0.25f, {0, 0}), 1.0);
+  tracker.update(visibleArc({3.12f, 0}, 0.25f, {0, 0}), 1.1);
+  EXPECT_TRUE(tracker.moving().empty());  // 0.1 s of history < min_history
+}
+
+TEST(MovingObstacleTracker, RejectsBadConfig) {
+  MovingObstacleConfig c;
+  c.cluster_cell = 0;
+  EXPECT_THROW(MovingObstacleTracker{c}, std::invalid_argument);
+  c = {};
+  c.min_history = 2.0;  // > history
+  EXPECT_THROW(MovingObstacleTracker{c}, std::invalid_argument);
+}
+
+namespace {
+MovingObstacle walker(float x, float y, float vx, float vy) {
+  MovingObstacle o;
+  o.position = {x, y}, o.velocity = {vx, vy}, o.radius = 0.25f, o.moving = true;
+  return o;
+}
+// A swept cell: the sweep's cost (200), below inscribed.
+bool sweptAt(const CostmapGrid& g, double x, double y) {
+  unsigned mx, my;
+  return g.worldToMap(x, y, mx, my) && g.cost(mx, my) == PredictedMotionConfig{}.cost;
+}
+}  // namespace
+
+TEST(PredictedMotion, CrossingWalkerBlocksTheLaneAheadOfIt) {
+  CostmapGrid g(200, 200, 0.05, -5, -5, FREE_SPACE);
+  PredictedMotionConfig c;  // 2 s, padding 0.1
+  EXPECT_GT(markPredictedMotion({walker(2, -1.5f, 0, 1.0f)}, c, 0.0, 0, 0, 0.34, g, g), 0u);
+  EXPECT_TRUE(sweptAt(g, 2, 0));      // crosses the robot's lane at x = 2 within 1.5 s
+  EXPECT_TRUE(sweptAt(g, 2, 0.45));   // at 2 s, plus radius and padding
+  EXPECT_FALSE(sweptAt(g, 2, 0.9));   // beyond the horizon
+  EXPECT_FALSE(sweptAt(g, 2, -1.9));  // behind the walker
+  EXPECT_FALSE(sweptAt(g, 2.5, 0));   // not wider than the walker's disc
+  // Seen 0.5 s ago: the sweep starts where it is now and reaches 0.5 m further.
+  CostmapGrid h(200, 200, 0.05, -5, -5, FREE_SPACE);
+  auto late = walker(2, -1.5f, 0, 1.0f);
+  late.last_seen = -0.5;
+  markPredictedMotion({late}, c, 0.0, 0, 0, 0.34, h, h);
+  EXPECT_TRUE(sweptAt(h, 2, 0.9));
+  EXPECT_FALSE(sweptAt(h, 2, -1.3));
+}
+
+TEST(PredictedMotion, SweepStopsShortOfTheRobot) {
+  CostmapGrid g(200, 200, 0.05, -5, -5, FREE_SPACE);
+  PredictedMotionConfig c;
+  // Head-on at 1.3 m/s from 2.5 m: it would reach the robot inside the horizon.
+  markPredictedMotion({walker(2.5f, 0, -1.3f, 0)}, c, 0.0, 0, 0, 0.34, g, g);
+  EXPECT_TRUE(sweptAt(g, 1.5, 0));
+  for (unsigned my = 0; my < g.sizeY(); ++my)
+    for (unsigned mx = 0; mx < g.sizeX(); ++mx) {
+      double x, y;
+      g.mapToWorld(mx, my, x, y);
+      if (std::hypot(x, y) <= 0.34) EXPECT_EQ(g.cost(mx, my), FREE_SPACE) << x << " " << y;
+    }
+  // Static tracks mark nothing.
+  CostmapGrid h(200, 200, 0.05, -5, -5, FREE_SPACE);
+  auto still = walker(2, 0, 0, 0);
+  still.moving = false;
+  EXPECT_EQ(markPredictedMotion({still}, c, 0.0, 0, 0, 0.34, h, h), 0u);
+}
+
+TEST(PredictedMotion, SweepEndsAtAWall) {
+  CostmapGrid g(200, 200, 0.05, -5, -5, FREE_SPACE);
+  for (unsigned mx = 0; mx < 200; ++mx) {
+    unsigned my;
+    unsigned ignored;
+    g.worldToMap(0, 1.4, ignored, my);
+    g.setCost(mx, my, LETHAL_OBSTACLE);  // a wall along y = 1.4
+  }
+  // Its own marks (the LiDAR's hits on its front) do not stop it.
+  for (double y : {-0.28, -0.23, -0.18}) {
+    unsigned mx, my;
+    g.worldToMap(2, y, mx, my);
+    g.setCost(mx, my, LETHAL_OBSTACLE);
+  }
+  markPredictedMotion({walker(2, -0.5f, 0, 1.2f)}, PredictedMotionConfig{}, 0.0, 0, 0, 0.34, g, g);
+  EXPECT_TRUE(sweptAt(g, 2, 0.5));
+  EXPECT_FALSE(sweptAt(g, 2, 2.0)) << "a walker does not walk through the wall";
+}
