@@ -144,6 +144,25 @@ void ObstacleLayer::clear() {
   std::fill(footpath_seen_.begin(), footpath_seen_.end(), std::uint8_t(0));
 }
 
+CostmapGrid ObstacleLayer::marksOf(std::uint32_t bits) const {
+  CostmapGrid out(grid_.sizeX(), grid_.sizeY(), grid_.resolution(), grid_.originX(), grid_.originY(), FREE_SPACE);
+  for (std::size_t i = 0; i < out.cells().size(); ++i)
+    if (grid_.cells()[i] == LETHAL_OBSTACLE && (marked_by_[i] & bits)) out.cells()[i] = LETHAL_OBSTACLE;
+  return out;
+}
+
+void ObstacleLayer::clearDisc(double x, double y, double radius, std::uint32_t clears) {
+  int x0, y0, x1, y1;
+  grid_.worldToMapNoBounds(x - radius, y - radius, x0, y0);
+  grid_.worldToMapNoBounds(x + radius, y + radius, x1, y1);
+  for (int my = std::max(y0, 0); my <= std::min(y1, int(grid_.sizeY()) - 1); ++my)
+    for (int mx = std::max(x0, 0); mx <= std::min(x1, int(grid_.sizeX()) - 1); ++mx) {
+      double wx, wy;
+      grid_.mapToWorld(unsigned(mx), unsigned(my), wx, wy);
+      if (std::hypot(wx - x, wy - y) <= radius) clearCell(grid_.index(unsigned(mx), unsigned(my)), clears);
+    }
+}
+
 void ObstacleLayer::clearBeyond(double x, double y, double distance) {
   for (unsigned my = 0; my < grid_.sizeY(); ++my)
     for (unsigned mx = 0; mx < grid_.sizeX(); ++mx) {

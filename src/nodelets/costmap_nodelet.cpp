@@ -339,8 +339,13 @@ class CostmapNodelet : public nodelet::Nodelet {
       inflation_->apply(layer_->grid(), master_);
       if (tracker_) {
         trackMotion();
+        // Walls for the walkers are what the tracking sources see, not the camera's footpath
+        // edges: people cross onto and off the lawn.
+        std::uint32_t tracking_bits = 0;
+        for (const auto& s : sources_)
+          if (s->track_motion) tracking_bits |= s->config.bit;
         markPredictedMotion(tracker_->moving(), prediction_, now.toSec(), rx, ry, circumscribedRadius(footprint_),
-                            layer_->grid(), master_);
+                            layer_->marksOf(tracking_bits), master_);
       }
       priceUnseenFootpath(layer_->footpathSeen(), unseen_footpath_cost_, master_);
     }
@@ -366,6 +371,15 @@ class CostmapNodelet : public nodelet::Nodelet {
       for (const auto& p : obs.points)
         if (p.z() >= s->config.min_obstacle_height && p.z() <= s->config.max_obstacle_height) points.push_back(p.head<2>());
       tracker_->update(points, stamp.toSec(), obs.origin.head<2>(), s->config.obstacle_range);
+      // A walker's marks stay behind it where no ray crosses them (a LiDAR's rays end on what they
+      // hit; ground returns are outside the height band): a trail across the robot's way. Free
+      // the source's marks along the last second of each walker's way, clear of where it is now.
+      for (const auto& o : tracker_->moving()) {
+        const float speed = o.velocity.norm();
+        for (double back = (o.radius + 0.15) / speed; back <= 1.0; back += 0.1)
+          layer_->clearDisc(o.position.x() - o.velocity.x() * back, o.position.y() - o.velocity.y() * back,
+                            o.radius + 0.05, s->config.bit);
+      }
     }
   }
 

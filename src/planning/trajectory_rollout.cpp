@@ -236,13 +236,13 @@ Command rotateTowards(const TrajectoryRollout& rollout, const costmap::CostmapGr
 }  // namespace
 
 double TrajectoryRollout::walkerClearance(const costmap::Polygon& footprint, const Pose2& pose,
-                                          const Twist2& velocity, const std::vector<MovingDisc>& walkers,
-                                          const costmap::CostmapGrid* costs) const {
+                                          const Twist2& velocity, const std::vector<MovingDisc>& walkers) const {
   double least = std::numeric_limits<double>::infinity();
   if (walkers.empty() || footprint.empty()) return least;
-  // Where each walker will be, step by step; one that reaches a wall turns back.
+  // Where each walker will be, step by step, at constant velocity. (Turning them back at lethal
+  // cells was tried: the costmap's lethal cells include the camera's footpath edges, which walkers
+  // cross, so a walker stepping onto the path was predicted to bounce off it.)
   std::vector<MovingDisc> at = walkers;
-  std::vector<int> stopped(walkers.size(), 0);
   const double step = 0.1;  // s: at 1.5 m/s closing, 0.15 m between checks
   const int n = std::max(1, int(std::ceil(config_.dynamic_sim_time / step)));
   Pose2 p = pose;
@@ -262,20 +262,7 @@ double TrajectoryRollout::walkerClearance(const costmap::Polygon& footprint, con
     const double c = std::cos(p.yaw), s = std::sin(p.yaw);
     for (std::size_t wi = 0; wi < at.size(); ++wi) {
       auto& o = at[wi];
-      if (k > 0 && stopped[wi] < 2) {  // stopped: the walls it has met
-        const double nx = o.x + o.vx * step, ny = o.y + o.vy * step;
-        unsigned mx, my;
-        // Its own marks (within its radius and a margin of where it is now) are no wall.
-        const bool own = std::hypot(nx - walkers[wi].x, ny - walkers[wi].y) <= walkers[wi].radius + 0.25;
-        if (costs && !own && costs->worldToMap(nx, ny, mx, my) && costs->cost(mx, my) == costmap::LETHAL_OBSTACLE) {
-          // A walker meeting a wall turns back (pacing a corridor): the cautious guess, since one
-          // that stops or turns aside comes no nearer than one that returns.
-          o.vx = -o.vx, o.vy = -o.vy;
-          if (++stopped[wi] > 1) o.vx = o.vy = 0.0;  // boxed in: it stays
-        } else {
-          o.x = nx, o.y = ny;
-        }
-      }
+      if (k > 0) o.x += o.vx * step, o.y += o.vy * step;
       // The walker's centre in the robot's frame, then its distance to the footprint polygon
       // (0 inside).
       const double wx = o.x - p.x, wy = o.y - p.y;
@@ -335,7 +322,7 @@ Command TrajectoryRollout::compute(const costmap::CostmapGrid& costs, const cost
   const double path_heading = std::atan2(global_path[ahead].y - pose.y, global_path[ahead].x - pose.x);
   // A turn in place stands in a walker's way as standing still does: not while one is coming.
   const bool walker_coming = !walkers.empty() &&
-                             walkerClearance(footprint, pose, {0.0, 0.0}, walkers, &costs) < config_.walker_clearance;
+                             walkerClearance(footprint, pose, {0.0, 0.0}, walkers) < config_.walker_clearance;
   if (std::abs(normalizeAngle(path_heading - pose.yaw)) > config_.rotate_to_path_angle && !walker_coming) {
     Command turn = rotateTowards(*this, costs, footprint, pose, current_velocity, path_heading,
                                  Command::Status::kRotatingToPath);
@@ -359,7 +346,7 @@ Command TrajectoryRollout::compute(const costmap::CostmapGrid& costs, const cost
   double evade_clearance = -std::numeric_limits<double>::infinity();
   const bool dynamic = !walkers.empty();
   const bool walker_coming_near = walker_coming;
-  const double still_clearance = dynamic ? walkerClearance(footprint, pose, {0.0, 0.0}, walkers, &costs) : 0.0;
+  const double still_clearance = dynamic ? walkerClearance(footprint, pose, {0.0, 0.0}, walkers) : 0.0;
   // Standing still only while the walkers stay a comfortable way off: a blind walker heading at
   // the robot is not stopped for.
   if (dynamic && still_clearance >= config_.walker_comfort) {
@@ -380,7 +367,7 @@ Command TrajectoryRollout::compute(const costmap::CostmapGrid& costs, const cost
       Path trajectory = simulate(pose, {speed, turn});
       const double occupancy = trajectoryCost(costs, footprint, trajectory);
       if (occupancy < 0.0) continue;
-      const double clearance = dynamic ? walkerClearance(footprint, pose, {speed, turn}, walkers, &costs) : 0.0;
+      const double clearance = dynamic ? walkerClearance(footprint, pose, {speed, turn}, walkers) : 0.0;
       if (dynamic) {
         if (clearance < config_.walker_clearance) {
           if (clearance > evade_clearance) {

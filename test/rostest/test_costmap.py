@@ -174,6 +174,8 @@ class CostmapTest(unittest.TestCase):
         for ahead in (0.8, 1.6, 2.4):
             self.assertGreaterEqual(self.cell(grid, 2.5, y + ahead), 77, 'the walker will be %.1f m on' % ahead)
         self.assertLess(self.cell(grid, 3.5, y + 1.6), 77, 'only its own lane')
+        # Where it walked 1 s ago its marks are gone (no ray in this test crosses them).
+        self.assertLess(self.cell(grid, 2.5, y - 1.0), 99, 'the trail behind the walker is cleared')
 
 
 if __name__ == '__main__':

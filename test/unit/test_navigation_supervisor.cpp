@@ -183,3 +183,29 @@ TEST(NavigationSupervisor, RotateRecoveryIsSkippedOrStoppedWhereTurningWouldHitS
     EXPECT_LT(yaw, 1.0 + 0.06) << "kept turning into the obstacle";
   }
 }
+
+TEST(NavigationSupervisor, YieldingToAWalkerIsNoFailureToFindAVelocity) {
+  NavigationSupervisor s;  // controller_patience 5 s, oscillation_timeout 10 s
+  s.start(0, Pose2{});
+  auto in = driving(0.1, 0.0);
+  in.command.status = Command::Status::kYielding;
+  in.command.velocity = {};
+  // Eight seconds of standing for a walker: no controller recovery (a walker pacing across the
+  // path takes a while), zero velocity throughout.
+  for (double t = 0.1; t < 8.0; t += 0.1) {
+    in.now = t;
+    const Decision d = s.step(in);
+    ASSERT_EQ(d.action, Action::kDrive) << "t = " << t << ": " << d.reason;
+    ASSERT_EQ(d.velocity.linear, 0.0);
+  }
+  // The same time with no valid trajectory at all is a failure: recovery after 5 s.
+  NavigationSupervisor f;
+  f.start(0, Pose2{});
+  in.command.status = Command::Status::kNoValidTrajectory;
+  bool recovered = false;
+  for (double t = 0.1; t < 8.0 && !recovered; t += 0.1) {
+    in.now = t;
+    recovered = f.step(in).action == Action::kConservativeReset;
+  }
+  EXPECT_TRUE(recovered);
+}

@@ -222,3 +222,24 @@ TEST(ObstacleLayer, RaysLeavingTheWindowAreClipped) {
   EXPECT_EQ(at(layer, 4.9, 0.02), FREE_SPACE);
   EXPECT_EQ(at(layer, 4.97, 0.02), NO_INFORMATION) << "the clipped end cell is left alone, as costmap_2d";
 }
+
+TEST(ObstacleLayer, ClearDiscFreesOnlyTheGivenSourcesMarks) {
+  ObstacleLayer layer(40, 40, 0.05, 0.0, 0.0);
+  ObservationSourceConfig lidar, camera;
+  lidar.bit = 1, camera.bit = 2;
+  lidar.max_obstacle_height = camera.max_obstacle_height = 2.0;
+  Observation a, b;
+  a.source = &lidar, b.source = &camera;
+  a.origin = b.origin = Eigen::Vector3f(0.05f, 0.05f, 0.5f);
+  a.points = {Eigen::Vector3f(1.0f, 1.0f, 0.5f)};
+  b.points = {Eigen::Vector3f(1.1f, 1.0f, 0.5f)};
+  layer.update({a, b}, 0.0);
+  unsigned ax, ay, bx, by;
+  layer.grid().worldToMap(1.0, 1.0, ax, ay);
+  layer.grid().worldToMap(1.1, 1.0, bx, by);
+  ASSERT_EQ(layer.grid().cost(ax, ay), LETHAL_OBSTACLE);
+  ASSERT_EQ(layer.grid().cost(bx, by), LETHAL_OBSTACLE);
+  layer.clearDisc(1.05, 1.0, 0.2, lidar.bit);
+  EXPECT_EQ(layer.grid().cost(ax, ay), FREE_SPACE);
+  EXPECT_EQ(layer.grid().cost(bx, by), LETHAL_OBSTACLE) << "the camera's mark stays";
+}

@@ -578,16 +578,3 @@ TEST(TrajectoryRollout, StepsOutOfTheLaneOfAWalkerComingHeadOn) {
   EXPECT_LT(widest, 1.5 - 0.165);
   EXPECT_GT(pose.x, 4.0) << "and went on";
 }
-
-TEST(TrajectoryRollout, WalkersTurnBackAtWalls) {
-  // A walker 1.2 m ahead walking away from the robot into a wall 0.7 m beyond: it turns back, so
-  // driving on (or even standing) meets it within the horizon; without the costmap it would walk
-  // on through the wall.
-  CostmapGrid g = freeWindow();
-  addObstacle(g, [](double x, double) { return x >= 1.9 && x <= 2.0; });
-  TrajectoryRollout rollout;
-  const MovingDisc w{1.2, 0.0, 1.0, 0.0, 0.25};
-  EXPECT_LT(rollout.walkerClearance(jackalFootprint(), {0, 0, 0}, {0.5, 0.0}, {w}, &g), 0.0);
-  EXPECT_GT(rollout.walkerClearance(jackalFootprint(), {0, 0, 0}, {0.5, 0.0}, {w}), 0.3);
-  EXPECT_LT(rollout.walkerClearance(jackalFootprint(), {0, 0, 0}, {0.0, 0.0}, {w}, &g), 0.0);
-}

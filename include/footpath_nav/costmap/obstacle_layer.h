@@ -56,8 +56,14 @@ class ObstacleLayer {
   void clear();                                 // everything unknown again (the ~clear service)
   // Clears every cell farther than `distance` from (x, y), as move_base's conservative reset.
   void clearBeyond(double x, double y, double distance);
+  // Frees the cells within `radius` of (x, y) of the marks whose source bits are in `clears`
+  // (where a tracked walker was: nothing else may clear the trail it leaves in a LiDAR's marks
+  // when no ray passes through it).
+  void clearDisc(double x, double y, double radius, std::uint32_t clears);
 
   const CostmapGrid& grid() const { return grid_; }
+  // The grid with only the marks of sources whose bits are in `bits` lethal; every other cell free.
+  CostmapGrid marksOf(std::uint32_t bits) const;
   // Per cell, 1 where a clear_endpoints source (the camera's footpath points) has seen footpath
   // since the cell was last marked: lets the costmap price free cells nobody has seen as footpath.
   const std::vector<std::uint8_t>& footpathSeen() const { return footpath_seen_; }

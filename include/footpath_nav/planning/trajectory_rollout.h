@@ -63,9 +63,9 @@ struct TrajectoryRolloutConfig {
   // would be walked into, the one keeping the most clearance is taken (evading): a blind walker
   // heading down the robot's lane walks into a robot that stops.
   double dynamic_sim_time = 3.0;          // s
-  double walker_clearance = 0.15;         // m between the footprint and a walker's disc
+  double walker_clearance = 0.3;          // m between the footprint and a walker's disc
   // cost += walker_distance_bias * (m short of walker_comfort of the trajectory's clearance)
-  double walker_comfort = 0.6;            // m
+  double walker_comfort = 0.8;            // m
   double walker_distance_bias = 32.0;     // as path_distance_bias: a metre off the path per metre
 };
 
@@ -108,9 +108,8 @@ class TrajectoryRollout {
   // The least distance (m) between the footprint and any walker's disc over dynamic_sim_time from
   // `pose`, (v, w) held for sim_time and v straight on after it, the walkers moving on at their
   // velocities; +inf with no walkers.
-  // With `costs`, a walker whose centre would enter a lethal cell (not its own marks) turns back.
   double walkerClearance(const costmap::Polygon& footprint, const Pose2& pose, const Twist2& velocity,
-                         const std::vector<MovingDisc>& walkers, const costmap::CostmapGrid* costs = nullptr) const;
+                         const std::vector<MovingDisc>& walkers) const;
 
   // Within xy_goal_tolerance of the goal, and within yaw_goal_tolerance of its yaw.
   bool goalReached(const Pose2& pose, const Pose2& goal) const;
