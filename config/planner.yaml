@@ -34,5 +34,5 @@ TrajectoryPlannerROS:         # Jackal limits; rotation capped so the camera's v
   # passing nearer than walker_clearance is dropped, standing still (yielding) is a candidate, and
   # when even standing still would be walked into, the sample keeping most clearance is driven.
   dynamic_sim_time: 3.0
-  walker_clearance: 0.3       # m: a track's centre is off by up to ~0.15 m (the LiDAR sees one side)
+  walker_clearance: 0.3       # m: a track's centre was ~0.15 m off (one-off diagnosis in outdoor_shadows: the LiDAR sees one side)
   walker_comfort: 0.8

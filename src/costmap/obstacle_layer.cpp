@@ -152,15 +152,7 @@ CostmapGrid ObstacleLayer::marksOf(std::uint32_t bits) const {
 }
 
 void ObstacleLayer::clearDisc(double x, double y, double radius, std::uint32_t clears) {
-  int x0, y0, x1, y1;
-  grid_.worldToMapNoBounds(x - radius, y - radius, x0, y0);
-  grid_.worldToMapNoBounds(x + radius, y + radius, x1, y1);
-  for (int my = std::max(y0, 0); my <= std::min(y1, int(grid_.sizeY()) - 1); ++my)
-    for (int mx = std::max(x0, 0); mx <= std::min(x1, int(grid_.sizeX()) - 1); ++mx) {
-      double wx, wy;
-      grid_.mapToWorld(unsigned(mx), unsigned(my), wx, wy);
-      if (std::hypot(wx - x, wy - y) <= radius) clearCell(grid_.index(unsigned(mx), unsigned(my)), clears);
-    }
+  grid_.forEachCellInDisc(x, y, radius, false, [&](std::size_t i) { clearCell(i, clears); });
 }
 
 void ObstacleLayer::clearBeyond(double x, double y, double distance) {

@@ -12,7 +12,6 @@ std::size_t markPredictedMotion(const std::vector<MovingObstacle>& obstacles, co
                                 double now, double robot_x, double robot_y, double robot_radius,
                                 const CostmapGrid& statics, CostmapGrid& grid) {
   std::size_t marked = 0;
-  const double res = grid.resolution();
   const int steps = std::max(0, int(std::floor(config.prediction_time / std::max(config.time_step, 1e-3) + 1e-9)));
   for (const auto& o : obstacles) {
     if (!o.moving) continue;
@@ -26,18 +25,11 @@ std::size_t markPredictedMotion(const std::vector<MovingObstacle>& obstacles, co
       unsigned wx_cell, wy_cell;
       const bool own = std::hypot(cx - o.position.x(), cy - o.position.y()) <= o.radius + 0.25;  // its own marks
       if (!own && grid.worldToMap(cx, cy, wx_cell, wy_cell) && statics.cost(wx_cell, wy_cell) == LETHAL_OBSTACLE) break;
-      int x0, y0, x1, y1;
-      grid.worldToMapNoBounds(cx - r, cy - r, x0, y0);
-      grid.worldToMapNoBounds(cx + r, cy + r, x1, y1);
-      for (int my = std::max(y0, 0); my <= std::min(y1, int(grid.sizeY()) - 1); ++my)
-        for (int mx = std::max(x0, 0); mx <= std::min(x1, int(grid.sizeX()) - 1); ++mx) {
-          double wx, wy;
-          grid.mapToWorld(unsigned(mx), unsigned(my), wx, wy);
-          if ((wx - cx) * (wx - cx) + (wy - cy) * (wy - cy) > r * r + 0.25 * res * res) continue;
-          auto& c = grid.cells()[grid.index(unsigned(mx), unsigned(my))];
-          if (c == LETHAL_OBSTACLE || c == INSCRIBED_INFLATED_OBSTACLE) continue;
-          if (c == NO_INFORMATION || c < config.cost) c = config.cost, ++marked;
-        }
+      grid.forEachCellInDisc(cx, cy, r, true, [&](std::size_t i) {
+        auto& c = grid.cells()[i];
+        if (c == LETHAL_OBSTACLE || c == INSCRIBED_INFLATED_OBSTACLE) return;
+        if (c == NO_INFORMATION || c < config.cost) c = config.cost, ++marked;
+      });
     }
   }
   return marked;

@@ -140,7 +140,9 @@ TEST(PredictedMotion, SweepStopsShortOfTheRobot) {
     for (unsigned mx = 0; mx < g.sizeX(); ++mx) {
       double x, y;
       g.mapToWorld(mx, my, x, y);
-      if (std::hypot(x, y) <= 0.34) EXPECT_EQ(g.cost(mx, my), FREE_SPACE) << x << " " << y;
+      if (std::hypot(x, y) <= 0.34) {
+        EXPECT_EQ(g.cost(mx, my), FREE_SPACE) << x << " " << y;
+      }
     }
   // Static tracks mark nothing.
   CostmapGrid h(200, 200, 0.05, -5, -5, FREE_SPACE);

@@ -2,6 +2,7 @@
 // Rolls with the robot: moving the origin by whole cells keeps the cells that stay in the window.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -36,6 +37,22 @@ class CostmapGrid {
   std::vector<std::uint8_t>& cells() { return cells_; }
 
   void reset() { cells_.assign(cells_.size(), fill_); }
+
+  // Calls f(index) for every cell whose centre lies within `radius` of (x, y) (radius plus half a
+  // cell with `half_cell_slack`, so a disc never misses the cell its edge just enters).
+  template <class F>
+  void forEachCellInDisc(double x, double y, double radius, bool half_cell_slack, F f) const {
+    int x0, y0, x1, y1;
+    worldToMapNoBounds(x - radius, y - radius, x0, y0);
+    worldToMapNoBounds(x + radius, y + radius, x1, y1);
+    const double r2 = radius * radius + (half_cell_slack ? 0.25 * resolution_ * resolution_ : 0.0);
+    for (int my = std::max(y0, 0); my <= std::min(y1, int(size_y_) - 1); ++my)
+      for (int mx = std::max(x0, 0); mx <= std::min(x1, int(size_x_) - 1); ++mx) {
+        double wx, wy;
+        mapToWorld(unsigned(mx), unsigned(my), wx, wy);
+        if ((wx - x) * (wx - x) + (wy - y) * (wy - y) <= r2) f(index(unsigned(mx), unsigned(my)));
+      }
+  }
   // Moves the origin to the cell boundary nearest (new_x, new_y): cells still inside keep their
   // value, cells that come into view get the fill value.
   void updateOrigin(double new_x, double new_y);
