@@ -16,6 +16,7 @@
   <arg name="input_height" default="160"/>
   <arg name="out" doc="folder for trial.json, camera_strip.png"/>
   <arg name="time_limit" default="150" doc="s of sim time after the goal"/>
+  <arg name="record" default="false" doc="also record out/trial.bag to look into a failure"/>
 
   <include file="$(find footpath_nav)/launch/sim.launch">
     <arg name="world" value="$(arg world)"/>
@@ -35,4 +36,7 @@
     <param name="out" value="$(arg out)"/>
     <param name="time_limit" value="$(arg time_limit)"/>
   </node>
+  <node if="$(arg record)" pkg="rosbag" type="record" name="trial_record"
+        args="-O $(arg out)/trial.bag /cmd_vel /odom /tf /costmap/costmap /costmap/moving_obstacles
+              /planner/plan /planner/local_plan /footpath/scan /costmap/status"/>
 </launch>

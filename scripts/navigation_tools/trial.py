@@ -28,10 +28,11 @@ def result_line(r):
 
 
 def run_trial(world, mode, out, pedestrians=False, seed=0, time_limit=150.0, randomize=None, wall_limit=None,
-              model=None):
+              model=None, record=False):
     """Runs one trial into folder out and returns its result dict (trial.json plus the settings).
     randomize defaults to seed != 0 (seed 0 is the scenario as written). model: (onnx path,
-    width, height) instead of the shipped model of the world's kind."""
+    width, height) instead of the shipped model of the world's kind. record: also write
+    out/trial.bag (costmap, walkers, plans, cmd_vel, odom, scan) to look into a failure."""
     os.makedirs(out, exist_ok=True)
     if randomize is None:
         randomize = seed != 0
@@ -41,10 +42,10 @@ def run_trial(world, mode, out, pedestrians=False, seed=0, time_limit=150.0, ran
     cmd = ["roslaunch", "-p", str(port), "footpath_nav", "trial.launch", "world:=" + world, "mode:=" + mode,
            "pedestrians:=" + str(bool(pedestrians)).lower(), "seed:=%d" % seed,
            "randomize:=" + str(bool(randomize)).lower(), "out:=" + os.path.abspath(out),
-           "time_limit:=%g" % time_limit]
+           "time_limit:=%g" % time_limit, "record:=" + str(bool(record)).lower()]
     if model:
         cmd += ["model:=" + os.path.abspath(model[0]), "input_width:=%d" % model[1], "input_height:=%d" % model[2]]
-    for f in ("trial.json", "camera_strip.png", "sim_log.json"):
+    for f in ("trial.json", "camera_strip.png", "sim_log.json", "trial.bag"):
         if os.path.exists(os.path.join(out, f)):
             os.remove(os.path.join(out, f))
     wall_limit = wall_limit or (time_limit * 3 + 180)  # sim time may run slower than wall time

@@ -32,7 +32,7 @@ struct HeapOrder {
 const char* statusName(Plan::Status status) {
   switch (status) {
     case Plan::Status::kReachedGoal: return "reached goal";
-    case Plan::Status::kGoalOutsideGrid: return "goal outside the costmap: planned to the nearest reachable cell";
+    case Plan::Status::kGoalOutsideGrid: return "goal outside the costmap: planned to the reachable cell cheapest to go on from";
     case Plan::Status::kGoalUnreachable: return "goal unreachable: planned to the nearest reachable cell";
     case Plan::Status::kStartInCollision: return "start in collision (inscribed or lethal cell)";
     case Plan::Status::kStartOutsideGrid: return "start outside the costmap";
@@ -105,6 +105,13 @@ Plan GlobalPlanner::plan(const costmap::CostmapGrid& costs, const Pose2& start, 
   std::int32_t best_cell = start_cell;  // the closed cell nearest the goal (ties: cheapest)
   double best_distance = 1e300;
   float best_cost = 0.f;
+  // With the goal outside the window, the end is the closed cell cheapest to leave from: its cost
+  // so far plus the way on from it priced as unknown cells. The nearest cell alone would take any
+  // detour, however dear (round the far end of the footpath's edge and back over the grass), that
+  // gains a little distance.
+  const double exit_step = std::max(min_step, config_.neutral_cost + config_.cost_factor * config_.unknown_cost);
+  std::int32_t exit_cell = start_cell;
+  double exit_score = 1e300;
   bool reached = false;
 
   static const int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
@@ -122,6 +129,8 @@ Plan GlobalPlanner::plan(const costmap::CostmapGrid& costs, const Pose2& start, 
     if (distance < best_distance - 1e-9 || (distance <= best_distance + 1e-9 && top.cost_so_far < best_cost)) {
       best_distance = distance, best_cost = top.cost_so_far, best_cell = top.cell;
     }
+    if (!goal_inside && top.cost_so_far + exit_step * distance < exit_score)
+      exit_score = top.cost_so_far + exit_step * distance, exit_cell = top.cell;
     if (top.cell == goal_cell) {
       reached = true;
       break;
@@ -146,6 +155,9 @@ Plan GlobalPlanner::plan(const costmap::CostmapGrid& costs, const Pose2& start, 
     }
   }
 
+  // Where leaving from the start is cheapest (the way on leads away from the goal for a while),
+  // the nearest cell keeps the robot moving.
+  if (!goal_inside && exit_cell != start_cell) best_cell = exit_cell;
   if (reached) {
     result.status = Plan::Status::kReachedGoal;
   } else if (best_cell == start_cell) {

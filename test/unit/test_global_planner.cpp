@@ -152,20 +152,28 @@ TEST(GlobalPlanner, GoalInALethalCellPlansNextToIt) {
   EXPECT_EQ(cellOf(g, plan.poses.back()), std::make_pair(39u, 30u));
 }
 
-TEST(GlobalPlanner, GoalOutsideTheWindowPlansToTheEdgeCellNearestIt) {
+TEST(GlobalPlanner, GoalOutsideTheWindowPlansToTheEdgeTowardsIt) {
   const CostmapGrid g = freeGrid(100, 100);  // 5 m x 5 m
   GlobalPlanner planner;
   const Pose2 start = centreOf(g, 50, 50);
 
-  Plan plan = planner.plan(g, start, {12.0, 20 * kRes + 0.025, 0.0});  // east, beyond the edge
+  // East, beyond the edge and 1.5 m south of the start: the straight line leaves at (99, 42); the
+  // nearest edge cell (99, 20) would be a 31 degree detour on free cells.
+  Plan plan = planner.plan(g, start, {12.0, 20 * kRes + 0.025, 0.0});
   ASSERT_EQ(plan.status, Plan::Status::kGoalOutsideGrid) << statusName(plan.status);
-  EXPECT_EQ(cellOf(g, plan.poses.back()), std::make_pair(99u, 20u));
+  const auto end = cellOf(g, plan.poses.back());
+  EXPECT_EQ(end.first, 99u);
+  EXPECT_GE(end.second, 40u);
+  EXPECT_LE(end.second, 49u);
   EXPECT_NEAR(plan.poses.back().yaw, std::atan2(plan.poses.back().y - plan.poses[plan.poses.size() - 2].y,
                                                 plan.poses.back().x - plan.poses[plan.poses.size() - 2].x), 1e-9);
 
   plan = planner.plan(g, start, {-3.0, 9.0, 0.0});  // beyond the north-west corner
   ASSERT_EQ(plan.status, Plan::Status::kGoalOutsideGrid);
-  EXPECT_EQ(cellOf(g, plan.poses.back()), std::make_pair(0u, 99u));
+  const auto corner = cellOf(g, plan.poses.back());
+  EXPECT_TRUE(corner.first == 0u || corner.second == 99u) << corner.first << ", " << corner.second;
+  EXPECT_LE(corner.first, 10u);
+  EXPECT_GE(corner.second, 89u);
 }
 
 TEST(GlobalPlanner, GoalOutsideBehindAWallPlansToTheNearestReachableEdgeCell) {
@@ -175,6 +183,52 @@ TEST(GlobalPlanner, GoalOutsideBehindAWallPlansToTheNearestReachableEdgeCell) {
   const Plan plan = planner.plan(g, centreOf(g, 20, 50), {10.0, 50 * kRes + 0.025, 0.0});
   ASSERT_EQ(plan.status, Plan::Status::kGoalOutsideGrid);
   EXPECT_EQ(cellOf(g, plan.poses.back()), std::make_pair(79u, 50u));
+  expectRespectsCosts(g, plan, cv::LETHAL_OBSTACLE);
+}
+
+// outdoor_grass as the costmap had it (eval seed 0 with a walker): the footpath runs east between
+// lethal edges, the goal is beyond the window to the north-east, and the unseen lawn north of the
+// edge (cost 100) is reachable round the western end behind the robot. The lawn's far corner is
+// nearer the goal, but the way there is 7x dearer per cell: the plan must stay on the footpath.
+TEST(GlobalPlanner, GoalOutsideTakesNoDearDetourForALittleDistance) {
+  CostmapGrid g = freeGrid(200, 200);  // 10 m x 10 m
+  fill(g, 0, 0, 199, 199, 100);        // unseen lawn
+  fill(g, 40, 90, 199, 110, cv::FREE_SPACE);  // the footpath, y 4.5..5.5 m, from x = 2 m east
+  fill(g, 50, 111, 199, 116, cv::LETHAL_OBSTACLE);  // its edges, open at the western end
+  fill(g, 50, 84, 199, 89, cv::LETHAL_OBSTACLE);
+  for (double unknown_cost : {20.0, 150.0}) {  // the default; navigation.launch's with the camera
+    GlobalPlannerConfig config;
+    config.unknown_cost = unknown_cost;
+    GlobalPlanner planner(config);
+    SCOPED_TRACE("unknown_cost " + std::to_string(unknown_cost));
+    const Pose2 start = centreOf(g, 100, 100);
+    const Plan plan = planner.plan(g, start, {30.0, 15.0, 0.0});
+    ASSERT_EQ(plan.status, Plan::Status::kGoalOutsideGrid) << statusName(plan.status);
+    const auto end = cellOf(g, plan.poses.back());
+    EXPECT_EQ(end.first, 199u);
+    EXPECT_GE(end.second, 90u);
+    EXPECT_LE(end.second, 110u);
+    for (const Pose2& p : plan.poses) EXPECT_GE(p.x, start.x - 1e-9) << "the plan turns back west";
+    expectRespectsCosts(g, plan, cv::LETHAL_OBSTACLE);
+  }
+}
+
+// A corridor that first leads away from the goal: leaving from the start is cheapest, so the plan
+// falls back to the reachable cell nearest the goal and the robot still moves.
+TEST(GlobalPlanner, GoalOutsideBehindTheStartStillMakesProgress) {
+  CostmapGrid g = freeGrid(100, 100);
+  fill(g, 0, 0, 99, 99, cv::LETHAL_OBSTACLE);
+  fill(g, 50, 5, 52, 92, cv::FREE_SPACE);  // north-south corridor, the start at its south-west corner...
+  fill(g, 0, 86, 52, 92, cv::FREE_SPACE);  // ...turning west at its north end
+  GlobalPlanner planner;
+  // The goal 20 m west of the start: the corridor leads 4.3 m north, away from it, then west;
+  // priced on as unknown, the way from the western exit costs more than from the start.
+  const Pose2 start = centreOf(g, 50, 5);
+  const Plan plan = planner.plan(g, start, {-20.0, start.y, 0.0});
+  ASSERT_EQ(plan.status, Plan::Status::kGoalOutsideGrid) << statusName(plan.status);
+  EXPECT_GT(plan.poses.size(), 1u);
+  const auto end = cellOf(g, plan.poses.back());
+  EXPECT_EQ(end.first, 0u) << "ends at the western exit";
   expectRespectsCosts(g, plan, cv::LETHAL_OBSTACLE);
 }
 

@@ -157,7 +157,9 @@ TEST(NavigationSupervisor, RotateRecoveryIsSkippedOrStoppedWhereTurningWouldHitS
       in.now = t;
       const Decision d = s.step(in);
       if (seen.empty() || seen.back() != d.action) seen.push_back(d.action);
-      if (d.action == Action::kAggressiveReset) EXPECT_NE(d.reason.find("rotate recovery skipped"), std::string::npos);
+      if (d.action == Action::kAggressiveReset) {
+        EXPECT_NE(d.reason.find("rotate recovery skipped"), std::string::npos);
+      }
     }
     const std::vector<Action> want = {Action::kDrive, Action::kConservativeReset, Action::kDrive,
                                       Action::kAggressiveReset, Action::kDrive, Action::kAborted};

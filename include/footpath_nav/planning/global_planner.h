@@ -1,6 +1,8 @@
 // A* on the rolling local costmap, move_base global_planner's costs: with no map, the goal is
-// often outside the window or not yet reachable, so the planner then plans to the reachable cell
-// nearest the goal and says so, and the robot keeps making progress while the window rolls on.
+// often outside the window or not yet reachable. Outside, the plan ends at the reachable cell from
+// which the whole way is cheapest, the rest of it priced as unknown cells (the nearest cell when
+// that is the start); unreachable, at the reachable cell nearest the goal. Either way it says so,
+// and the robot keeps making progress while the window rolls on.
 #pragma once
 
 #include <cstdint>
@@ -20,7 +22,8 @@ using Path = std::vector<Pose2>;
 struct GlobalPlannerConfig {
   bool allow_unknown = true;     // unknown (255) cells are traversable, as cells of `unknown_cost`
   double unknown_cost = 20.0;    // the cell cost an unknown cell counts as (0..252): a step in it
-                                 // costs 2.2x a free step by default, so seen footpath wins
+                                 // costs 2.2x a free step by default, so seen footpath wins; the way
+                                 // on beyond the window (goal outside) is priced so too
   unsigned lethal_cost = 253;    // cells of this cost or more (inscribed, lethal) are impassable
   double neutral_cost = 50.0;    // cost of a step into a free cell (navfn, global_planner)
   double cost_factor = 3.0;      // a step into a cell of cost c costs neutral_cost + cost_factor * c
@@ -29,8 +32,8 @@ struct GlobalPlannerConfig {
 struct Plan {
   enum class Status {
     kReachedGoal,       // the path ends at the goal
-    kGoalOutsideGrid,   // the goal is outside the window: the path ends at the reachable cell nearest it
-    kGoalUnreachable,   // the goal is in the window but impassable or enclosed: likewise
+    kGoalOutsideGrid,   // the goal is outside the window: the path ends where leaving towards it is cheapest
+    kGoalUnreachable,   // the goal is in the window but impassable or enclosed: at the reachable cell nearest it
     kStartInCollision,  // the start cell is inscribed or lethal (the robot touches an obstacle)
     kStartOutsideGrid,  // the start is not in the window
     kNoPath,            // no reachable cell is nearer the goal than the start cell
