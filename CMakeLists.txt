@@ -37,7 +37,7 @@ add_library(footpath_nav_costmap
   src/costmap/footprint.cpp
   src/costmap/obstacle_layer.cpp
   src/costmap/inflation_layer.cpp src/costmap/footpath_prior.cpp
-  src/costmap/moving_obstacle_tracker.cpp src/costmap/predicted_motion_layer.cpp)
+  src/costmap/moving_obstacle_tracker.cpp src/costmap/predicted_motion_layer.cpp src/costmap/walker_motion.cpp)
 target_link_libraries(footpath_nav_costmap ${OpenCV_LIBS})
 
 add_library(footpath_nav_planning

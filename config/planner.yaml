@@ -28,7 +28,8 @@ TrajectoryPlannerROS:         # Jackal limits; rotation capped so the camera's v
   path_distance_bias: 32.0
   goal_distance_bias: 24.0
   occdist_scale: 0.02
-  xy_goal_tolerance: 0.25
+  xy_goal_tolerance: 0.1      # Jackal 0.25; goals are relative to the start in odom, which drifts
+                              # (turns in place): 0.25 m in odom ended 0.51 m from the true goal
   yaw_goal_tolerance: 3.1416  # any yaw: the paper's goals are positions
   # Extension: samples held this long against the costmap's moving obstacles (walkers); one
   # passing nearer than walker_clearance is dropped, standing still (yielding) is a candidate, and

@@ -18,6 +18,7 @@ MovingObstacleTracker::MovingObstacleTracker(const MovingObstacleConfig& c) : co
   if (!(c.history > 0.0) || !(c.min_history > 0.0) || c.min_history > c.history)
     throw std::invalid_argument("need 0 < min_history <= history");
   if (!(c.track_timeout > 0.0)) throw std::invalid_argument("track_timeout must be > 0");
+  if (!(c.turn_memory >= 0.0)) throw std::invalid_argument("turn_memory must be >= 0");
 }
 
 void MovingObstacleTracker::clear() {
@@ -83,12 +84,12 @@ std::vector<MovingObstacleTracker::Cluster> MovingObstacleTracker::cluster(
   return out;
 }
 
-void MovingObstacleTracker::fit(Track& t) const {
+bool MovingObstacleTracker::fitVelocity(Track& t) const {
   auto& h = t.history;
   const double span = h.back().first - h.front().first;
   t.state.velocity.setZero();
   t.state.moving = false;
-  if (h.size() < 3 || span < config_.min_history) return;
+  if (h.size() < 3 || span < config_.min_history) return false;
   // Least-squares line through the centroids: one noisy centroid moves it little.
   double mt = 0;
   Eigen::Vector2d mp = Eigen::Vector2d::Zero();
@@ -101,11 +102,41 @@ void MovingObstacleTracker::fit(Track& t) const {
     stt += dt * dt;
     stp += dt * (e.second.cast<double>() - mp);
   }
-  if (stt <= 0) return;
+  if (stt <= 0) return false;
   const Eigen::Vector2d v = stp / stt;
-  if (!(v.norm() <= config_.max_speed)) return;
+  if (!(v.norm() <= config_.max_speed)) return false;
   t.state.velocity = v.cast<float>();
   t.state.moving = v.norm() >= config_.min_speed;
+  return t.state.moving;
+}
+
+void MovingObstacleTracker::fit(Track& t) const {
+  const double now = t.history.back().first;
+  if (fitVelocity(t)) {
+    const Eigen::Vector2f heading = t.state.velocity.normalized();
+    if (t.heading.squaredNorm() > 0.f && heading.dot(t.heading) < -0.5f) {
+      // Turned back: it turned at the centroid furthest along the old heading. The fit over the
+      // turn lags (it averages both ways), so refit from there on.
+      std::size_t at = 0;
+      for (std::size_t i = 1; i < t.history.size(); ++i)
+        if (t.history[i].second.dot(t.heading) > t.history[at].second.dot(t.heading)) at = i;
+      const Eigen::Vector2f place = t.history[at].second;
+      // The same end again replaces its older record; a pacer keeps its two ends.
+      t.turns.erase(std::remove_if(t.turns.begin(), t.turns.end(),
+                                   [&](const auto& e) { return (e.second - place).norm() < 1.0f; }),
+                    t.turns.end());
+      t.turns.emplace_back(t.history[at].first, place);
+      if (t.turns.size() > 2) t.turns.erase(t.turns.begin());
+      t.history.erase(t.history.begin(), t.history.begin() + long(at));
+      fitVelocity(t);
+    }
+    t.heading = heading;
+  }
+  t.turns.erase(std::remove_if(t.turns.begin(), t.turns.end(),
+                               [&](const auto& e) { return now - e.first > config_.turn_memory; }),
+                t.turns.end());
+  t.state.turns.clear();
+  for (const auto& e : t.turns) t.state.turns.push_back(e.second);
 }
 
 bool MovingObstacleTracker::update(const std::vector<Eigen::Vector2f>& points, double stamp,

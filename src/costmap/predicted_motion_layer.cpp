@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "footpath_nav/costmap/cost_values.h"
+#include "footpath_nav/costmap/walker_motion.h"
 
 namespace footpath_nav {
 namespace costmap {
@@ -16,10 +17,13 @@ std::size_t markPredictedMotion(const std::vector<MovingObstacle>& obstacles, co
   for (const auto& o : obstacles) {
     if (!o.moving) continue;
     const double r = o.radius + config.padding;
+    WalkerMotion motion{o.position.cast<double>(), o.velocity.cast<double>(), {}};
+    for (const auto& turn : o.turns) motion.turns.push_back(turn.cast<double>());
     const double latency = std::max(0.0, now - o.last_seen);
+    for (double left = latency; left > 1e-9; left -= config.time_step) motion.advance(std::min(left, config.time_step));
     for (int k = 1; k <= steps; ++k) {  // k = 0, the obstacle as last seen, is the sensors' to mark
-      const double t = latency + k * config.time_step;
-      const double cx = o.position.x() + o.velocity.x() * t, cy = o.position.y() + o.velocity.y() * t;
+      motion.advance(config.time_step);
+      const double cx = motion.position.x(), cy = motion.position.y();
       if (std::hypot(cx - robot_x, cy - robot_y) < r + robot_radius) break;
       // Walkers do not walk through walls: the sweep ends at the first static lethal cell.
       unsigned wx_cell, wy_cell;

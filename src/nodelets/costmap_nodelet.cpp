@@ -195,6 +195,7 @@ class CostmapNodelet : public nodelet::Nodelet {
       mnh.param("history", tc.history, tc.history);
       mnh.param("min_history", tc.min_history, tc.min_history);
       mnh.param("track_timeout", tc.track_timeout, tc.track_timeout);
+      mnh.param("turn_memory", tc.turn_memory, tc.turn_memory);
       mnh.param("prediction_time", prediction_.prediction_time, prediction_.prediction_time);
       mnh.param("prediction_step", prediction_.time_step, prediction_.time_step);
       mnh.param("padding", prediction_.padding, prediction_.padding);
@@ -384,8 +385,9 @@ class CostmapNodelet : public nodelet::Nodelet {
   }
 
   // ~moving_obstacles: one ARROW marker per moving track, from where it is now (moved on from
-  // its last scan) to where it will be in 1 s, as thick as the walker (scale.x = its diameter).
-  // rviz draws it; the planner reads velocity and radius from it.
+  // its last scan) to where it will be in 1 s, as thick as the walker (scale.x = its diameter),
+  // and for a track seen to turn back, a SPHERE_LIST (ns walker_turns, same id) of where it did.
+  // rviz draws them; the planner reads velocity, radius and turns from them.
   void publishMoving(const ros::Time& now) {
     auto msg = boost::make_shared<visualization_msgs::MarkerArray>();
     visualization_msgs::Marker clear;
@@ -414,6 +416,21 @@ class CostmapNodelet : public nodelet::Nodelet {
         m.color.r = 1.0f, m.color.g = 0.4f, m.color.a = 0.8f;
         m.lifetime = ros::Duration(1.0);
         msg->markers.push_back(m);
+        if (o.turns.empty()) continue;
+        // Where this walker turned back before (a pacer's ends): the planner predicts it turning
+        // there again. Same id as its arrow, namespace walker_turns.
+        visualization_msgs::Marker turns = m;
+        turns.ns = "walker_turns";
+        turns.type = visualization_msgs::Marker::SPHERE_LIST;
+        turns.points.clear();
+        for (const auto& t : o.turns) {
+          geometry_msgs::Point q;
+          q.x = t.x(), q.y = t.y(), q.z = 0.5;
+          turns.points.push_back(q);
+        }
+        turns.scale.x = turns.scale.y = turns.scale.z = 0.2;
+        turns.color.r = 1.0f, turns.color.g = 0.8f, turns.color.b = 0.0f, turns.color.a = 0.8f;
+        msg->markers.push_back(turns);
       }
     }
     moving_pub_.publish(msg);

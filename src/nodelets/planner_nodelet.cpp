@@ -3,6 +3,7 @@
 // to follow it, move_base's recoveries, and a zero-velocity stop when data is stale.
 #include <chrono>
 #include <future>
+#include <map>
 #include <mutex>
 
 #include <actionlib/server/simple_action_server.h>
@@ -298,25 +299,36 @@ class PlannerNodelet : public nodelet::Nodelet {
   Twist2 velocity() const { return have_odom_ ? velocity_ : last_cmd_; }
 
   // The costmap's moving obstacles (ARROW markers: from where a walker is to where it will be in
-  // 1 s, scale.x its diameter), moved on to `now`; none when the latest are over 1 s old.
+  // 1 s, scale.x its diameter; SPHERE_LIST markers of the same id in ns walker_turns: where it
+  // turned back before), moved on to `now`; none when the latest are over 1 s old.
   void movingCb(const visualization_msgs::MarkerArray::ConstPtr& msg) {
     std::lock_guard<std::mutex> lock(mutex_);
     moving_.clear();
+    std::map<int, std::vector<Eigen::Vector2d>> turns;
+    std::vector<int> ids;
     for (const auto& m : msg->markers) {
-      if (m.action != visualization_msgs::Marker::ADD || m.type != visualization_msgs::Marker::ARROW ||
-          m.points.size() != 2)
-        continue;
+      if (m.action != visualization_msgs::Marker::ADD) continue;
       if (m.header.frame_id != global_frame_) {
         NODELET_ERROR_THROTTLE(5.0, "Planner: moving obstacles in '%s', not the planner's '%s'; ignoring them",
                                m.header.frame_id.c_str(), global_frame_.c_str());
         continue;
       }
+      if (m.type == visualization_msgs::Marker::SPHERE_LIST && m.ns == "walker_turns") {
+        for (const auto& p : m.points) turns[m.id].emplace_back(p.x, p.y);
+        continue;
+      }
+      if (m.type != visualization_msgs::Marker::ARROW || m.points.size() != 2) continue;
       MovingDisc d;
       d.x = m.points[0].x, d.y = m.points[0].y;
       d.vx = m.points[1].x - m.points[0].x, d.vy = m.points[1].y - m.points[0].y;
       d.radius = 0.5 * m.scale.x;
       moving_.push_back(d);
+      ids.push_back(m.id);
       moving_stamp_ = m.header.stamp;
+    }
+    for (std::size_t i = 0; i < moving_.size(); ++i) {
+      auto it = turns.find(ids[i]);
+      if (it != turns.end()) moving_[i].turns = it->second;
     }
   }
 
@@ -324,7 +336,11 @@ class PlannerNodelet : public nodelet::Nodelet {
     const double age = (now - moving_stamp_).toSec();
     if (moving_.empty() || age > 1.0 || age < -1.0) return {};
     std::vector<MovingDisc> out = moving_;
-    for (auto& d : out) d.x += d.vx * std::max(0.0, age), d.y += d.vy * std::max(0.0, age);
+    for (auto& d : out) {
+      costmap::WalkerMotion m{{d.x, d.y}, {d.vx, d.vy}, d.turns};
+      m.advance(std::max(0.0, age));
+      d.x = m.position.x(), d.y = m.position.y(), d.vx = m.velocity.x(), d.vy = m.velocity.y();
+    }
     return out;
   }
 

@@ -239,10 +239,12 @@ double TrajectoryRollout::walkerClearance(const costmap::Polygon& footprint, con
                                           const Twist2& velocity, const std::vector<MovingDisc>& walkers) const {
   double least = std::numeric_limits<double>::infinity();
   if (walkers.empty() || footprint.empty()) return least;
-  // Where each walker will be, step by step, at constant velocity. (Turning them back at lethal
-  // cells was tried: the costmap's lethal cells include the camera's footpath edges, which walkers
-  // cross, so a walker stepping onto the path was predicted to bounce off it.)
-  std::vector<MovingDisc> at = walkers;
+  // Where each walker will be, step by step: straight on, turning back where it turned before
+  // (walker_motion.h). (Turning them back at lethal cells was tried: the costmap's lethal cells
+  // include the camera's footpath edges, which walkers cross, so a walker stepping onto the path
+  // was predicted to bounce off it.)
+  std::vector<costmap::WalkerMotion> at;
+  for (const auto& w : walkers) at.push_back({{w.x, w.y}, {w.vx, w.vy}, w.turns});
   const double step = 0.1;  // s: at 1.5 m/s closing, 0.15 m between checks
   const int n = std::max(1, int(std::ceil(config_.dynamic_sim_time / step)));
   Pose2 p = pose;
@@ -262,10 +264,10 @@ double TrajectoryRollout::walkerClearance(const costmap::Polygon& footprint, con
     const double c = std::cos(p.yaw), s = std::sin(p.yaw);
     for (std::size_t wi = 0; wi < at.size(); ++wi) {
       auto& o = at[wi];
-      if (k > 0) o.x += o.vx * step, o.y += o.vy * step;
+      if (k > 0) o.advance(step);
       // The walker's centre in the robot's frame, then its distance to the footprint polygon
       // (0 inside).
-      const double wx = o.x - p.x, wy = o.y - p.y;
+      const double wx = o.position.x() - p.x, wy = o.position.y() - p.y;
       const double lx = c * wx + s * wy, ly = -s * wx + c * wy;
       double d = std::numeric_limits<double>::infinity();
       bool inside = false;
@@ -277,7 +279,7 @@ double TrajectoryRollout::walkerClearance(const costmap::Polygon& footprint, con
         const double u = len2 > 0 ? std::clamp(((lx - a.x) * ex + (ly - a.y) * ey) / len2, 0.0, 1.0) : 0.0;
         d = std::min(d, std::hypot(lx - (a.x + u * ex), ly - (a.y + u * ey)));
       }
-      least = std::min(least, (inside ? 0.0 : d) - o.radius);
+      least = std::min(least, (inside ? 0.0 : d) - walkers[wi].radius);
     }
   }
   return least;

@@ -177,6 +177,48 @@ class CostmapTest(unittest.TestCase):
         # Where it walked 1 s ago its marks are gone (no ray in this test crosses them).
         self.assertLess(self.cell(grid, 2.5, y - 1.0), 99, 'the trail behind the walker is cleared')
 
+    def test_g_a_pacing_walker_is_predicted_to_turn_back(self):
+        if MODE == 'ss_only':
+            self.skipTest('the walker tracker runs on the LiDAR')
+        # indoor_glass's pacer: across 2.5 m ahead between y = -0.8 and 0.8 at 0.8 m/s. Once it
+        # has turned at both ends, its arrow comes with a walker_turns marker (same id) holding
+        # both ends, which the Planner reads to predict its turns.
+        t0 = rospy.Time.now()
+        while (rospy.Time.now() - t0).to_sec() < 1.0:  # no walker: any earlier track times out
+            stamp = rospy.Time.now()
+            self.cloud_pub.publish(velodyne_cloud(stamp))
+            self.scan_pub.publish(footpath_scan(stamp))
+            rospy.sleep(0.1)
+
+        def pacer_y(t):
+            u = (0.8 * (t - t0).to_sec()) % 3.2
+            return -0.8 + u if u < 1.6 else 0.8 - (u - 1.6)
+        def turns():
+            if not self.moving.count():
+                return None
+            markers = [m for m in self.moving.messages[-1].markers if m.action == Marker.ADD]
+            arrows = [m for m in markers if m.type == Marker.ARROW]
+            spheres = [m for m in markers if m.ns == 'walker_turns']
+            return (arrows, spheres) if arrows and spheres and len(spheres[0].points) == 2 else None
+        t0 = rospy.Time.now()
+        found = None
+        while not found and (rospy.Time.now() - t0).to_sec() < 12.0:  # turns at 2, 4, 6... s
+            stamp = rospy.Time.now()
+            self.cloud_pub.publish(velodyne_cloud(stamp, walker=(2.5, pacer_y(stamp))))
+            self.scan_pub.publish(footpath_scan(stamp))
+            rospy.sleep(0.1)
+            found = turns()
+        self.assertTrue(found, "no walker_turns marker with both ends beside the pacer's arrow in 12 s")
+        arrows, spheres = found
+        self.assertEqual(len(spheres), 1)
+        self.assertEqual(spheres[0].type, Marker.SPHERE_LIST)
+        self.assertIn(spheres[0].id, [a.id for a in arrows], 'the same id as its arrow')
+        ends = sorted(p.y for p in spheres[0].points)
+        self.assertAlmostEqual(ends[0], -0.8, delta=0.25)
+        self.assertAlmostEqual(ends[1], 0.8, delta=0.25)
+        for p in spheres[0].points:
+            self.assertAlmostEqual(p.x, 2.5, delta=0.2)
+
 
 if __name__ == '__main__':
     rostest.rosrun('footpath_nav', 'costmap_' + MODE, CostmapTest)

@@ -8,6 +8,7 @@
 #include "footpath_nav/costmap/cost_values.h"
 #include "footpath_nav/costmap/moving_obstacle_tracker.h"
 #include "footpath_nav/costmap/predicted_motion_layer.h"
+#include "footpath_nav/costmap/walker_motion.h"
 
 using namespace footpath_nav::costmap;
 using Eigen::Vector2f;
@@ -90,12 +91,70 @@ TEST(MovingObstacleTracker, YoungTracksHaveNoVelocity) {
   EXPECT_TRUE(tracker.moving().empty());  // 0.1 s of history < min_history
 }
 
+// indoor_glass's pacer: across the corridor 3 m ahead between y = -0.9 and 0.9 at 0.8 m/s. The
+// track keeps its id through the turns, remembers both ends, and heads the new way soon after
+// each turn (the fit restarts there instead of averaging both ways).
+TEST(MovingObstacleTracker, RemembersWhereAPacerTurnsBack) {
+  MovingObstacleTracker tracker;
+  std::mt19937 rng(3);
+  auto pacerY = [](double t) {  // starts at -0.9 going +y; period 4.5 s
+    const double u = std::fmod(0.8 * t, 3.6);
+    return u < 1.8 ? -0.9 + u : 0.9 - (u - 1.8);
+  };
+  int id = -1;
+  for (int k = 0; k <= 75; ++k) {  // 7.5 s: turns at 2.25, 4.5 and 6.75 s
+    const double t = 0.1 * k;
+    ASSERT_TRUE(tracker.update(visibleArc({3, float(pacerY(t))}, 0.25f, {0, 0}, &rng), 50.0 + t));
+    ASSERT_EQ(tracker.tracks().size(), 1u) << "t " << t;
+    if (id < 0) id = tracker.tracks()[0].id;
+    EXPECT_EQ(tracker.tracks()[0].id, id) << "one track through the turns, t " << t;
+    if (k == 75) break;
+  }
+  const auto& track = tracker.tracks()[0];
+  ASSERT_EQ(track.turns.size(), 2u);
+  const float lo = std::min(track.turns[0].y(), track.turns[1].y()), hi = std::max(track.turns[0].y(), track.turns[1].y());
+  EXPECT_NEAR(lo, -0.9, 0.15);
+  EXPECT_NEAR(hi, 0.9, 0.15);
+  // 0.75 s after the turn at 6.75 s it is moving -y again at about its speed.
+  ASSERT_TRUE(track.moving);
+  EXPECT_LT(track.velocity.y(), -0.5f);
+  // A walker that never turns back has no turns.
+  MovingObstacleTracker straight;
+  for (int k = 0; k <= 20; ++k) straight.update(visibleArc({3, -1.5f + 0.1f * float(k)}, 0.25f, {0, 0}, &rng), 0.1 * k);
+  ASSERT_EQ(straight.moving().size(), 1u);
+  EXPECT_TRUE(straight.moving()[0].turns.empty());
+}
+
+TEST(WalkerMotion, TurnsBackOnlyAtItsTurns) {
+  WalkerMotion free{{0, 0}, {1, 0}, {}};
+  for (int i = 0; i < 30; ++i) free.advance(0.1);
+  EXPECT_NEAR(free.position.x(), 3.0, 1e-9);
+  // A turn 1.05 m ahead: reached within the 11th step, then walked back.
+  WalkerMotion pacer{{0, 0}, {1, 0}, {{1.05, 0.1}, {-1.0, 0.0}}};
+  for (int i = 0; i < 11; ++i) pacer.advance(0.1);
+  EXPECT_NEAR(pacer.position.x(), 1.05 - 0.05, 1e-9);
+  EXPECT_NEAR(pacer.velocity.x(), -1.0, 1e-12);
+  // Over a long while it stays between its ends.
+  for (int i = 0; i < 200; ++i) {
+    pacer.advance(0.1);
+    EXPECT_GE(pacer.position.x(), -1.0 - 1e-9);
+    EXPECT_LE(pacer.position.x(), 1.05 + 1e-9);
+  }
+  // A turn beside its way (beyond kTurnGate) or behind it is not reached.
+  WalkerMotion past{{0, 0}, {1, 0}, {{1.0, 0.8}, {-0.5, 0.0}}};
+  for (int i = 0; i < 20; ++i) past.advance(0.1);
+  EXPECT_NEAR(past.position.x(), 2.0, 1e-9);
+}
+
 TEST(MovingObstacleTracker, RejectsBadConfig) {
   MovingObstacleConfig c;
   c.cluster_cell = 0;
   EXPECT_THROW(MovingObstacleTracker{c}, std::invalid_argument);
   c = {};
   c.min_history = 2.0;  // > history
+  EXPECT_THROW(MovingObstacleTracker{c}, std::invalid_argument);
+  c = {};
+  c.turn_memory = -1.0;
   EXPECT_THROW(MovingObstacleTracker{c}, std::invalid_argument);
 }
 
@@ -168,4 +227,21 @@ TEST(PredictedMotion, SweepEndsAtAWall) {
   markPredictedMotion({walker(2, -0.5f, 0, 1.2f)}, PredictedMotionConfig{}, 0.0, 0, 0, 0.34, g, g);
   EXPECT_TRUE(sweptAt(g, 2, 0.5));
   EXPECT_FALSE(sweptAt(g, 2, 2.0)) << "a walker does not walk through the wall";
+}
+
+// A pacer's sweep turns back at its ends: nothing beyond its far end, and its way back is marked.
+TEST(PredictedMotion, SweepOfAPacerTurnsBackAtItsEnds) {
+  CostmapGrid g(200, 200, 0.05, -5, -5, FREE_SPACE);
+  PredictedMotionConfig c;
+  c.prediction_time = 3.0;
+  auto pacer = walker(2, 0.5f, 0, 0.8f);
+  pacer.turns = {{2.f, 0.9f}, {2.f, -0.9f}};
+  markPredictedMotion({pacer}, c, 0.0, -3, 0, 0.34, g, g);
+  EXPECT_TRUE(sweptAt(g, 2, 0.9));
+  EXPECT_FALSE(sweptAt(g, 2, 1.5));  // straight on it would reach y = 2.9
+  EXPECT_TRUE(sweptAt(g, 2, -0.5));  // on its way back
+  CostmapGrid h(200, 200, 0.05, -5, -5, FREE_SPACE);
+  markPredictedMotion({walker(2, 0.5f, 0, 0.8f)}, c, 0.0, -3, 0, 0.34, h, h);
+  EXPECT_TRUE(sweptAt(h, 2, 1.5));
+  EXPECT_FALSE(sweptAt(h, 2, -0.5));
 }

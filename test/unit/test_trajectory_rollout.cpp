@@ -507,19 +507,25 @@ double gap(const Polygon& footprint, const Pose2& pose, double wx, double wy, do
 }
 
 // The robot and one blind walker (it never reacts) for `seconds` at 10 Hz; the rollout sees the
-// walker's true position and velocity. Returns the least gap; `pose` ends where the robot did.
+// walker's true position and velocity, and the turns in `walker` (the walker truly turns back at
+// `true_turns`, or at those when none are given). Returns the least gap; `pose` ends where the
+// robot did.
 double closedLoopWithWalker(const CostmapGrid& g, const Path& path, MovingDisc walker, double seconds, Pose2& pose,
-                            bool* yielded = nullptr, double* widest = nullptr) {
+                            bool* yielded = nullptr, double* widest = nullptr,
+                            const std::vector<Eigen::Vector2d>* true_turns = nullptr) {
   TrajectoryRollout rollout;
   Twist2 velocity;
   double least = 1e9;
   const double dt = 1.0 / rollout.config().controller_frequency;
+  cv::WalkerMotion truth{{walker.x, walker.y}, {walker.vx, walker.vy}, true_turns ? *true_turns : walker.turns};
   for (int step = 0; step * dt < seconds && !rollout.goalReached(pose, path.back()); ++step) {
     const Command cmd = rollout.compute(g, jackalFootprint(), pose, velocity, path, {walker});
     if (yielded && cmd.velocity.linear < 0.1) *yielded = true;  // stopped or all but
     velocity = cmd.velocity;
     pose = drive(pose, velocity, dt);
-    walker.x += walker.vx * dt, walker.y += walker.vy * dt;
+    truth.advance(dt);
+    walker.x = truth.position.x(), walker.y = truth.position.y();
+    walker.vx = truth.velocity.x(), walker.vy = truth.velocity.y();
     least = std::min(least, gap(jackalFootprint(), pose, walker.x, walker.y, walker.radius));
     if (widest) *widest = std::max(*widest, std::abs(pose.y));
   }
@@ -530,12 +536,12 @@ double closedLoopWithWalker(const CostmapGrid& g, const Path& path, MovingDisc w
 TEST(TrajectoryRollout, WalkerClearanceFollowsTheWalker) {
   TrajectoryRollout rollout;  // dynamic_sim_time 3 s
   const Polygon fp = jackalFootprint();
-  MovingDisc still{1.0, 0.0, 0.0, 0.0, 0.25};
+  MovingDisc still{1.0, 0.0, 0.0, 0.0, 0.25, {}};
   EXPECT_NEAR(rollout.walkerClearance(fp, {0, 0, 0}, {0.0, 0.0}, {still}), 1.0 - 0.21 - 0.25, 1e-9);
   // Driving at it at 0.5 m/s: it is reached within the horizon.
   EXPECT_LT(rollout.walkerClearance(fp, {0, 0, 0}, {0.5, 0.0}, {still}), 0.0);
   // Walking away faster than the robot follows: the gap only grows.
-  MovingDisc away{1.0, 0.0, 1.0, 0.0, 0.25};
+  MovingDisc away{1.0, 0.0, 1.0, 0.0, 0.25, {}};
   EXPECT_NEAR(rollout.walkerClearance(fp, {0, 0, 0}, {0.5, 0.0}, {away}), 0.54, 1e-9);
   EXPECT_TRUE(std::isinf(rollout.walkerClearance(fp, {0, 0, 0}, {0.5, 0.0}, {})));
 }
@@ -546,7 +552,7 @@ TEST(TrajectoryRollout, YieldsToAWalkerCrossingAhead) {
   // Crossing 1.2 m ahead at 1 m/s: at full speed the robot would meet it.
   Pose2 pose{0, 0, 0};
   bool yielded = false;
-  const double least = closedLoopWithWalker(g, path, {1.2, -1.8, 0.0, 1.0, 0.25}, 12.0, pose, &yielded);
+  const double least = closedLoopWithWalker(g, path, {1.2, -1.8, 0.0, 1.0, 0.25, {}}, 12.0, pose, &yielded);
   EXPECT_GT(least, 0.1) << "the walker came within " << least << " m";
   EXPECT_TRUE(yielded) << "it waited for the walker";
   EXPECT_GT(pose.x, 4.0) << "and went on once it had passed";
@@ -554,7 +560,7 @@ TEST(TrajectoryRollout, YieldsToAWalkerCrossingAhead) {
   Pose2 blind{0, 0, 0};
   TrajectoryRollout rollout;
   Twist2 v;
-  MovingDisc w{1.2, -1.8, 0.0, 1.0, 0.25};
+  MovingDisc w{1.2, -1.8, 0.0, 1.0, 0.25, {}};
   double blind_least = 1e9;
   for (int step = 0; step < 120; ++step) {
     v = rollout.compute(g, jackalFootprint(), blind, v, path).velocity;
@@ -572,9 +578,32 @@ TEST(TrajectoryRollout, StepsOutOfTheLaneOfAWalkerComingHeadOn) {
   const Path path = polyline({{0, 0}, {10, 0}});
   Pose2 pose{0, 0, 0};
   double widest = 0.0;
-  const double least = closedLoopWithWalker(g, path, {7.0, 0.0, -1.3, 0.0, 0.25}, 14.0, pose, nullptr, &widest);
+  const double least = closedLoopWithWalker(g, path, {7.0, 0.0, -1.3, 0.0, 0.25, {}}, 14.0, pose, nullptr, &widest);
   EXPECT_GT(least, 0.0) << "the walker came within " << least << " m";
   EXPECT_GT(widest, 0.3) << "it left the walker's lane";
   EXPECT_LT(widest, 1.5 - 0.165);
   EXPECT_GT(pose.x, 4.0) << "and went on";
+}
+
+// indoor_glass: a blind walker paces across a 2.8 m corridor between y = -0.9 and 0.9 at 0.8 m/s,
+// leaving 0.25 m either side. Predicted straight on, it seemed to be leaving the robot's side each
+// time, and the robot drove into it as it came back; knowing where it turns (the tracker saw it),
+// the robot never touches it. (It waits: the pacer's gaps are too short to cross with
+// walker_clearance to spare, and a blind pacer never lets it by.)
+TEST(TrajectoryRollout, DoesNotDriveIntoAPacingWalker) {
+  CostmapGrid g(300, 120, kRes, -3.0, -3.0, cv::FREE_SPACE);
+  addObstacle(g, [](double, double y) { return std::abs(y) >= 1.4; });
+  const Path path = polyline({{0, 0}, {5, 0}});
+  const std::vector<Eigen::Vector2d> ends = {{3.0, -0.9}, {3.0, 0.9}};
+  MovingDisc pacer{3.0, -0.5, 0.0, 0.8, 0.25, {}};
+  pacer.turns = ends;
+  Pose2 pose{0, 0, 0};
+  const double least = closedLoopWithWalker(g, path, pacer, 40.0, pose);
+  EXPECT_GT(least, 0.0) << "the pacer came within " << least << " m";
+  EXPECT_LT(pose.x, 3.0 - 0.25 - 0.21) << "it waits short of the pacer's way (the gaps are too short to cross)";
+  // The same walker with its turns unknown to the rollout: the robot is walked into or drives
+  // into it, so the test can fail.
+  MovingDisc unknown{3.0, -0.5, 0.0, 0.8, 0.25, {}};
+  Pose2 blind{0, 0, 0};
+  EXPECT_LT(closedLoopWithWalker(g, path, unknown, 40.0, blind, nullptr, nullptr, &ends), 0.0);
 }

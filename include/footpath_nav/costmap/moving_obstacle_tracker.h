@@ -20,6 +20,7 @@ struct MovingObstacleConfig {
   double history = 1.0;          // s of centroids the velocity is fitted over
   double min_history = 0.4;      // s: a track younger than this has no velocity yet
   double track_timeout = 0.6;    // s unseen before a track is dropped
+  double turn_memory = 30.0;     // s a place where a track turned back is remembered (pacing walkers)
 };
 
 struct MovingObstacle {
@@ -29,6 +30,9 @@ struct MovingObstacle {
   float radius = 0.f;                                  // m, the cluster's extent about its centroid
   double last_seen = 0.0;
   bool moving = false;                                 // speed >= min_speed over >= min_history
+  // Where it turned back within turn_memory (at most two: a pacing walker's ends). Constant
+  // velocity cannot foresee a pacer's turns; these let walker_motion.h predict them.
+  std::vector<Eigen::Vector2f> turns;
 };
 
 class MovingObstacleTracker {
@@ -60,7 +64,10 @@ class MovingObstacleTracker {
   struct Track {
     MovingObstacle state;
     std::vector<std::pair<double, Eigen::Vector2f>> history;
+    Eigen::Vector2f heading = Eigen::Vector2f::Zero();      // unit direction while last moving
+    std::vector<std::pair<double, Eigen::Vector2f>> turns;  // (stamp, place) it turned back
   };
+  bool fitVelocity(Track& t) const;
   void fit(Track& t) const;
 
   MovingObstacleConfig config_;

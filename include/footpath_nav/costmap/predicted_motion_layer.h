@@ -21,7 +21,8 @@ struct PredictedMotionConfig {
   std::uint8_t cost = 200;       // of a swept cell (below inscribed, 253); never lowers a cell
 };
 
-// Raises the cells of `grid` (the inflated costmap) under the swept discs to config.cost, from
+// Raises the cells of `grid` (the inflated costmap) under the swept discs (walker_motion.h: straight
+// on, turning back where a pacer turned before) to config.cost, from
 // `now` (each obstacle is first moved on from when it was last seen, the scan's latency) to now +
 // prediction_time; returns the number of cells it raised. A sweep stops where it would reach
 // the robot ((robot_x, robot_y), robot_radius: the footprint's circumscribed radius) and at a

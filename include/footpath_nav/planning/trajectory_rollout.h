@@ -10,6 +10,7 @@
 
 #include "footpath_nav/costmap/costmap_grid.h"
 #include "footpath_nav/costmap/footprint.h"
+#include "footpath_nav/costmap/walker_motion.h"
 #include "footpath_nav/planning/global_planner.h"
 
 namespace footpath_nav {
@@ -21,9 +22,10 @@ struct Twist2 {
 };
 
 // A moving obstacle (a tracked pedestrian) in the costmap's frame: where it is now, its velocity
-// (held over the prediction) and its radius.
+// (held over the prediction but at its turns) and its radius.
 struct MovingDisc {
   double x = 0.0, y = 0.0, vx = 0.0, vy = 0.0, radius = 0.25;
+  std::vector<Eigen::Vector2d> turns;  // where it turned back before (costmap/walker_motion.h)
 };
 
 // base_local_planner's parameter names. Limits after jackal_navigation's

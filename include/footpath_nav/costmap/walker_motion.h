@@ -1,0 +1,29 @@
+// Where a tracked walker is about to be, for the costmap's sweep (predicted_motion_layer.h) and
+// the planner's rollout (trajectory_rollout.h): straight on at its velocity, except that at a
+// place where it turned back before (a pacing walker's ends, moving_obstacle_tracker.h) it turns
+// back again. Constant velocity alone had a pacer walk on past its turn, and the robot, judging
+// the way free, drove into it as it came back.
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace footpath_nav {
+namespace costmap {
+
+// A turn is reached when the walker passes it within this lateral distance (m): the centroids of
+// one walker's passes scatter by about its radius.
+constexpr double kTurnGate = 0.5;
+
+struct WalkerMotion {
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();
+  Eigen::Vector2d velocity = Eigen::Vector2d::Zero();
+  std::vector<Eigen::Vector2d> turns;
+
+  // Moves on dt s (dt >= 0; steps of 0.1 s or so), turning back at most once per step.
+  void advance(double dt);
+};
+
+}  // namespace costmap
+}  // namespace footpath_nav
