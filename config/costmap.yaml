@@ -60,6 +60,7 @@ moving_obstacles:
   history: 1.0             # s of positions the velocity is fitted over
   min_history: 0.4         # s
   track_timeout: 0.6       # s
+  turn_memory: 30.0        # s a place where a walker turned back is remembered (pacers turn there again)
   prediction_time: 3.0     # s ahead that is marked
   prediction_step: 0.1     # s
   padding: 0.1             # m around each walker

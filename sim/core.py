@@ -149,6 +149,7 @@ class Simulator:
         r = self.robot
         assist = self.metrics.update(self.t, self.dt, r.x, r.y, r.yaw, touching)
         if assist is not None:
+            self.odom.carry((r.x, r.y, r.yaw), assist)  # a joystick assist: the wheels see it
             r.set_pose(*assist)
             r.v = r.w = 0.0
             self._set_qpos()

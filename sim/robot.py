@@ -75,6 +75,21 @@ class EncoderOdometry:
         self.acc = [0.0, 0.0]  # true wheel angles, quantised into ticks
         self.ticks = [0, 0]
 
+    def carry(self, before, after):
+        """The robot was moved from world pose `before` to `after` (an assist: the paper's were by
+        joystick, so the wheels saw the move): the odometry moves with it, its drift so far kept."""
+        # world_T_odom = before * odom^-1 stays; the new odometry pose is world_T_odom^-1 * after.
+        bx, by, byaw = before
+        ax, ay, ayaw = after
+        dyaw = byaw - self.yaw  # world_T_odom's rotation
+        c, s = math.cos(dyaw), math.sin(dyaw)
+        ox = bx - (c * self.x - s * self.y)  # world_T_odom's translation
+        oy = by - (s * self.x + c * self.y)
+        self.x = c * (ax - ox) + s * (ay - oy)
+        self.y = -s * (ax - ox) + c * (ay - oy)
+        self.yaw = math.atan2(math.sin(ayaw - dyaw), math.cos(ayaw - dyaw))
+        self.v = self.w = 0.0
+
     def update(self, wl, wr, dt):
         deltas = []
         for i, w in enumerate((wl, wr)):

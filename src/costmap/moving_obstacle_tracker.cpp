@@ -129,8 +129,23 @@ void MovingObstacleTracker::fit(Track& t) const {
       if (t.turns.size() > 2) t.turns.erase(t.turns.begin());
       t.history.erase(t.history.begin(), t.history.begin() + long(at));
       fitVelocity(t);
+      t.speed = 0.f;  // a new leg
     }
     t.heading = heading;
+    // The leg's top speed: the fit reads slower as it nears a turn.
+    if (t.state.moving) t.speed = std::max(t.speed, t.state.velocity.norm()), t.moving_stamp = now;
+  } else if (t.turns.size() == 2 && t.speed > 0.f && now - t.moving_stamp < 2.0) {
+    // Slow at one end of a pacer's two: turning back. The fit over the turn reads slow for half a
+    // second, in which the planner would think the way clear; it is about to walk to the other
+    // end at the speed it went.
+    for (int i = 0; i < 2; ++i) {
+      const Eigen::Vector2f to = t.turns[1 - i].second - t.turns[i].second;
+      if ((t.turns[i].second - t.state.position).norm() < 0.6f && to.norm() > 0.5f) {
+        t.state.velocity = to.normalized() * t.speed;
+        t.state.moving = true;
+        break;
+      }
+    }
   }
   t.turns.erase(std::remove_if(t.turns.begin(), t.turns.end(),
                                [&](const auto& e) { return now - e.first > config_.turn_memory; }),

@@ -250,6 +250,12 @@ def test_goal_success_and_assist():
         sim.command(0.0, 0.5)
         sim.step()
     assert sim.metrics.assists == 1 and sim.robot.x > 0.45
+    # The odometry moved with it (the paper's assists were by joystick): odom still agrees with
+    # the truth but for its drift, so a goal relative to the start stays where it was. (Moved
+    # without it, the robot once believed itself turned by pi and drove back into a glass door.)
+    o = sim.odom
+    assert abs(o.x - sim.robot.x) < 0.05 and abs(o.y - sim.robot.y) < 0.05, (o.x, o.y, sim.robot.x, sim.robot.y)
+    assert abs(math.remainder(o.yaw - sim.robot.yaw, 2 * math.pi)) < 0.1, (o.yaw, sim.robot.yaw)
 
 
 BAD = [

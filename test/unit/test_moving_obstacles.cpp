@@ -106,9 +106,18 @@ TEST(MovingObstacleTracker, RemembersWhereAPacerTurnsBack) {
     const double t = 0.1 * k;
     ASSERT_TRUE(tracker.update(visibleArc({3, float(pacerY(t))}, 0.25f, {0, 0}, &rng), 50.0 + t));
     ASSERT_EQ(tracker.tracks().size(), 1u) << "t " << t;
-    if (id < 0) id = tracker.tracks()[0].id;
-    EXPECT_EQ(tracker.tracks()[0].id, id) << "one track through the turns, t " << t;
-    if (k == 75) break;
+    const auto& now = tracker.tracks()[0];
+    if (id < 0) id = now.id;
+    EXPECT_EQ(now.id, id) << "one track through the turns, t " << t;
+    // Once both ends are known it is a walker all the way, through the turn at 6.75 s too
+    // (heading the new way as it turns), and never heading the wrong way.
+    if (t > 5.5) {  // both ends known from 5.2 s
+      EXPECT_TRUE(now.moving) << "t " << t;
+      const double truth = pacerY(t + 0.1) - pacerY(t - 0.1);
+      if (now.moving && std::abs(pacerY(t) - pacerY(6.75)) > 0.3) {
+        EXPECT_GT(now.velocity.y() * truth, 0.0) << "t " << t;
+      }
+    }
   }
   const auto& track = tracker.tracks()[0];
   ASSERT_EQ(track.turns.size(), 2u);

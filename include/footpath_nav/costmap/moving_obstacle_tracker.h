@@ -65,6 +65,8 @@ class MovingObstacleTracker {
     MovingObstacle state;
     std::vector<std::pair<double, Eigen::Vector2f>> history;
     Eigen::Vector2f heading = Eigen::Vector2f::Zero();      // unit direction while last moving
+    float speed = 0.f;                                      // m/s, the top speed of this leg
+    double moving_stamp = -1e18;                            // when it last was
     std::vector<std::pair<double, Eigen::Vector2f>> turns;  // (stamp, place) it turned back
   };
   bool fitVelocity(Track& t) const;
