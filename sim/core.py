@@ -16,6 +16,9 @@ from .groundtruth import SurfaceRaster, TrialMetrics  # noqa: E402
 LABEL_BACKGROUND, LABEL_FOOTPATH = 0, 1
 
 
+ASSIST_CLEARANCE = 1.5  # m between an assist's pose and any pedestrian
+
+
 class Pedestrian:
     def __init__(self, spec):
         self.wp = [np.asarray(p, float) for p in spec["waypoints"]]
@@ -147,13 +150,20 @@ class Simulator:
         self.odom.update(wl, wr, self.dt)
         self.touching = touching
         r = self.robot
-        assist = self.metrics.update(self.t, self.dt, r.x, r.y, r.yaw, touching)
+        assist = self.metrics.update(self.t, self.dt, r.x, r.y, r.yaw, touching, self._assist_clear)
         if assist is not None:
             self.odom.carry((r.x, r.y, r.yaw), assist)  # a joystick assist: the wheels see it
             r.set_pose(*assist)
             r.v = r.w = 0.0
             self._set_qpos()
         return touching
+
+    def _assist_clear(self, pose):
+        """An operator does not set the robot down in a walker's way: no pedestrian within
+        ASSIST_CLEARANCE of the assist pose now. (Set down 0.5 m on into indoor_glass's pacer's
+        lane, the robot was walked into seven times.)"""
+        return all(math.hypot(p.pose(self.t)[0] - pose[0], p.pose(self.t)[1] - pose[1]) > ASSIST_CLEARANCE
+                   for p in self.peds)
 
     def run(self, duration, v=None, w=None):
         n = int(round(duration / self.dt))

@@ -160,9 +160,10 @@ class TrialMetrics:
             self.start_time = t
             self.progress_time = t
 
-    def update(self, t, dt, x, y, yaw, touching):
+    def update(self, t, dt, x, y, yaw, touching, assist_clear=None):
         """touching: {object name: min distance (m, <0 penetration)} within the margin.
-        Returns an assist pose (x, y, yaw) when the robot should be moved, else None."""
+        Returns an assist pose (x, y, yaw) when the robot should be moved, else None.
+        assist_clear(pose): whether an operator would put the robot there now (else later)."""
         corners = footprint_corners(x, y, yaw)
         self.corner_surfaces = [self.surfaces.at(cx, cy) for cx, cy in corners]
         self.off_path = not all(fp for _, fp, _ in self.corner_surfaces)
@@ -202,6 +203,8 @@ class TrialMetrics:
             self.best_progress = s
             self.progress_time = t
         if self.assist_timeout > 0 and t - self.progress_time > self.assist_timeout:
+            if assist_clear is not None and not assist_clear(self.route.pose_at(s + self.assist_step)):
+                return None  # not into a walker's way: an operator waits
             self.assists += 1
             self.best_progress = s + self.assist_step
             self.progress_time = t

@@ -236,7 +236,8 @@ Command rotateTowards(const TrajectoryRollout& rollout, const costmap::CostmapGr
 }  // namespace
 
 double TrajectoryRollout::walkerClearance(const costmap::Polygon& footprint, const Pose2& pose,
-                                          const Twist2& velocity, const std::vector<MovingDisc>& walkers) const {
+                                          const Twist2& velocity, const std::vector<MovingDisc>& walkers,
+                                          bool stop_after) const {
   double least = std::numeric_limits<double>::infinity();
   if (walkers.empty() || footprint.empty()) return least;
   // Where each walker will be, step by step: straight on, turning back where it turned before
@@ -252,7 +253,8 @@ double TrajectoryRollout::walkerClearance(const costmap::Polygon& footprint, con
     const double t = k * step;  // s from now
     if (k > 0) {  // exact unicycle integration over one step; the turn is held for sim_time only,
                   // then the path follower would straighten out
-      const double v = velocity.linear, w = t <= config_.sim_time + 1e-9 ? velocity.angular : 0.0;
+      const bool held = t <= config_.sim_time + 1e-9;
+      const double v = held || !stop_after ? velocity.linear : 0.0, w = held ? velocity.angular : 0.0;
       if (std::abs(w) < 1e-6) {
         p.x += v * step * std::cos(p.yaw), p.y += v * step * std::sin(p.yaw);
       } else {
@@ -369,7 +371,13 @@ Command TrajectoryRollout::compute(const costmap::CostmapGrid& costs, const cost
       Path trajectory = simulate(pose, {speed, turn});
       const double occupancy = trajectoryCost(costs, footprint, trajectory);
       if (occupancy < 0.0) continue;
-      const double clearance = dynamic ? walkerClearance(footprint, pose, {speed, turn}, walkers) : 0.0;
+      // Clear both driving on and stopping where the sample ends: a sample that only stays clear
+      // by driving on leads into a walker's way (a pacer's lane, crept into while it was on the
+      // far side, where it walked into the robot on every pass).
+      const double clearance =
+          dynamic ? std::min(walkerClearance(footprint, pose, {speed, turn}, walkers),
+                             walkerClearance(footprint, pose, {speed, turn}, walkers, true))
+                  : 0.0;
       if (dynamic) {
         if (clearance < config_.walker_clearance) {
           if (clearance > evade_clearance) {

@@ -258,6 +258,21 @@ def test_goal_success_and_assist():
     assert abs(math.remainder(o.yaw - sim.robot.yaw, 2 * math.pi)) < 0.1, (o.yaw, sim.robot.yaw)
 
 
+
+def test_no_assist_into_a_walkers_way():
+    # Stuck just short of indoor_glass's pacer (across x = 22 m between y = -0.9 and 0.9): the
+    # assist 0.5 m on would set the robot down in its way, so the operator waits; without the
+    # pedestrian the same robot is assisted.
+    for pedestrians in (True, False):
+        sim = Simulator(load_world("indoor_glass", pedestrians=pedestrians), camera=False, lidar=False,
+                        assist_timeout=2.0)
+        sim.robot.set_pose(20.9, 0.0, 0.0)
+        for _ in range(600):
+            sim.command(0.0, 0.5)  # spin in place: no progress
+            sim.step()
+        assert (sim.metrics.assists > 0) != pedestrians, (pedestrians, sim.metrics.assists)
+
+
 BAD = [
     ("name: x\nstart: {x: 0, y: 0}\ngoal: forward: 1\n", 3, "YAML syntax error: mapping values are not allowed"),
     ("name: x\nstart: {x: 0, y: 0}\ngoal: {forward: 1}\nsurfaces:\n  - {material: lava, polygon: [[0,0],[1,0],[1,1]]}\n",

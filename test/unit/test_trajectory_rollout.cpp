@@ -544,6 +544,13 @@ TEST(TrajectoryRollout, WalkerClearanceFollowsTheWalker) {
   MovingDisc away{1.0, 0.0, 1.0, 0.0, 0.25, {}};
   EXPECT_NEAR(rollout.walkerClearance(fp, {0, 0, 0}, {0.5, 0.0}, {away}), 0.54, 1e-9);
   EXPECT_TRUE(std::isinf(rollout.walkerClearance(fp, {0, 0, 0}, {0.5, 0.0}, {})));
+  // A walker crossing the robot's line at x = 0.6 m in 3 s: driving on at 0.5 m/s the robot is
+  // past it by then; stopped after sim_time (1.5 s, at x = 0.75 m) it stands in its way.
+  MovingDisc crossing{0.6, -3.0, 0.0, 1.0, 0.25, {}};
+  const double driving_on = rollout.walkerClearance(fp, {0, 0, 0}, {0.5, 0.0}, {crossing});
+  const double stopping = rollout.walkerClearance(fp, {0, 0, 0}, {0.5, 0.0}, {crossing}, true);
+  EXPECT_GT(driving_on, 0.2);
+  EXPECT_LT(stopping, 0.0);
 }
 
 TEST(TrajectoryRollout, YieldsToAWalkerCrossingAhead) {

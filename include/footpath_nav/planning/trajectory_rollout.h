@@ -108,10 +108,10 @@ class TrajectoryRollout {
                   const std::vector<MovingDisc>& walkers = {}) const;
 
   // The least distance (m) between the footprint and any walker's disc over dynamic_sim_time from
-  // `pose`, (v, w) held for sim_time and v straight on after it, the walkers moving on at their
-  // velocities; +inf with no walkers.
+  // `pose`, (v, w) held for sim_time and then v straight on (or, with stop_after, standing there),
+  // the walkers moving on as walker_motion.h predicts; +inf with no walkers.
   double walkerClearance(const costmap::Polygon& footprint, const Pose2& pose, const Twist2& velocity,
-                         const std::vector<MovingDisc>& walkers) const;
+                         const std::vector<MovingDisc>& walkers, bool stop_after = false) const;
 
   // Within xy_goal_tolerance of the goal, and within yaw_goal_tolerance of its yaw.
   bool goalReached(const Pose2& pose, const Pose2& goal) const;
