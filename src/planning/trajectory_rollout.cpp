@@ -349,6 +349,9 @@ Command TrajectoryRollout::compute(const costmap::CostmapGrid& costs, const cost
   Command evade;
   double evade_clearance = -std::numeric_limits<double>::infinity();
   const bool dynamic = !walkers.empty();
+  std::vector<MovingDisc> pacers;
+  for (const auto& w : walkers)
+    if (!w.turns.empty()) pacers.push_back(w);
   const bool walker_coming_near = walker_coming;
   const double still_clearance = dynamic ? walkerClearance(footprint, pose, {0.0, 0.0}, walkers) : 0.0;
   // Standing still only while the walkers stay a comfortable way off: a blind walker heading at
@@ -371,13 +374,13 @@ Command TrajectoryRollout::compute(const costmap::CostmapGrid& costs, const cost
       Path trajectory = simulate(pose, {speed, turn});
       const double occupancy = trajectoryCost(costs, footprint, trajectory);
       if (occupancy < 0.0) continue;
-      // Clear both driving on and stopping where the sample ends: a sample that only stays clear
-      // by driving on leads into a walker's way (a pacer's lane, crept into while it was on the
-      // far side, where it walked into the robot on every pass).
-      const double clearance =
-          dynamic ? std::min(walkerClearance(footprint, pose, {speed, turn}, walkers),
-                             walkerClearance(footprint, pose, {speed, turn}, walkers, true))
-                  : 0.0;
+      // Clear of pacers (walkers seen to turn back) stopping where the sample ends, too: a sample
+      // that stays clear only by driving on crept into indoor_glass's pacer's lane while it was on
+      // the far side, and it walked into the robot on every pass. (Asked of every walker, this
+      // left so few samples that the robot evaded far more often, into table legs.)
+      double clearance = dynamic ? walkerClearance(footprint, pose, {speed, turn}, walkers) : 0.0;
+      if (!pacers.empty() && clearance >= config_.walker_clearance)
+        clearance = std::min(clearance, walkerClearance(footprint, pose, {speed, turn}, pacers, true));
       if (dynamic) {
         if (clearance < config_.walker_clearance) {
           if (clearance > evade_clearance) {

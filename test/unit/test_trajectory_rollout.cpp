@@ -614,3 +614,18 @@ TEST(TrajectoryRollout, DoesNotDriveIntoAPacingWalker) {
   Pose2 blind{0, 0, 0};
   EXPECT_LT(closedLoopWithWalker(g, path, unknown, 40.0, blind, nullptr, nullptr, &ends), 0.0);
 }
+
+// Creeping: just short of a pacer's lane with the pacer far up it, turning back at y = 2.5 m and
+// back in the robot's way in 2.9 s. Driving on at full speed the robot would be through by then;
+// but the next period may stop it, and stopped in the lane it is walked into. So it may only go
+// where it could also wait (without that rule it drives into the lane at 0.5 m/s).
+TEST(TrajectoryRollout, DoesNotCreepIntoAPacersLane) {
+  CostmapGrid g(300, 120, kRes, -3.0, -3.0, cv::FREE_SPACE);
+  addObstacle(g, [](double, double y) { return std::abs(y) >= 2.9; });
+  const Path path = polyline({{0, 0}, {6, 0}});
+  TrajectoryRollout rollout;
+  const MovingDisc pacer{3.0, 2.2, 0.0, 0.8, 0.25, {{3.0, -0.9}, {3.0, 2.5}}};
+  const Command cmd = rollout.compute(g, jackalFootprint(), {2.4, 0.0, 0.0}, {0.0, 0.0}, path, {pacer});
+  ASSERT_FALSE(cmd.trajectory.empty());
+  EXPECT_LT(cmd.trajectory.back().x + 0.254, 3.0 - 0.25) << cmd.velocity.linear << " m/s ends in the lane";
+}
