@@ -20,7 +20,7 @@ std::size_t markPredictedMotion(const std::vector<MovingObstacle>& obstacles, co
     WalkerMotion motion{o.position.cast<double>(), o.velocity.cast<double>(), {}};
     for (const auto& turn : o.turns) motion.turns.push_back(turn.cast<double>());
     const double latency = std::max(0.0, now - o.last_seen);
-    for (double left = latency; left > 1e-9; left -= config.time_step) motion.advance(std::min(left, config.time_step));
+    motion.advance(latency);
     for (int k = 1; k <= steps; ++k) {  // k = 0, the obstacle as last seen, is the sensors' to mark
       motion.advance(config.time_step);
       const double cx = motion.position.x(), cy = motion.position.y();

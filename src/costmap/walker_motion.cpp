@@ -6,22 +6,27 @@ namespace footpath_nav {
 namespace costmap {
 
 void WalkerMotion::advance(double dt) {
-  const double speed = velocity.norm();
-  if (!(dt > 0.0) || !(speed > 0.0)) return;
-  const Eigen::Vector2d along = velocity / speed;
-  const double travel = speed * dt;
-  for (const auto& turn : turns) {
-    const Eigen::Vector2d to = turn - position;
-    const double ahead = to.dot(along);
-    const double lateral = std::abs(to.x() * along.y() - to.y() * along.x());
-    if (ahead > 0.0 && ahead <= travel && lateral <= kTurnGate) {
-      // Reaches the turn within this step: the rest of the step is walked back.
-      position += along * (2.0 * ahead - travel);
-      velocity = -velocity;
-      return;
+  // Leg by leg: each ends at the first turn ahead on the walker's way (not the one it has just
+  // turned at), or when dt is used up.
+  std::size_t last = turns.size();
+  for (std::size_t legs = 0; dt > 0.0 && legs <= turns.size() + 1; ++legs) {
+    const double speed = velocity.norm();
+    if (!(speed > 0.0)) return;
+    const Eigen::Vector2d along = velocity / speed;
+    double reach = speed * dt;  // distance left to walk
+    std::size_t at = turns.size();
+    for (std::size_t i = 0; i < turns.size(); ++i) {
+      const Eigen::Vector2d to = turns[i] - position;
+      const double ahead = to.dot(along);
+      const double lateral = std::abs(to.x() * along.y() - to.y() * along.x());
+      if (i != last && ahead > 0.0 && ahead <= reach && lateral <= kTurnGate) reach = ahead, at = i;
     }
+    position += along * reach;
+    dt -= reach / speed;
+    if (at == turns.size()) return;
+    velocity = -velocity;
+    last = at;
   }
-  position += velocity * dt;
 }
 
 }  // namespace costmap

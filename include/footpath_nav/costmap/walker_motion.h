@@ -21,7 +21,7 @@ struct WalkerMotion {
   Eigen::Vector2d velocity = Eigen::Vector2d::Zero();
   std::vector<Eigen::Vector2d> turns;
 
-  // Moves on dt s (dt >= 0; steps of 0.1 s or so), turning back at most once per step.
+  // Moves on dt s (dt >= 0), turning back at each turn it reaches on the way.
   void advance(double dt);
 };
 
