@@ -20,21 +20,27 @@ ASSIST_CLEARANCE = 1.5  # m between an assist's pose and any pedestrian
 
 
 class Pedestrian:
+    """Walks its waypoints at `speed` (there and back, or round when `loop`), blind to the robot,
+    standing `pause` s at each waypoint it reaches (a pacer waiting at its ends)."""
+
     def __init__(self, spec):
         self.wp = [np.asarray(p, float) for p in spec["waypoints"]]
         self.speed, self.loop, self.delay = spec["speed"], spec["loop"], spec["delay"]
+        self.pause = float(spec.get("pause", 0.0))
         pts = self.wp + ([self.wp[0]] if self.loop else self.wp[-2::-1])
         self.path = pts
-        seg = [np.linalg.norm(b - a) for a, b in zip(pts[:-1], pts[1:])]
-        self.cum = np.concatenate([[0], np.cumsum(seg)])
+        # Timeline: segment i is walked from start[i] for walk[i] s, then stood at its end.
+        self.walk = [np.linalg.norm(b - a) / self.speed for a, b in zip(pts[:-1], pts[1:])]
+        self.start = np.concatenate([[0], np.cumsum([w + self.pause for w in self.walk])])
 
     def pose(self, t):
-        s = max(0.0, t - self.delay) * self.speed
-        s = s % self.cum[-1] if self.cum[-1] > 0 else 0.0
-        i = min(int(np.searchsorted(self.cum, s, side="right") - 1), len(self.path) - 2)
+        period = self.start[-1]
+        s = max(0.0, t - self.delay)
+        s = s % period if period > 0 else 0.0
+        i = min(int(np.searchsorted(self.start, s, side="right") - 1), len(self.path) - 2)
         a, b = self.path[i], self.path[i + 1]
-        L = max(self.cum[i + 1] - self.cum[i], 1e-9)
-        q = a + (b - a) * (s - self.cum[i]) / L
+        f = min(1.0, (s - self.start[i]) / max(self.walk[i], 1e-9))
+        q = a + (b - a) * f
         return float(q[0]), float(q[1]), math.atan2(b[1] - a[1], b[0] - a[0])
 
 

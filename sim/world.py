@@ -370,12 +370,13 @@ def parse_world(text, filename="<string>", seed=None, pedestrians=True):
     w["pedestrians"] = []
     for i, p in enumerate(peds):
         where = f"pedestrians[{i}]: "
-        c.keys(p, ("waypoints", "speed", "loop", "delay", "radius"), where)
+        c.keys(p, ("waypoints", "speed", "loop", "delay", "pause", "radius"), where)
         w["pedestrians"].append(dict(
             waypoints=c.points(p, "waypoints", 2, where),
             speed=c.number(p, "speed", 1.2, 0.05, 5, where),
             loop=bool(p.get("loop", True)),
             delay=c.number(p, "delay", 0.0, 0, 1e4, where),
+            pause=c.number(p, "pause", 0.0, 0, 1e3, where),
             radius=c.number(p, "radius", 0.25, 0.1, 1, where)))
     if not pedestrians:
         w["pedestrians"] = []

@@ -23,4 +23,4 @@ obstacles:
   - {type: wall, from: [14, 1.45], to: [14, 6]}
   - {type: table, pos: [10, 3.5], size: [1.4, 0.8, 0.75]}
 pedestrians:
-  - {waypoints: [[22, -0.9], [22, 0.9]], speed: 0.8, delay: 5}
+  - {waypoints: [[22, -0.9], [22, 0.9]], speed: 0.8, delay: 5, pause: 5}  # paces, standing 5 s at each wall

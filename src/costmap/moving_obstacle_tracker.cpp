@@ -19,6 +19,7 @@ MovingObstacleTracker::MovingObstacleTracker(const MovingObstacleConfig& c) : co
     throw std::invalid_argument("need 0 < min_history <= history");
   if (!(c.track_timeout > 0.0)) throw std::invalid_argument("track_timeout must be > 0");
   if (!(c.turn_memory >= 0.0)) throw std::invalid_argument("turn_memory must be >= 0");
+  if (!(c.first_stand >= 0.0)) throw std::invalid_argument("first_stand must be >= 0");
 }
 
 void MovingObstacleTracker::clear() {
@@ -112,7 +113,14 @@ bool MovingObstacleTracker::fitVelocity(Track& t) const {
 
 void MovingObstacleTracker::fit(Track& t) const {
   const double now = t.history.back().first;
+  t.state.wait = 0.0;
   if (fitVelocity(t)) {
+    if (t.standing) {
+      // Off again after standing at an end: how long it stood (the fit's lag is about the same
+      // stopping and starting, so the gap in "moving" measures it).
+      t.stand = now - t.moving_stamp;
+      t.standing = false;
+    }
     const Eigen::Vector2f heading = t.state.velocity.normalized();
     if (t.heading.squaredNorm() > 0.f && heading.dot(t.heading) < -0.5f) {
       // Turned back: it turned at the centroid furthest along the old heading. The fit over the
@@ -134,15 +142,21 @@ void MovingObstacleTracker::fit(Track& t) const {
     t.heading = heading;
     // The leg's top speed: the fit reads slower as it nears a turn.
     if (t.state.moving) t.speed = std::max(t.speed, t.state.velocity.norm()), t.moving_stamp = now;
-  } else if (t.turns.size() == 2 && t.speed > 0.f && now - t.moving_stamp < 2.0) {
-    // Slow at one end of a pacer's two: turning back. The fit over the turn reads slow for half a
-    // second, in which the planner would think the way clear; it is about to walk to the other
-    // end at the speed it went.
-    for (int i = 0; i < 2; ++i) {
+  } else if (t.turns.size() == 2 && t.speed > 0.f) {
+    // Slow at one end of a pacer's two: about to walk back to the other end at the speed it went.
+    // The fit reads slow for half a second over a turn, in which the planner would think the
+    // way clear. A pacer that stood at its ends before is expected to stand as long again, less
+    // a fit window (the fit sees it stop about half a window late; the other half is margin); one
+    // not yet seen to stand is expected to set off at once, for first_stand s; then it is static.
+    const double stood = now - t.moving_stamp;
+    const double limit = t.stand < 0.0 ? config_.first_stand : std::max(2.0, 2.0 * t.stand + 1.0);
+    for (int i = 0; i < 2 && stood < limit; ++i) {
       const Eigen::Vector2f to = t.turns[1 - i].second - t.turns[i].second;
       if ((t.turns[i].second - t.state.position).norm() < 0.6f && to.norm() > 0.5f) {
         t.state.velocity = to.normalized() * t.speed;
         t.state.moving = true;
+        t.standing = true;
+        if (t.stand > 0.0) t.state.wait = std::max(0.0, t.stand - stood - config_.history);
         break;
       }
     }

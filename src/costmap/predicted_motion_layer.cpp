@@ -17,7 +17,7 @@ std::size_t markPredictedMotion(const std::vector<MovingObstacle>& obstacles, co
   for (const auto& o : obstacles) {
     if (!o.moving) continue;
     const double r = o.radius + config.padding;
-    WalkerMotion motion{o.position.cast<double>(), o.velocity.cast<double>(), {}};
+    WalkerMotion motion{o.position.cast<double>(), o.velocity.cast<double>(), {}, o.wait};
     for (const auto& turn : o.turns) motion.turns.push_back(turn.cast<double>());
     const double latency = std::max(0.0, now - o.last_seen);
     motion.advance(latency);

@@ -1,11 +1,14 @@
 #include "footpath_nav/costmap/walker_motion.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace footpath_nav {
 namespace costmap {
 
 void WalkerMotion::advance(double dt) {
+  const double stand = std::min(std::max(wait, 0.0), std::max(dt, 0.0));
+  wait -= stand, dt -= stand;
   // Leg by leg: each ends at the first turn ahead on the walker's way (not the one it has just
   // turned at), or when dt is used up.
   std::size_t last = turns.size();

@@ -1,6 +1,7 @@
 // footpath_nav/Costmap: a rolling-window local costmap (costmap_2d's obstacle and inflation
 // layers, parameter names and values) from LaserScan and PointCloud2 sources.
 #include <algorithm>
+#include <cstdio>
 #include <deque>
 #include <iterator>
 #include <memory>
@@ -28,6 +29,7 @@
 #include "footpath_nav/costmap/moving_obstacle_tracker.h"
 #include "footpath_nav/costmap/obstacle_layer.h"
 #include "footpath_nav/costmap/predicted_motion_layer.h"
+#include "footpath_nav/costmap/walker_motion.h"
 #include "footpath_nav/ros/footprint_param.h"
 #include "footpath_nav/ros/observations.h"
 
@@ -196,6 +198,7 @@ class CostmapNodelet : public nodelet::Nodelet {
       mnh.param("min_history", tc.min_history, tc.min_history);
       mnh.param("track_timeout", tc.track_timeout, tc.track_timeout);
       mnh.param("turn_memory", tc.turn_memory, tc.turn_memory);
+      mnh.param("first_stand", tc.first_stand, tc.first_stand);
       mnh.param("prediction_time", prediction_.prediction_time, prediction_.prediction_time);
       mnh.param("prediction_step", prediction_.time_step, prediction_.time_step);
       mnh.param("padding", prediction_.padding, prediction_.padding);
@@ -386,8 +389,9 @@ class CostmapNodelet : public nodelet::Nodelet {
 
   // ~moving_obstacles: one ARROW marker per moving track, from where it is now (moved on from
   // its last scan) to where it will be in 1 s, as thick as the walker (scale.x = its diameter),
-  // and for a track seen to turn back, a SPHERE_LIST (ns walker_turns, same id) of where it did.
-  // rviz draws them; the planner reads velocity, radius and turns from them.
+  // for a track seen to turn back, a SPHERE_LIST (ns walker_turns, same id) of where it did, and
+  // for a pacer standing at its end, a TEXT_VIEW_FACING "waits T s" (ns walker_wait, same id):
+  // the s it is expected to stand yet. rviz draws them; the planner reads them all.
   void publishMoving(const ros::Time& now) {
     auto msg = boost::make_shared<visualization_msgs::MarkerArray>();
     visualization_msgs::Marker clear;
@@ -406,8 +410,9 @@ class CostmapNodelet : public nodelet::Nodelet {
         m.type = visualization_msgs::Marker::ARROW;
         m.action = visualization_msgs::Marker::ADD;
         m.pose.orientation.w = 1.0;
-        const float ahead = float(std::max(0.0, now.toSec() - o.last_seen));
-        const Eigen::Vector2f p = o.position + o.velocity * ahead, q = p + o.velocity;
+        costmap::WalkerMotion motion{o.position.cast<double>(), o.velocity.cast<double>(), {}, o.wait};
+        motion.advance(std::max(0.0, now.toSec() - o.last_seen));  // no turn within a scan's age
+        const Eigen::Vector2f p = motion.position.cast<float>(), q = p + o.velocity;
         geometry_msgs::Point a, b;
         a.x = p.x(), a.y = p.y(), b.x = q.x(), b.y = q.y();
         a.z = b.z = 0.5;
@@ -416,6 +421,18 @@ class CostmapNodelet : public nodelet::Nodelet {
         m.color.r = 1.0f, m.color.g = 0.4f, m.color.a = 0.8f;
         m.lifetime = ros::Duration(1.0);
         msg->markers.push_back(m);
+        if (motion.wait > 0.0) {
+          visualization_msgs::Marker wait = m;
+          wait.ns = "walker_wait";
+          wait.type = visualization_msgs::Marker::TEXT_VIEW_FACING;
+          wait.points.clear();
+          wait.pose.position.x = p.x(), wait.pose.position.y = p.y(), wait.pose.position.z = 1.2;
+          char text[32];
+          std::snprintf(text, sizeof(text), "waits %.2f s", motion.wait);
+          wait.text = text;
+          wait.scale.x = wait.scale.y = 0.0, wait.scale.z = 0.3;
+          msg->markers.push_back(wait);
+        }
         if (o.turns.empty()) continue;
         // Where this walker turned back before (a pacer's ends): the planner predicts it turning
         // there again. Same id as its arrow, namespace walker_turns.

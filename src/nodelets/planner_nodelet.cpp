@@ -2,6 +2,7 @@
 // cmd_vel, ~plan, ~local_plan) over the rolling costmap: A* towards the goal, trajectory rollout
 // to follow it, move_base's recoveries, and a zero-velocity stop when data is stale.
 #include <chrono>
+#include <cstdio>
 #include <future>
 #include <map>
 #include <mutex>
@@ -300,11 +301,13 @@ class PlannerNodelet : public nodelet::Nodelet {
 
   // The costmap's moving obstacles (ARROW markers: from where a walker is to where it will be in
   // 1 s, scale.x its diameter; SPHERE_LIST markers of the same id in ns walker_turns: where it
-  // turned back before), moved on to `now`; none when the latest are over 1 s old.
+  // turned back before; TEXT_VIEW_FACING "waits T s" of the same id in ns walker_wait: it stands
+  // T s before setting off), moved on to `now`; none when the latest are over 1 s old.
   void movingCb(const visualization_msgs::MarkerArray::ConstPtr& msg) {
     std::lock_guard<std::mutex> lock(mutex_);
     moving_.clear();
     std::map<int, std::vector<Eigen::Vector2d>> turns;
+    std::map<int, double> waits;
     std::vector<int> ids;
     for (const auto& m : msg->markers) {
       if (m.action != visualization_msgs::Marker::ADD) continue;
@@ -315,6 +318,11 @@ class PlannerNodelet : public nodelet::Nodelet {
       }
       if (m.type == visualization_msgs::Marker::SPHERE_LIST && m.ns == "walker_turns") {
         for (const auto& p : m.points) turns[m.id].emplace_back(p.x, p.y);
+        continue;
+      }
+      if (m.type == visualization_msgs::Marker::TEXT_VIEW_FACING && m.ns == "walker_wait") {
+        double w = 0.0;
+        if (std::sscanf(m.text.c_str(), "waits %lf s", &w) == 1 && std::isfinite(w) && w > 0.0) waits[m.id] = w;
         continue;
       }
       if (m.type != visualization_msgs::Marker::ARROW || m.points.size() != 2) continue;
@@ -329,6 +337,8 @@ class PlannerNodelet : public nodelet::Nodelet {
     for (std::size_t i = 0; i < moving_.size(); ++i) {
       auto it = turns.find(ids[i]);
       if (it != turns.end()) moving_[i].turns = it->second;
+      auto wt = waits.find(ids[i]);
+      if (wt != waits.end()) moving_[i].wait = wt->second;
     }
   }
 
@@ -337,9 +347,10 @@ class PlannerNodelet : public nodelet::Nodelet {
     if (moving_.empty() || age > 1.0 || age < -1.0) return {};
     std::vector<MovingDisc> out = moving_;
     for (auto& d : out) {
-      costmap::WalkerMotion m{{d.x, d.y}, {d.vx, d.vy}, d.turns};
+      costmap::WalkerMotion m{{d.x, d.y}, {d.vx, d.vy}, d.turns, d.wait};
       m.advance(std::max(0.0, age));
       d.x = m.position.x(), d.y = m.position.y(), d.vx = m.velocity.x(), d.vy = m.velocity.y();
+      d.wait = m.wait;
     }
     return out;
   }

@@ -245,7 +245,7 @@ double TrajectoryRollout::walkerClearance(const costmap::Polygon& footprint, con
   // include the camera's footpath edges, which walkers cross, so a walker stepping onto the path
   // was predicted to bounce off it.)
   std::vector<costmap::WalkerMotion> at;
-  for (const auto& w : walkers) at.push_back({{w.x, w.y}, {w.vx, w.vy}, w.turns});
+  for (const auto& w : walkers) at.push_back({{w.x, w.y}, {w.vx, w.vy}, w.turns, w.wait});
   const double step = 0.1;  // s: at 1.5 m/s closing, 0.15 m between checks
   const int n = std::max(1, int(std::ceil(config_.dynamic_sim_time / step)));
   Pose2 p = pose;

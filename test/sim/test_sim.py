@@ -273,6 +273,18 @@ def test_no_assist_into_a_walkers_way():
         assert (sim.metrics.assists > 0) != pedestrians, (pedestrians, sim.metrics.assists)
 
 
+def test_pedestrian_pauses_at_its_waypoints():
+    # There and back between (0, 0) and (2, 0) at 1 m/s, standing 3 s at each end: at (2, 0)
+    # from 2 s to 5 s, back at (0, 0) at 7 s, standing till 10 s; without a pause it walks on.
+    from sim.core import Pedestrian
+    spec = dict(waypoints=[[0, 0], [2, 0]], speed=1.0, loop=False, delay=0.0)
+    paced = Pedestrian(dict(spec, pause=3.0))
+    for t, x in ((1.0, 1.0), (2.0, 2.0), (3.5, 2.0), (4.9, 2.0), (6.0, 1.0), (7.5, 0.0), (9.9, 0.0), (11.0, 1.0)):
+        assert abs(paced.pose(t)[0] - x) < 1e-6, (t, paced.pose(t))
+    walker = Pedestrian(dict(spec))
+    assert abs(walker.pose(3.5)[0] - 0.5) < 1e-6 and abs(walker.pose(5.0)[0] - 1.0) < 1e-6
+
+
 BAD = [
     ("name: x\nstart: {x: 0, y: 0}\ngoal: forward: 1\n", 3, "YAML syntax error: mapping values are not allowed"),
     ("name: x\nstart: {x: 0, y: 0}\ngoal: {forward: 1}\nsurfaces:\n  - {material: lava, polygon: [[0,0],[1,0],[1,1]]}\n",

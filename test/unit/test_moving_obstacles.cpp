@@ -134,6 +134,60 @@ TEST(MovingObstacleTracker, RemembersWhereAPacerTurnsBack) {
   EXPECT_TRUE(straight.moving()[0].turns.empty());
 }
 
+// A pacer that stands 5 s at each end (indoor_glass's): once it has been seen to stand at an
+// end and set off again, the next time it stands there it is expected to stand as long, a little
+// less (wait counts down to about when it sets off, never past it); before that it is expected
+// to set off at once, and after first_stand s of standing it is static.
+TEST(MovingObstacleTracker, ExpectsAPacerToStandAsLongAsBefore) {
+  auto pacerY = [](double t) {  // from -0.9 going +y at 0.8 m/s: 2.25 s walking, 5 s standing
+    const double u = std::fmod(t, 14.5);
+    if (u < 2.25) return -0.9 + 0.8 * u;
+    if (u < 7.25) return 0.9;
+    if (u < 9.5) return 0.9 - 0.8 * (u - 7.25);
+    return -0.9;
+  };
+  for (double first_stand : {6.0, 3.0}) {
+    MovingObstacleConfig config;
+    config.first_stand = first_stand;
+    MovingObstacleTracker tracker(config);
+    std::mt19937 rng(5);
+    for (int k = 0; k <= 300; ++k) {  // both ends known from the turn after 14.5 s
+      const double t = 0.1 * k;
+      ASSERT_TRUE(tracker.update(visibleArc({3, float(pacerY(t))}, 0.25f, {0, 0}, &rng), 100.0 + t));
+      ASSERT_EQ(tracker.tracks().size(), 1u) << "t " << t;
+      const auto& now = tracker.tracks()[0];
+      if (t > 17.4 && t < 21.7) {  // its first stand at a known end (the fit lags 0.6 s): no stand seen yet
+        EXPECT_DOUBLE_EQ(now.wait, 0.0) << "t " << t;
+        if (first_stand > 5.0 || t < 16.75 + first_stand) {
+          EXPECT_TRUE(now.moving) << "t " << t;
+          EXPECT_LT(now.velocity.y(), -0.5f) << "about to walk back, t " << t;
+        } else if (t > 16.75 + first_stand + 0.7) {
+          EXPECT_FALSE(now.moving) << "stood longer than first_stand: static, t " << t;
+        }
+      }
+      if (first_stand > 5.0 && t > 24.8 && t < 29.0) {  // the next stand, 24 to 29 s: learnt
+        ASSERT_TRUE(now.moving) << "t " << t;
+        EXPECT_GT(now.velocity.y(), 0.5f) << "t " << t;
+        EXPECT_LE(t + now.wait, 29.0) << "never expected to stand past when it sets off";
+        if (t < 27.5) EXPECT_GT(t + now.wait, 27.5) << "expected to stand most of its 5 s, t " << t;
+      }
+    }
+  }
+}
+
+TEST(WalkerMotion, StandsOutItsWaitThenWalks) {
+  WalkerMotion stander{{0, 0}, {-1, 0}, {{0.0, 0.0}, {-2.0, 0.0}}, 1.5};
+  stander.advance(1.0);
+  EXPECT_NEAR(stander.position.x(), 0.0, 1e-12);
+  EXPECT_NEAR(stander.wait, 0.5, 1e-12);
+  stander.advance(1.0);  // 0.5 s more standing, then 0.5 m on
+  EXPECT_NEAR(stander.position.x(), -0.5, 1e-12);
+  EXPECT_NEAR(stander.wait, 0.0, 1e-12);
+  stander.advance(2.0);  // to its far end at -2 and 0.5 m back
+  EXPECT_NEAR(stander.position.x(), -1.5, 1e-9);
+  EXPECT_GT(stander.velocity.x(), 0.0);
+}
+
 TEST(WalkerMotion, TurnsBackOnlyAtItsTurns) {
   WalkerMotion free{{0, 0}, {1, 0}, {}};
   for (int i = 0; i < 30; ++i) free.advance(0.1);
@@ -164,6 +218,9 @@ TEST(MovingObstacleTracker, RejectsBadConfig) {
   EXPECT_THROW(MovingObstacleTracker{c}, std::invalid_argument);
   c = {};
   c.turn_memory = -1.0;
+  EXPECT_THROW(MovingObstacleTracker{c}, std::invalid_argument);
+  c = {};
+  c.first_stand = -1.0;
   EXPECT_THROW(MovingObstacleTracker{c}, std::invalid_argument);
 }
 

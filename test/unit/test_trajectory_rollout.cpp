@@ -629,3 +629,46 @@ TEST(TrajectoryRollout, DoesNotCreepIntoAPacersLane) {
   ASSERT_FALSE(cmd.trajectory.empty());
   EXPECT_LT(cmd.trajectory.back().x + 0.254, 3.0 - 0.25) << cmd.velocity.linear << " m/s ends in the lane";
 }
+
+// indoor_glass's pacer as it is now: across the corridor at x = 3 m, 2.25 s walking and 5 s
+// standing at each end. Told how long it will stand yet (the tracker learns it from its earlier
+// stands, less 1 s), the robot crosses while it stands and never comes near it; told only that it
+// is about to set off (wait 0: a pacer not yet seen to stand), it waits short of its way.
+TEST(TrajectoryRollout, CrossesAPacersWayWhileItStands) {
+  CostmapGrid g(300, 120, kRes, -3.0, -3.0, cv::FREE_SPACE);
+  addObstacle(g, [](double, double y) { return std::abs(y) >= 1.4; });
+  const Path path = polyline({{0, 0}, {5, 0}});
+  const std::vector<Eigen::Vector2d> ends = {{3.0, -0.9}, {3.0, 0.9}};
+  // Its truth at t s: y, velocity, and s left standing (0 while walking).
+  auto truth = [](double t, double* vy, double* left) {
+    const double u = std::fmod(t, 14.5);
+    *left = 0.0;
+    if (u < 2.25) return *vy = 0.8, -0.9 + 0.8 * u;
+    if (u < 7.25) return *vy = -0.8, *left = 7.25 - u, 0.9;
+    if (u < 9.5) return *vy = -0.8, 0.9 - 0.8 * (u - 7.25);
+    return *vy = 0.8, *left = 14.5 - u, -0.9;
+  };
+  for (bool learnt : {true, false}) {
+    TrajectoryRollout rollout;
+    Pose2 pose{0, 0, 0};
+    Twist2 velocity;
+    double least = 1e9;
+    for (int step = 0; step < 400 && !rollout.goalReached(pose, path.back()); ++step) {
+      const double t = 0.1 * step;
+      double vy, left;
+      const double y = truth(t, &vy, &left);
+      MovingDisc pacer{3.0, y, 0.0, vy, 0.25, ends};
+      pacer.wait = learnt ? std::max(0.0, left - 1.0) : 0.0;
+      velocity = rollout.compute(g, jackalFootprint(), pose, velocity, path, {pacer}).velocity;
+      pose = drive(pose, velocity, 0.1);
+      const double y_next = truth(t + 0.1, &vy, &left);
+      least = std::min(least, gap(jackalFootprint(), pose, 3.0, y_next, 0.25));
+    }
+    EXPECT_GT(least, 0.1) << (learnt ? "learnt" : "unknown") << ": the pacer came within " << least << " m";
+    if (learnt) {
+      EXPECT_GT(pose.x, 4.5) << "it crossed while the pacer stood";
+    } else {
+      EXPECT_LT(pose.x, 3.0 - 0.25 - 0.21) << "it waits short of the pacer's way";
+    }
+  }
+}

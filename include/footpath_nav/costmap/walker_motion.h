@@ -20,8 +20,10 @@ struct WalkerMotion {
   Eigen::Vector2d position = Eigen::Vector2d::Zero();
   Eigen::Vector2d velocity = Eigen::Vector2d::Zero();
   std::vector<Eigen::Vector2d> turns;
+  double wait = 0.0;  // s it stands before setting off (a pacer standing at its end)
 
-  // Moves on dt s (dt >= 0), turning back at each turn it reaches on the way.
+  // Moves on dt s (dt >= 0): stands out its wait, then walks, turning back at each turn it
+  // reaches on the way.
   void advance(double dt);
 };
 

@@ -26,6 +26,7 @@ struct Twist2 {
 struct MovingDisc {
   double x = 0.0, y = 0.0, vx = 0.0, vy = 0.0, radius = 0.25;
   std::vector<Eigen::Vector2d> turns;  // where it turned back before (costmap/walker_motion.h)
+  double wait = 0.0;                   // s it stands before setting off at (vx, vy)
 };
 
 // base_local_planner's parameter names. Limits after jackal_navigation's
