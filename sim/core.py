@@ -156,7 +156,8 @@ class Simulator:
         self.odom.update(wl, wr, self.dt)
         self.touching = touching
         r = self.robot
-        assist = self.metrics.update(self.t, self.dt, r.x, r.y, r.yaw, touching, self._assist_clear)
+        assist = self.metrics.update(self.t, self.dt, r.x, r.y, r.yaw, touching, self._assist_clear,
+                                     self._assist_free)
         if assist is not None:
             self.odom.carry((r.x, r.y, r.yaw), assist)  # a joystick assist: the wheels see it
             r.set_pose(*assist)
@@ -170,6 +171,27 @@ class Simulator:
         lane, the robot was walked into seven times.)"""
         return all(math.hypot(p.pose(self.t)[0] - pose[0], p.pose(self.t)[1] - pose[1]) > ASSIST_CLEARANCE
                    for p in self.peds)
+
+    def _assist_free(self, pose):
+        """The robot set down at `pose` would be clear (by near_margin) of everything static, and
+        not under a table (among its legs, where no operator would put it)."""
+        for o in self.world["obstacles"]:
+            if o["type"] == "table":
+                c, sn = math.cos(o.get("yaw", 0.0)), math.sin(o.get("yaw", 0.0))  # radians
+                dx, dy = pose[0] - o["pos"][0], pose[1] - o["pos"][1]
+                lx, ly = abs(c * dx + sn * dy), abs(-sn * dx + c * dy)
+                reach = 0.33 + self.near_margin  # the footprint's half diagonal
+                if lx < o["size"][0] / 2 + reach and ly < o["size"][1] / 2 + reach:
+                    return False
+        r = self.robot
+        here = (r.x, r.y, r.yaw)
+        r.set_pose(*pose)
+        self._set_qpos()
+        near = [k for k in self._contacts() if not k.startswith("ped")]
+        r.set_pose(*here)
+        self._set_qpos()
+        self._contacts()  # the sensors render from the kinematics of the robot where it is
+        return not near
 
     def run(self, duration, v=None, w=None):
         n = int(round(duration / self.dt))

@@ -114,13 +114,15 @@ bool MovingObstacleTracker::fitVelocity(Track& t) const {
 void MovingObstacleTracker::fit(Track& t) const {
   const double now = t.history.back().first;
   t.state.wait = 0.0;
+  const bool was_moving = t.moving_stamp > -1e17 && now - t.moving_stamp < 0.25;
   if (fitVelocity(t)) {
     if (t.standing) {
-      // Off again after standing at an end: how long it stood (the fit's lag is about the same
-      // stopping and starting, so the gap in "moving" measures it).
-      t.stand = now - t.moving_stamp;
+      // Off again after standing: how long it stood (the fit's lag is about the same stopping
+      // and starting, so the gap in "moving" measures it).
+      t.stand = std::max(t.stand, now - t.moving_stamp);
       t.standing = false;
     }
+    if (!was_moving) t.leg_start = now, t.speed = 0.f;
     const Eigen::Vector2f heading = t.state.velocity.normalized();
     if (t.heading.squaredNorm() > 0.f && heading.dot(t.heading) < -0.5f) {
       // Turned back: it turned at the centroid furthest along the old heading. The fit over the
@@ -137,27 +139,30 @@ void MovingObstacleTracker::fit(Track& t) const {
       if (t.turns.size() > 2) t.turns.erase(t.turns.begin());
       t.history.erase(t.history.begin(), t.history.begin() + long(at));
       fitVelocity(t);
-      t.speed = 0.f;  // a new leg
+      t.speed = 0.f, t.leg_start = now;  // a new leg
     }
     t.heading = heading;
     // The leg's top speed: the fit reads slower as it nears a turn.
     if (t.state.moving) t.speed = std::max(t.speed, t.state.velocity.norm()), t.moving_stamp = now;
-  } else if (t.turns.size() == 2 && t.speed > 0.f) {
-    // Slow at one end of a pacer's two: about to walk back to the other end at the speed it went.
-    // The fit reads slow for half a second over a turn, in which the planner would think the
-    // way clear. A pacer that stood at its ends before is expected to stand as long again, less
-    // a fit window (the fit sees it stop about half a window late; the other half is margin); one
-    // not yet seen to stand is expected to set off at once, for first_stand s; then it is static.
+  } else if (t.speed > 0.f && t.moving_stamp - t.leg_start >= 1.0) {
+    // Stopped (or turning: the fit reads slow for half a second over a turn, in which the
+    // planner would think the way clear) after walking a second or more: it is expected to walk
+    // back the way it came at the speed it went, to the other end of a pacer's two when it is at
+    // one. A walker seen to stand before is expected to stand as long again, less a fit window
+    // (the fit sees it stop about half a window late; the other half is margin); after
+    // first_stand s (or twice its longest stand + 1 s) it is static.
     const double stood = now - t.moving_stamp;
-    const double limit = t.stand < 0.0 ? config_.first_stand : std::max(2.0, 2.0 * t.stand + 1.0);
-    for (int i = 0; i < 2 && stood < limit; ++i) {
-      const Eigen::Vector2f to = t.turns[1 - i].second - t.turns[i].second;
-      if ((t.turns[i].second - t.state.position).norm() < 0.6f && to.norm() > 0.5f) {
-        t.state.velocity = to.normalized() * t.speed;
+    if (stood < std::max(config_.first_stand, 2.0 * t.stand + 1.0)) {
+      Eigen::Vector2f back = -t.heading;
+      for (int i = 0; i < int(t.turns.size()) && t.turns.size() == 2; ++i) {
+        const Eigen::Vector2f to = t.turns[1 - i].second - t.turns[i].second;
+        if ((t.turns[i].second - t.state.position).norm() < 0.6f && to.norm() > 0.5f) back = to.normalized();
+      }
+      if (back.squaredNorm() > 0.f) {
+        t.state.velocity = back * t.speed;
         t.state.moving = true;
         t.standing = true;
-        if (t.stand > 0.0) t.state.wait = std::max(0.0, t.stand - stood - config_.history);
-        break;
+        t.state.wait = std::max(0.0, t.stand - stood - config_.history);
       }
     }
   }

@@ -273,6 +273,20 @@ def test_no_assist_into_a_walkers_way():
         assert (sim.metrics.assists > 0) != pedestrians, (pedestrians, sim.metrics.assists)
 
 
+def test_no_assist_onto_a_table():
+    # indoor_corners' route passes under the table at (11, 7.5) (1.2 x 0.8 m): stuck just short of
+    # it, the robot is set down beyond the table, not among its legs.
+    sim = Simulator(load_world("indoor_corners", pedestrians=False), camera=False, lidar=False, assist_timeout=2.0)
+    sim.robot.set_pose(9.84, 6.54, 0.7)  # on the route, 0.8 m short of the table's corner
+    for _ in range(300):
+        sim.command(0.0, 0.5)  # spin in place: no progress
+        sim.step()
+    assert sim.metrics.assists == 1
+    r = sim.robot
+    assert not (10.4 - 0.35 < r.x < 11.6 + 0.35 and 7.1 - 0.35 < r.y < 7.9 + 0.35), (r.x, r.y)
+    assert not sim.touching, sim.touching
+
+
 def test_pedestrian_pauses_at_its_waypoints():
     # There and back between (0, 0) and (2, 0) at 1 m/s, standing 3 s at each end: at (2, 0)
     # from 2 s to 5 s, back at (0, 0) at 7 s, standing till 10 s; without a pause it walks on.

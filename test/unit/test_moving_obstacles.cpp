@@ -134,11 +134,11 @@ TEST(MovingObstacleTracker, RemembersWhereAPacerTurnsBack) {
   EXPECT_TRUE(straight.moving()[0].turns.empty());
 }
 
-// A pacer that stands 5 s at each end (indoor_glass's): once it has been seen to stand at an
-// end and set off again, the next time it stands there it is expected to stand as long, a little
-// less (wait counts down to about when it sets off, never past it); before that it is expected
-// to set off at once, and after first_stand s of standing it is static.
-TEST(MovingObstacleTracker, ExpectsAPacerToStandAsLongAsBefore) {
+// A pacer that stands 5 s at each end (indoor_glass's): while it stands it is expected to set off
+// back the way it came, at once the first time (for first_stand s; after that it is static), and
+// once it has been seen to stand and set off, as late as it did, a little earlier (wait counts
+// down to about when it sets off, never past it).
+TEST(MovingObstacleTracker, ExpectsAStoppedWalkerToWalkBackAfterItsUsualStand) {
   auto pacerY = [](double t) {  // from -0.9 going +y at 0.8 m/s: 2.25 s walking, 5 s standing
     const double u = std::fmod(t, 14.5);
     if (u < 2.25) return -0.9 + 0.8 * u;
@@ -151,27 +151,44 @@ TEST(MovingObstacleTracker, ExpectsAPacerToStandAsLongAsBefore) {
     config.first_stand = first_stand;
     MovingObstacleTracker tracker(config);
     std::mt19937 rng(5);
-    for (int k = 0; k <= 300; ++k) {  // both ends known from the turn after 14.5 s
+    for (int k = 0; k <= 150; ++k) {
       const double t = 0.1 * k;
       ASSERT_TRUE(tracker.update(visibleArc({3, float(pacerY(t))}, 0.25f, {0, 0}, &rng), 100.0 + t));
       ASSERT_EQ(tracker.tracks().size(), 1u) << "t " << t;
       const auto& now = tracker.tracks()[0];
-      if (t > 17.4 && t < 21.7) {  // its first stand at a known end (the fit lags 0.6 s): no stand seen yet
+      if (t > 2.9 && t < 7.2) {  // its first stand (the fit lags 0.6 s): no stand seen yet
         EXPECT_DOUBLE_EQ(now.wait, 0.0) << "t " << t;
-        if (first_stand > 5.0 || t < 16.75 + first_stand) {
+        if (first_stand > 5.0 || t < 2.25 + first_stand) {
           EXPECT_TRUE(now.moving) << "t " << t;
           EXPECT_LT(now.velocity.y(), -0.5f) << "about to walk back, t " << t;
-        } else if (t > 16.75 + first_stand + 0.7) {
+        } else if (t > 2.25 + first_stand + 0.7) {
           EXPECT_FALSE(now.moving) << "stood longer than first_stand: static, t " << t;
         }
       }
-      if (first_stand > 5.0 && t > 24.8 && t < 29.0) {  // the next stand, 24 to 29 s: learnt
+      if (first_stand > 5.0 && t > 10.1 && t < 14.5) {  // the next stand, 9.5 to 14.5 s: learnt
         ASSERT_TRUE(now.moving) << "t " << t;
         EXPECT_GT(now.velocity.y(), 0.5f) << "t " << t;
-        EXPECT_LE(t + now.wait, 29.0) << "never expected to stand past when it sets off";
-        if (t < 27.5) EXPECT_GT(t + now.wait, 27.5) << "expected to stand most of its 5 s, t " << t;
+        EXPECT_LE(t + now.wait, 14.5) << "never expected to stand past when it sets off";
+        if (t < 12.5) EXPECT_GT(t + now.wait, 12.5) << "expected to stand most of its 5 s, t " << t;
       }
     }
+  }
+}
+
+// A walker turning back for the first time (indoor_corridors' at the end of its first leg, head
+// on at the robot following it): the fit reads slow over the turn; instead of static for that
+// half second it is expected to be walking back.
+TEST(MovingObstacleTracker, AWalkerTurningBackIsNeverStaticOverItsTurn) {
+  MovingObstacleTracker tracker;
+  std::mt19937 rng(11);
+  for (int k = 0; k <= 50; ++k) {  // +x at 1 m/s to x = 3 at 3 s, then back
+    const double t = 0.1 * k;
+    const float x = float(t < 3.0 ? t : 6.0 - t);
+    ASSERT_TRUE(tracker.update(visibleArc({x, 3}, 0.25f, {0, 0}, &rng), 10.0 + t));
+    ASSERT_EQ(tracker.tracks().size(), 1u);
+    const auto& now = tracker.tracks()[0];
+    if (t > 1.0) EXPECT_TRUE(now.moving) << "t " << t;
+    if (t > 3.65) EXPECT_LT(now.velocity.x(), -0.5f) << "t " << t;
   }
 }
 

@@ -21,8 +21,8 @@ struct MovingObstacleConfig {
   double min_history = 0.4;      // s: a track younger than this has no velocity yet
   double track_timeout = 0.6;    // s unseen before a track is dropped
   double turn_memory = 30.0;     // s a place where a track turned back is remembered (pacing walkers)
-  // s a pacer standing at one of its ends is still expected to set off back (then it is static),
-  // while it has not been seen to stand at an end before; after that, twice its usual stand + 1 s.
+  // s a walker that stopped is still expected to set off back the way it came (then it is
+  // static); one seen to stand longer before, twice that + 1 s.
   double first_stand = 6.0;
 };
 
@@ -36,8 +36,8 @@ struct MovingObstacle {
   // Where it turned back within turn_memory (at most two: a pacing walker's ends). Constant
   // velocity cannot foresee a pacer's turns; these let walker_motion.h predict them.
   std::vector<Eigen::Vector2f> turns;
-  // s it stands where it is before setting off at `velocity`: a pacer standing at one of its ends
-  // that was seen before to stand there that long (walker_motion.h waits it out); 0 otherwise.
+  // s it stands where it is before setting off at `velocity`: a walker that stopped, seen before
+  // to stand that long (walker_motion.h waits it out); 0 otherwise.
   double wait = 0.0;
 };
 
@@ -74,8 +74,9 @@ class MovingObstacleTracker {
     float speed = 0.f;                                      // m/s, the top speed of this leg
     double moving_stamp = -1e18;                            // when it last was
     std::vector<std::pair<double, Eigen::Vector2f>> turns;  // (stamp, place) it turned back
-    bool standing = false;                                  // at one of its ends, not moving
-    double stand = -1.0;                                    // s it last stood at an end; < 0: unknown
+    double leg_start = 0.0;                                 // when it set off on this leg
+    bool standing = false;                                  // stopped after walking
+    double stand = 0.0;                                     // s it stood the longest
   };
   bool fitVelocity(Track& t) const;
   void fit(Track& t) const;
