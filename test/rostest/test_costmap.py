@@ -220,5 +220,48 @@ class CostmapTest(unittest.TestCase):
             self.assertAlmostEqual(p.x, 2.5, delta=0.2)
 
 
+    def test_h_a_walker_that_stood_before_is_expected_to_stand_as_long(self):
+        if MODE == 'ss_only':
+            self.skipTest('the walker tracker runs on the LiDAR')
+        # indoor_glass's pacer now: across 2.5 m ahead, 2 s walking (0.8 m/s) and 4 s standing at
+        # each end. After its first stand, its next stand comes with a walker_wait marker (same id
+        # as its arrow, "waits T s") counting down the 4 s it stood before, less the fit's 1 s.
+        t0 = rospy.Time.now()
+        while (rospy.Time.now() - t0).to_sec() < 1.0:  # no walker: any earlier track times out
+            stamp = rospy.Time.now()
+            self.cloud_pub.publish(velodyne_cloud(stamp))
+            self.scan_pub.publish(footpath_scan(stamp))
+            rospy.sleep(0.1)
+
+        def pacer_y(t):
+            u = (t - t0).to_sec() % 12.0
+            if u < 2.0:
+                return -0.8 + 0.8 * u
+            if u < 6.0:
+                return 0.8
+            if u < 8.0:
+                return 0.8 - 0.8 * (u - 6.0)
+            return -0.8
+        t0 = rospy.Time.now()
+        waits = []
+        while (rospy.Time.now() - t0).to_sec() < 12.0:  # stands 2-6 s and 8-12 s
+            stamp = rospy.Time.now()
+            self.cloud_pub.publish(velodyne_cloud(stamp, walker=(2.5, pacer_y(stamp))))
+            self.scan_pub.publish(footpath_scan(stamp))
+            rospy.sleep(0.1)
+            if self.moving.count():
+                markers = [m for m in self.moving.messages[-1].markers if m.action == Marker.ADD]
+                arrows = [m.id for m in markers if m.type == Marker.ARROW]
+                for m in markers:
+                    if m.ns == 'walker_wait':
+                        self.assertEqual(m.type, Marker.TEXT_VIEW_FACING)
+                        self.assertIn(m.id, arrows, 'the same id as its arrow')
+                        waits.append(((m.header.stamp - t0).to_sec(), float(m.text.split()[1])))
+        self.assertTrue(waits, 'no walker_wait marker in its second stand')
+        for t, w in waits:
+            self.assertGreater(t, 8.0, 'none in its first stand (not yet seen to stand)')
+            self.assertLessEqual(t + w, 12.0 + 0.2, 'expected to stand past when it sets off')
+        self.assertGreater(max(t + w for t, w in waits), 10.0, 'it is expected to stand most of its 4 s')
+
 if __name__ == '__main__':
     rostest.rosrun('footpath_nav', 'costmap_' + MODE, CostmapTest)

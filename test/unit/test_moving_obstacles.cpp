@@ -177,7 +177,8 @@ TEST(MovingObstacleTracker, ExpectsAStoppedWalkerToWalkBackAfterItsUsualStand) {
 
 // A walker turning back for the first time (indoor_corridors' at the end of its first leg, head
 // on at the robot following it): the fit reads slow over the turn; instead of static for that
-// half second it is expected to be walking back.
+// half second it is expected to be walking back, and it is seen heading back within 0.3 s (the
+// fit over 1 s flips 0.8 s late).
 TEST(MovingObstacleTracker, AWalkerTurningBackIsNeverStaticOverItsTurn) {
   MovingObstacleTracker tracker;
   std::mt19937 rng(11);
@@ -188,7 +189,7 @@ TEST(MovingObstacleTracker, AWalkerTurningBackIsNeverStaticOverItsTurn) {
     ASSERT_EQ(tracker.tracks().size(), 1u);
     const auto& now = tracker.tracks()[0];
     if (t > 1.0) EXPECT_TRUE(now.moving) << "t " << t;
-    if (t > 3.65) EXPECT_LT(now.velocity.x(), -0.5f) << "t " << t;
+    if (t > 3.25) EXPECT_LT(now.velocity.x(), -0.5f) << "heading back within 0.3 s, t " << t;
   }
 }
 

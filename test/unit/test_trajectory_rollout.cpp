@@ -672,3 +672,34 @@ TEST(TrajectoryRollout, CrossesAPacersWayWhileItStands) {
     }
   }
 }
+
+// indoor_corridors: the robot follows a blind walker down a 3 m corridor (commands acting 0.2 s
+// late); 4.5 m on the walker turns back for the first time, head-on at the robot. Seen turning
+// 0.3 s late (the tracker's short window), the robot gets out of its way; seen 0.8 s late (the
+// tracker's 1 s fit alone), it cannot: at 0.5 m/s and 1 rad/s there is no time left.
+TEST(TrajectoryRollout, GetsOutOfTheWayOfAWalkerTurningBackOnlyIfSeenSoon) {
+  CostmapGrid g(300, 120, kRes, -3.0, -3.0, cv::FREE_SPACE);
+  addObstacle(g, [](double, double y) { return std::abs(y) >= 1.5; });
+  const Path path = polyline({{0, 0}, {10, 0}});
+  auto walkerX = [](double t) { return t < 4.5 ? 1.5 + t : 6.0 - (t - 4.5); };  // turns at 4.5 s
+  auto run = [&](double seen_late) {
+    TrajectoryRollout rollout;
+    Pose2 pose{0, 0, 0};
+    Twist2 velocity;
+    std::vector<Twist2> queued;
+    double least = 1e9;
+    for (int step = 0; step < 150 && !rollout.goalReached(pose, path.back()); ++step) {
+      const double t = 0.1 * step;
+      const MovingDisc walker{walkerX(t), 0.0, t < 4.5 + seen_late ? 1.0 : -1.0, 0.0, 0.25, {}};
+      queued.push_back(rollout.compute(g, jackalFootprint(), pose, velocity, path, {walker}).velocity);
+      velocity = queued.front();
+      if (queued.size() > 2) queued.erase(queued.begin());
+      pose = drive(pose, velocity, 0.1);
+      least = std::min(least, gap(jackalFootprint(), pose, walkerX(t + 0.1), 0.0, 0.25));
+    }
+    return least;
+  };
+  const double soon = run(0.3), late = run(0.8);
+  EXPECT_GT(soon, 0.1) << "seen 0.3 s late, the walker came within " << soon << " m";
+  EXPECT_LT(late, 0.1) << "seen 0.8 s late it comes within 0.1 m (the test can fail)";
+}
