@@ -177,18 +177,21 @@ class CostmapTest(unittest.TestCase):
         # Where it walked 1 s ago its marks are gone (no ray in this test crosses them).
         self.assertLess(self.cell(grid, 2.5, y - 1.0), 99, 'the trail behind the walker is cleared')
 
+    def publish_without_walker(self, seconds):
+        t0 = rospy.Time.now()
+        while (rospy.Time.now() - t0).to_sec() < seconds:
+            stamp = rospy.Time.now()
+            self.cloud_pub.publish(velodyne_cloud(stamp))
+            self.scan_pub.publish(footpath_scan(stamp))
+            rospy.sleep(0.1)
+
     def test_g_a_pacing_walker_is_predicted_to_turn_back(self):
         if MODE == 'ss_only':
             self.skipTest('the walker tracker runs on the LiDAR')
         # indoor_glass's pacer: across 2.5 m ahead between y = -0.8 and 0.8 at 0.8 m/s. Once it
         # has turned at both ends, its arrow comes with a walker_turns marker (same id) holding
         # both ends, which the Planner reads to predict its turns.
-        t0 = rospy.Time.now()
-        while (rospy.Time.now() - t0).to_sec() < 1.0:  # no walker: any earlier track times out
-            stamp = rospy.Time.now()
-            self.cloud_pub.publish(velodyne_cloud(stamp))
-            self.scan_pub.publish(footpath_scan(stamp))
-            rospy.sleep(0.1)
+        self.publish_without_walker(1.0)  # any earlier track times out
 
         def pacer_y(t):
             u = (0.8 * (t - t0).to_sec()) % 3.2
@@ -226,12 +229,7 @@ class CostmapTest(unittest.TestCase):
         # indoor_glass's pacer now: across 2.5 m ahead, 2 s walking (0.8 m/s) and 4 s standing at
         # each end. After its first stand, its next stand comes with a walker_wait marker (same id
         # as its arrow, "waits T s") counting down the 4 s it stood before, less the fit's 1 s.
-        t0 = rospy.Time.now()
-        while (rospy.Time.now() - t0).to_sec() < 1.0:  # no walker: any earlier track times out
-            stamp = rospy.Time.now()
-            self.cloud_pub.publish(velodyne_cloud(stamp))
-            self.scan_pub.publish(footpath_scan(stamp))
-            rospy.sleep(0.1)
+        self.publish_without_walker(1.0)  # any earlier track times out
 
         def pacer_y(t):
             u = (t - t0).to_sec() % 12.0
