@@ -61,7 +61,8 @@ moving_obstacles:
   min_history: 0.4         # s
   track_timeout: 0.6       # s
   turn_memory: 30.0        # s a place where a walker turned back is remembered (pacers turn there again)
-  first_stand: 6.0         # s a pacer standing at its end is expected to set off back, before it was seen to stand
+  first_stand: 6.0         # s a stopped walker is expected to set off back, before it was seen to stand
+  turn_window: 0.35        # s of the latest positions that show a turn back early (0: off)
   prediction_time: 3.0     # s ahead that is marked
   prediction_step: 0.1     # s
   padding: 0.1             # m around each walker

@@ -37,3 +37,5 @@ TrajectoryPlannerROS:         # Jackal limits; rotation capped so the camera's v
   dynamic_sim_time: 3.0
   walker_clearance: 0.3       # m: a track's centre was ~0.15 m off (one-off diagnosis in outdoor_shadows: the LiDAR sees one side)
   walker_comfort: 0.8
+  walker_lane_bias: 48.0      # following a walker: out of its lane (it may turn back unforeseen)
+  walker_lane_range: 5.0

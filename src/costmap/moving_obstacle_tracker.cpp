@@ -168,19 +168,21 @@ void MovingObstacleTracker::fit(Track& t) const {
   }
   // Turning back, seen early: the fit over `history` flips 0.8 s after a walker turns (it
   // averages both ways), and indoor_corridors' walker came head-on at the robot in that time. The
-  // last 0.35 s alone already head back (its noise, ~0.2 m/s, is far below a walker's speed).
-  if (t.speed > 0.f && t.heading.squaredNorm() > 0.f) {
+  // last turn_window s alone already head back (their noise, ~0.2 m/s over 0.35 s, is far below a
+  // walker's speed).
+  if (config_.turn_window > 0.0 && t.speed > 0.f && t.heading.squaredNorm() > 0.f) {
     double mt = 0;
     Eigen::Vector2d mp = Eigen::Vector2d::Zero();
     int n = 0;
     for (const auto& e : t.history)
-      if (now - e.first <= 0.35) mt += e.first, mp += e.second.cast<double>(), ++n;
+      if (now - e.first <= config_.turn_window) mt += e.first, mp += e.second.cast<double>(), ++n;
     if (n >= 3) {
       mt /= n, mp /= double(n);
       double stt = 0;
       Eigen::Vector2d stp = Eigen::Vector2d::Zero();
       for (const auto& e : t.history)
-        if (now - e.first <= 0.35) stt += (e.first - mt) * (e.first - mt), stp += (e.first - mt) * (e.second.cast<double>() - mp);
+        if (now - e.first <= config_.turn_window)
+          stt += (e.first - mt) * (e.first - mt), stp += (e.first - mt) * (e.second.cast<double>() - mp);
       const float along = stt > 0 ? float((stp / stt).dot(t.heading.cast<double>())) : 0.f;
       if (along < -std::max(0.5f * t.speed, float(config_.min_speed))) {
         t.state.velocity = -t.heading * t.speed;

@@ -199,6 +199,7 @@ class CostmapNodelet : public nodelet::Nodelet {
       mnh.param("track_timeout", tc.track_timeout, tc.track_timeout);
       mnh.param("turn_memory", tc.turn_memory, tc.turn_memory);
       mnh.param("first_stand", tc.first_stand, tc.first_stand);
+      mnh.param("turn_window", tc.turn_window, tc.turn_window);
       mnh.param("prediction_time", prediction_.prediction_time, prediction_.prediction_time);
       mnh.param("prediction_step", prediction_.time_step, prediction_.time_step);
       mnh.param("padding", prediction_.padding, prediction_.padding);

@@ -134,6 +134,8 @@ class PlannerNodelet : public nodelet::Nodelet {
     tnh.param("walker_clearance", t.walker_clearance, t.walker_clearance);
     tnh.param("walker_comfort", t.walker_comfort, t.walker_comfort);
     tnh.param("walker_distance_bias", t.walker_distance_bias, t.walker_distance_bias);
+    tnh.param("walker_lane_bias", t.walker_lane_bias, t.walker_lane_bias);
+    tnh.param("walker_lane_range", t.walker_lane_range, t.walker_lane_range);
     t.controller_frequency = controller_frequency_;
     rollout_ = std::make_unique<TrajectoryRollout>(t);
 

@@ -114,6 +114,7 @@ TrajectoryRollout::TrajectoryRollout(const TrajectoryRolloutConfig& c) : config_
   require(c.max_vel_x > 0.0, "max_vel_x must be > 0");
   require(c.dynamic_sim_time >= 0.0, "dynamic_sim_time must be >= 0");
   require(c.walker_clearance >= 0.0, "walker_clearance must be >= 0");
+  require(c.walker_lane_bias >= 0.0, "walker_lane_bias must be >= 0");
   require(c.min_vel_x <= c.max_vel_x, "min_vel_x must be <= max_vel_x");
   require(c.max_vel_theta > 0.0, "max_vel_theta must be > 0");
   require(c.min_in_place_vel_theta >= 0.0 && c.min_in_place_vel_theta <= c.max_vel_theta,
@@ -353,6 +354,33 @@ Command TrajectoryRollout::compute(const costmap::CostmapGrid& costs, const cost
   for (const auto& w : walkers)
     if (!w.turns.empty()) pacers.push_back(w);
   const bool walker_coming_near = walker_coming;
+  // The lanes of walkers walking away ahead (not pacers, whose turns are foreseen, nor walkers
+  // expected to walk back after a stand): point, unit direction, half width.
+  struct Lane {
+    double x, y, ux, uy, half;
+  };
+  std::vector<Lane> lanes;
+  if (config_.walker_lane_bias > 0.0) {
+    double half_width = 0.0;
+    for (const auto& p : footprint) half_width = std::max(half_width, std::abs(p.y));
+    for (const auto& w : walkers) {
+      const double dx = w.x - pose.x, dy = w.y - pose.y, speed = std::hypot(w.vx, w.vy);
+      if (!w.turns.empty() || w.wait > 0.0 || speed < 0.3 || std::hypot(dx, dy) > config_.walker_lane_range) continue;
+      if (dx * w.vx + dy * w.vy <= 0.0 || dx * std::cos(pose.yaw) + dy * std::sin(pose.yaw) <= 0.0) continue;
+      // Walking the robot's way (within 45 degrees), not across it: a crossing walker's wake is free.
+      if ((w.vx * std::cos(pose.yaw) + w.vy * std::sin(pose.yaw)) / speed < std::cos(M_PI / 4)) continue;
+      lanes.push_back({w.x, w.y, w.vx / speed, w.vy / speed, w.radius + half_width + config_.walker_clearance});
+    }
+  }
+  auto laneCost = [&](const Pose2& end) {
+    double cost = 0.0;
+    for (const auto& l : lanes) {
+      const double ex = end.x - l.x, ey = end.y - l.y;
+      if (ex * l.ux + ey * l.uy >= 0.0) continue;  // not behind it
+      cost += config_.walker_lane_bias * std::max(0.0, l.half - std::abs(ex * l.uy - ey * l.ux));
+    }
+    return cost;
+  };
   const double still_clearance = dynamic ? walkerClearance(footprint, pose, {0.0, 0.0}, walkers) : 0.0;
   // Standing still only while the walkers stay a comfortable way off: a blind walker heading at
   // the robot is not stopped for.
@@ -363,7 +391,8 @@ Command TrajectoryRollout::compute(const costmap::CostmapGrid& costs, const cost
     double path_distance = std::hypot(pose.x - global_path[nearest].x, pose.y - global_path[nearest].y);
     for (std::size_t k = nearest; k < local_goal; ++k)
       path_distance = std::min(path_distance, distanceToSegment(pose.x, pose.y, global_path[k], global_path[k + 1]));
-    best_score = config_.path_distance_bias * path_distance + config_.goal_distance_bias * goal_distance;
+    best_score = config_.path_distance_bias * path_distance + config_.goal_distance_bias * goal_distance +
+                 laneCost(pose);
     result.score = best_score;
   }
   for (int i = 0; i < config_.vx_samples; ++i) {
@@ -402,6 +431,7 @@ Command TrajectoryRollout::compute(const costmap::CostmapGrid& costs, const cost
                      config_.occdist_scale * occupancy;
       if (dynamic) {  // room to spare from walkers is worth leaving the path for
         score += config_.walker_distance_bias * std::max(0.0, config_.walker_comfort - clearance);
+        score += laneCost(end);
         // Keep passing on the side already chosen: re-deciding every period dithers left-right
         // in front of a walker coming head-on.
         if (walker_coming_near && turn * current_velocity.angular < 0.0 && std::abs(current_velocity.angular) > 0.05)

@@ -676,19 +676,22 @@ TEST(TrajectoryRollout, CrossesAPacersWayWhileItStands) {
 // indoor_corridors: the robot follows a blind walker down a 3 m corridor (commands acting 0.2 s
 // late); 4.5 m on the walker turns back for the first time, head-on at the robot. Seen turning
 // 0.3 s late (the tracker's short window), the robot gets out of its way; seen 0.8 s late (the
-// tracker's 1 s fit alone), it cannot: at 0.5 m/s and 1 rad/s there is no time left.
-TEST(TrajectoryRollout, GetsOutOfTheWayOfAWalkerTurningBackOnlyIfSeenSoon) {
+// tracker's 1 s fit alone), it cannot, at 0.5 m/s and 1 rad/s, from inside the walker's lane;
+// following it out of its lane (walker_lane_bias) it is passed with room to spare.
+TEST(TrajectoryRollout, FollowsAWalkerOutOfItsLaneAndSeesItTurnSoon) {
   CostmapGrid g(300, 120, kRes, -3.0, -3.0, cv::FREE_SPACE);
   addObstacle(g, [](double, double y) { return std::abs(y) >= 1.5; });
   const Path path = polyline({{0, 0}, {10, 0}});
   auto walkerX = [](double t) { return t < 4.5 ? 1.5 + t : 6.0 - (t - 4.5); };  // turns at 4.5 s
-  auto run = [&](double seen_late) {
-    TrajectoryRollout rollout;
+  auto run = [&](double seen_late, double lane_bias, double* widest = nullptr) {
+    TrajectoryRolloutConfig c;
+    c.walker_lane_bias = lane_bias;
+    TrajectoryRollout rollout(c);
     Pose2 pose{0, 0, 0};
     Twist2 velocity;
     std::vector<Twist2> queued;
     double least = 1e9;
-    for (int step = 0; step < 150 && !rollout.goalReached(pose, path.back()); ++step) {
+    for (int step = 0; step < 200 && !rollout.goalReached(pose, path.back()); ++step) {
       const double t = 0.1 * step;
       const MovingDisc walker{walkerX(t), 0.0, t < 4.5 + seen_late ? 1.0 : -1.0, 0.0, 0.25, {}};
       queued.push_back(rollout.compute(g, jackalFootprint(), pose, velocity, path, {walker}).velocity);
@@ -696,10 +699,18 @@ TEST(TrajectoryRollout, GetsOutOfTheWayOfAWalkerTurningBackOnlyIfSeenSoon) {
       if (queued.size() > 2) queued.erase(queued.begin());
       pose = drive(pose, velocity, 0.1);
       least = std::min(least, gap(jackalFootprint(), pose, walkerX(t + 0.1), 0.0, 0.25));
+      if (widest && t < 4.5) *widest = std::max(*widest, std::abs(pose.y));
     }
+    EXPECT_GT(pose.x, 7.0) << "it went on";
+    std::printf("seen %.1f s late, lane bias %.0f: least gap %.3f m, widest %.2f m\n", seen_late, lane_bias, least,
+                widest ? *widest : -1.0);
     return least;
   };
-  const double soon = run(0.3), late = run(0.8);
+  double widest = 0.0;
+  const double soon = run(0.3, 0.0), late = run(0.8, 0.0), aside = run(0.8, 48.0, &widest);
   EXPECT_GT(soon, 0.1) << "seen 0.3 s late, the walker came within " << soon << " m";
-  EXPECT_LT(late, 0.1) << "seen 0.8 s late it comes within 0.1 m (the test can fail)";
+  EXPECT_LT(late, 0.1) << "seen 0.8 s late, in its lane, it comes within 0.1 m (the test can fail)";
+  EXPECT_GT(aside, 0.1) << "following out of its lane, the walker came within " << aside << " m";
+  EXPECT_GT(widest, 0.35) << "out of its lane before it turned";
+  EXPECT_LT(widest, 1.5 - 0.215) << "and not into the wall";
 }

@@ -24,6 +24,8 @@ struct MovingObstacleConfig {
   // s a walker that stopped is still expected to set off back the way it came (then it is
   // static); one seen to stand longer before, twice that + 1 s.
   double first_stand = 6.0;
+  // s of the latest centroids that show a turn back before the fit over `history` does; 0: off.
+  double turn_window = 0.35;
 };
 
 struct MovingObstacle {

@@ -70,6 +70,14 @@ struct TrajectoryRolloutConfig {
   // cost += walker_distance_bias * (m short of walker_comfort of the trajectory's clearance)
   double walker_comfort = 0.8;            // m
   double walker_distance_bias = 32.0;     // as path_distance_bias: a metre off the path per metre
+  // Following a walker: it may turn back at any moment, unforeseen (indoor_corridors': its first
+  // turn came head-on at the robot following it, and at 0.5 m/s and 1 rad/s there was no time to
+  // get out of its way). cost += walker_lane_bias * (m short of its lane's half width: walker
+  // radius + the footprint's half width + walker_clearance) for a sample ending behind a walker
+  // walking away ahead, the robot's way (within 45 degrees), within walker_lane_range: the robot
+  // follows out of its lane where there is room. 0 disables.
+  double walker_lane_bias = 48.0;
+  double walker_lane_range = 5.0;         // m
 };
 
 struct Command {
