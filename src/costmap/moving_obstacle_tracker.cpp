@@ -85,26 +85,34 @@ std::vector<MovingObstacleTracker::Cluster> MovingObstacleTracker::cluster(
   return out;
 }
 
+namespace {
+// Velocity of the least-squares line through the centroids stamped `since` or later (one noisy
+// centroid moves it little); false with fewer than 3 of them.
+bool lineVelocity(const std::vector<std::pair<double, Eigen::Vector2f>>& h, double since, Eigen::Vector2d* v) {
+  double mt = 0;
+  Eigen::Vector2d mp = Eigen::Vector2d::Zero();
+  int n = 0;
+  for (const auto& e : h)
+    if (e.first >= since) mt += e.first, mp += e.second.cast<double>(), ++n;
+  if (n < 3) return false;
+  mt /= n, mp /= double(n);
+  double stt = 0;
+  Eigen::Vector2d stp = Eigen::Vector2d::Zero();
+  for (const auto& e : h)
+    if (e.first >= since) stt += (e.first - mt) * (e.first - mt), stp += (e.first - mt) * (e.second.cast<double>() - mp);
+  if (stt <= 0) return false;
+  *v = stp / stt;
+  return true;
+}
+}  // namespace
+
 bool MovingObstacleTracker::fitVelocity(Track& t) const {
   auto& h = t.history;
   const double span = h.back().first - h.front().first;
   t.state.velocity.setZero();
   t.state.moving = false;
-  if (h.size() < 3 || span < config_.min_history) return false;
-  // Least-squares line through the centroids: one noisy centroid moves it little.
-  double mt = 0;
-  Eigen::Vector2d mp = Eigen::Vector2d::Zero();
-  for (const auto& e : h) mt += e.first, mp += e.second.cast<double>();
-  mt /= h.size(), mp /= double(h.size());
-  double stt = 0;
-  Eigen::Vector2d stp = Eigen::Vector2d::Zero();
-  for (const auto& e : h) {
-    const double dt = e.first - mt;
-    stt += dt * dt;
-    stp += dt * (e.second.cast<double>() - mp);
-  }
-  if (stt <= 0) return false;
-  const Eigen::Vector2d v = stp / stt;
+  Eigen::Vector2d v;
+  if (span < config_.min_history || !lineVelocity(h, h.front().first, &v)) return false;
   if (!(v.norm() <= config_.max_speed)) return false;
   t.state.velocity = v.cast<float>();
   t.state.moving = v.norm() >= config_.min_speed;
@@ -114,8 +122,12 @@ bool MovingObstacleTracker::fitVelocity(Track& t) const {
 void MovingObstacleTracker::fit(Track& t) const {
   const double now = t.history.back().first;
   t.state.wait = 0.0;
-  const bool was_moving = t.moving_stamp > -1e17 && now - t.moving_stamp < 0.25;
-  if (fitVelocity(t)) {
+  // Still on the same leg: moving at the last fit or the one before (a single slow fit is
+  // noise; counted in fits, not seconds, as scans come at any rate).
+  const bool was_moving = t.moving_fits > 0;
+  const bool moving_fit = fitVelocity(t);
+  t.moving_fits = moving_fit ? 2 : std::max(0, t.moving_fits - 1);
+  if (moving_fit) {
     if (t.standing) {
       // Off again after standing: how long it stood (the fit's lag is about the same stopping
       // and starting, so the gap in "moving" measures it).
@@ -154,10 +166,11 @@ void MovingObstacleTracker::fit(Track& t) const {
     const double stood = now - t.moving_stamp;
     if (stood < std::max(config_.first_stand, 2.0 * t.stand + 1.0)) {
       Eigen::Vector2f back = -t.heading;
-      for (int i = 0; i < int(t.turns.size()) && t.turns.size() == 2; ++i) {
-        const Eigen::Vector2f to = t.turns[1 - i].second - t.turns[i].second;
-        if ((t.turns[i].second - t.state.position).norm() < 0.6f && to.norm() > 0.5f) back = to.normalized();
-      }
+      if (t.turns.size() == 2)
+        for (int i = 0; i < 2; ++i) {
+          const Eigen::Vector2f to = t.turns[1 - i].second - t.turns[i].second;
+          if ((t.turns[i].second - t.state.position).norm() < 0.6f && to.norm() > 0.5f) back = to.normalized();
+        }
       if (back.squaredNorm() > 0.f) {
         t.state.velocity = back * t.speed;
         t.state.moving = true;
@@ -170,26 +183,13 @@ void MovingObstacleTracker::fit(Track& t) const {
   // averages both ways), and indoor_corridors' walker came head-on at the robot in that time. The
   // last turn_window s alone already head back (their noise, ~0.2 m/s over 0.35 s, is far below a
   // walker's speed).
-  if (config_.turn_window > 0.0 && t.speed > 0.f && t.heading.squaredNorm() > 0.f) {
-    double mt = 0;
-    Eigen::Vector2d mp = Eigen::Vector2d::Zero();
-    int n = 0;
-    for (const auto& e : t.history)
-      if (now - e.first <= config_.turn_window) mt += e.first, mp += e.second.cast<double>(), ++n;
-    if (n >= 3) {
-      mt /= n, mp /= double(n);
-      double stt = 0;
-      Eigen::Vector2d stp = Eigen::Vector2d::Zero();
-      for (const auto& e : t.history)
-        if (now - e.first <= config_.turn_window)
-          stt += (e.first - mt) * (e.first - mt), stp += (e.first - mt) * (e.second.cast<double>() - mp);
-      const float along = stt > 0 ? float((stp / stt).dot(t.heading.cast<double>())) : 0.f;
-      if (along < -std::max(0.5f * t.speed, float(config_.min_speed))) {
-        t.state.velocity = -t.heading * t.speed;
-        t.state.moving = true;
-        t.state.wait = 0.0;
-      }
-    }
+  Eigen::Vector2d recent;
+  if (config_.turn_window > 0.0 && t.speed > 0.f && t.heading.squaredNorm() > 0.f &&
+      lineVelocity(t.history, now - config_.turn_window, &recent) &&
+      recent.dot(t.heading.cast<double>()) < -std::max(0.5 * t.speed, config_.min_speed)) {
+    t.state.velocity = -t.heading * t.speed;
+    t.state.moving = true;
+    t.state.wait = 0.0;
   }
   t.turns.erase(std::remove_if(t.turns.begin(), t.turns.end(),
                                [&](const auto& e) { return now - e.first > config_.turn_memory; }),

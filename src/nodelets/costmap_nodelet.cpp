@@ -391,7 +391,7 @@ class CostmapNodelet : public nodelet::Nodelet {
   // ~moving_obstacles: one ARROW marker per moving track, from where it is now (moved on from
   // its last scan) to where it will be in 1 s, as thick as the walker (scale.x = its diameter),
   // for a track seen to turn back, a SPHERE_LIST (ns walker_turns, same id) of where it did, and
-  // for a pacer standing at its end, a TEXT_VIEW_FACING "waits T s" (ns walker_wait, same id):
+  // for a stopped walker seen to stand before, a TEXT_VIEW_FACING "waits T s" (ns walker_wait):
   // the s it is expected to stand yet. rviz draws them; the planner reads them all.
   void publishMoving(const ros::Time& now) {
     auto msg = boost::make_shared<visualization_msgs::MarkerArray>();

@@ -226,10 +226,6 @@ class CostmapTest(unittest.TestCase):
     def test_h_a_walker_that_stood_before_is_expected_to_stand_as_long(self):
         if MODE == 'ss_only':
             self.skipTest('the walker tracker runs on the LiDAR')
-        if '--velodyne-as-scan' in sys.argv:
-            # Known gap: with the Velodyne flattened into a scan first, no stand is learnt (the
-            # tracker's "still moving" test is 0.25 s between fits; suspected: that scan's rate).
-            self.skipTest('stands are not learnt from the flattened Velodyne scan (known gap)')
         # indoor_glass's pacer now: across 2.5 m ahead, 2 s walking (0.8 m/s) and 4 s standing at
         # each end. After its first stand, its next stand comes with a walker_wait marker (same id
         # as its arrow, "waits T s") counting down the 4 s it stood before, less the fit's 1 s.

@@ -76,6 +76,7 @@ class MovingObstacleTracker {
     float speed = 0.f;                                      // m/s, the top speed of this leg
     double moving_stamp = -1e18;                            // when it last was
     std::vector<std::pair<double, Eigen::Vector2f>> turns;  // (stamp, place) it turned back
+    int moving_fits = 0;                                    // 2 after a moving fit, less 1 each slow one
     double leg_start = 0.0;                                 // when it set off on this leg
     bool standing = false;                                  // stopped after walking
     double stand = 0.0;                                     // s it stood the longest

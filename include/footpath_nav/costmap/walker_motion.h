@@ -20,7 +20,7 @@ struct WalkerMotion {
   Eigen::Vector2d position = Eigen::Vector2d::Zero();
   Eigen::Vector2d velocity = Eigen::Vector2d::Zero();
   std::vector<Eigen::Vector2d> turns;
-  double wait = 0.0;  // s it stands before setting off (a pacer standing at its end)
+  double wait = 0.0;  // s it stands before setting off (a stopped walker, moving_obstacle_tracker.h)
 
   // Moves on dt s (dt >= 0): stands out its wait, then walks, turning back at each turn it
   // reaches on the way.
