@@ -180,7 +180,7 @@ class Simulator:
                 c, sn = math.cos(o.get("yaw", 0.0)), math.sin(o.get("yaw", 0.0))  # radians
                 dx, dy = pose[0] - o["pos"][0], pose[1] - o["pos"][1]
                 lx, ly = abs(c * dx + sn * dy), abs(-sn * dx + c * dy)
-                reach = 0.33 + self.near_margin  # the footprint's half diagonal
+                reach = math.hypot(mjcf.JACKAL["length"], mjcf.JACKAL["width"]) / 2 + self.near_margin
                 if lx < o["size"][0] / 2 + reach and ly < o["size"][1] / 2 + reach:
                     return False
         r = self.robot

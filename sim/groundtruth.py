@@ -165,7 +165,7 @@ class TrialMetrics:
         Returns an assist pose (x, y, yaw) when the robot should be moved, else None.
         assist_clear(pose): whether an operator would put the robot there now (else later).
         assist_free(pose): whether the robot there is clear of static obstacles; an assist goes
-        on along the route (up to 6 steps) to the first such pose."""
+        on along the route (up to 6 steps) to the first such pose, and waits when there is none."""
         corners = footprint_corners(x, y, yaw)
         self.corner_surfaces = [self.surfaces.at(cx, cy) for cx, cy in corners]
         self.off_path = not all(fp for _, fp, _ in self.corner_surfaces)
@@ -208,9 +208,8 @@ class TrialMetrics:
             # Not onto a table the route passes under (indoor_corners: set down there, the robot
             # stood among its legs), and not into a walker's way: an operator waits.
             step = next((k * self.assist_step for k in range(1, 7)
-                         if assist_free is None or assist_free(self.route.pose_at(s + k * self.assist_step))),
-                        self.assist_step)
-            if assist_clear is not None and not assist_clear(self.route.pose_at(s + step)):
+                         if assist_free is None or assist_free(self.route.pose_at(s + k * self.assist_step))), None)
+            if step is None or (assist_clear is not None and not assist_clear(self.route.pose_at(s + step))):
                 return None
             self.assists += 1
             self.best_progress = s + step
