@@ -96,6 +96,13 @@ def footprint_corners(x, y, yaw, length=0.508, width=0.430):
     return out
 
 
+def footprint_gap(x, y, yaw, px, py, length=0.508, width=0.430):
+    """Distance (m) from the point (px, py) to the footprint at (x, y, yaw); 0 inside it."""
+    c, s = math.cos(yaw), math.sin(yaw)
+    lx, ly = c * (px - x) + s * (py - y), -s * (px - x) + c * (py - y)
+    return math.hypot(max(abs(lx) - length / 2, 0.0), max(abs(ly) - width / 2, 0.0))
+
+
 class Route:
     def __init__(self, points):
         self.p = np.asarray(points, float)

@@ -7,7 +7,18 @@ import math
 from .trial import MODES
 
 COLUMNS = ("world", "mode", "pedestrians", "seed", "success", "goal_reached", "duration", "unsafe_time",
-           "collisions", "assists", "route_progress", "end", "wall_s", "error")
+           "collisions", "assists", "least_pedestrian_gap", "route_progress", "end", "wall_s", "error")
+
+
+def least_pedestrian_gap(trial):
+    """The least distance (m) between the robot's footprint and a pedestrian's disc over a trial,
+    from its ground-truth track (10 Hz); None without pedestrians. The judge counts < 0.1 m."""
+    from sim.groundtruth import footprint_gap
+    from sim.world import load_world
+    radii = [p["radius"] for p in load_world(trial["world"])["pedestrians"]]
+    gaps = [footprint_gap(row[1], row[2], row[3], p[0], p[1]) - r
+            for row in trial.get("track", []) for p, r in zip(row[5] or [], radii)]
+    return round(min(gaps), 3) if gaps else None
 
 
 def mean_sd(values):

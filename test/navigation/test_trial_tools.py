@@ -9,7 +9,7 @@ import pytest
 from script_module import load_script
 
 from conftest import ROOT
-from navigation_tools.tables import cell, mean_sd, tables_markdown, write_csv
+from navigation_tools.tables import cell, least_pedestrian_gap, mean_sd, tables_markdown, write_csv
 from navigation_tools.trial import result_line
 
 
@@ -48,6 +48,16 @@ def test_tables_split_outdoor_and_indoor_rows_per_mode_and_pedestrians(tmp_path)
     write_csv(rs, str(tmp_path / "t.csv"))
     lines = (tmp_path / "t.csv").read_text().splitlines()
     assert lines[0].startswith("world,mode,pedestrians,seed,success") and len(lines) == 5
+
+
+def test_least_pedestrian_gap_from_the_track():
+    # outdoor_grass has one pedestrian (radius 0.25 m). The robot (0.508 x 0.430 m) at the origin
+    # facing +x; the pedestrian 1.0 m ahead, then 0.5 m to its left: gaps 1.0 - 0.254 - 0.25 and
+    # 0.5 - 0.215 - 0.25; no pedestrians in the track (or in the world): None.
+    track = [[0.0, 0.0, 0.0, 0.0, False, [[1.0, 0.0]]], [0.1, 0.0, 0.0, 0.0, False, [[0.0, 0.5]]]]
+    assert least_pedestrian_gap(dict(world="outdoor_grass", track=track)) == pytest.approx(0.035, abs=1e-3)
+    assert least_pedestrian_gap(dict(world="outdoor_grass", track=track[:1])) == pytest.approx(0.496, abs=1e-3)
+    assert least_pedestrian_gap(dict(world="outdoor_grass", track=[[0.0, 0.0, 0.0, 0.0, False, []]])) is None
 
 
 def test_result_line_says_success_and_the_numbers():
