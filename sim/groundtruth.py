@@ -3,6 +3,8 @@ import math
 
 import numpy as np
 
+from .mjcf import JACKAL
+
 
 def point_in_polygon(x, y, poly):
     inside = False
@@ -88,7 +90,7 @@ def points_in_polygon(x, y, poly):
     return inside
 
 
-def footprint_corners(x, y, yaw, length=0.508, width=0.430):
+def footprint_corners(x, y, yaw, length=JACKAL["length"], width=JACKAL["width"]):
     c, s = math.cos(yaw), math.sin(yaw)
     out = []
     for lx, ly in ((length / 2, width / 2), (length / 2, -width / 2), (-length / 2, -width / 2), (-length / 2, width / 2)):
@@ -96,7 +98,7 @@ def footprint_corners(x, y, yaw, length=0.508, width=0.430):
     return out
 
 
-def footprint_gap(x, y, yaw, px, py, length=0.508, width=0.430):
+def footprint_gap(x, y, yaw, px, py, length=JACKAL["length"], width=JACKAL["width"]):
     """Distance (m) from the point (px, py) to the footprint at (x, y, yaw); 0 inside it."""
     c, s = math.cos(yaw), math.sin(yaw)
     lx, ly = c * (px - x) + s * (py - y), -s * (px - x) + c * (py - y)
