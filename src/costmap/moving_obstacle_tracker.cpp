@@ -131,7 +131,12 @@ void MovingObstacleTracker::fit(Track& t) const {
     if (t.standing) {
       // Off again after standing: how long it stood (the fit's lag is about the same stopping
       // and starting, so the gap in "moving" measures it).
-      t.stand = std::max(t.stand, now - t.moving_stamp);
+      const double stood = now - t.moving_stamp;
+      t.stand = std::max(t.stand, stood);
+      // The shortest real stand (a fit window or more; shorter are turns and noise) is what it is
+      // expected to stand next: the longest would have the robot start across its way as it
+      // set off after a short one.
+      if (stood >= config_.history) t.shortest_stand = t.shortest_stand < 0.0 ? stood : std::min(t.shortest_stand, stood);
       t.standing = false;
     }
     if (!was_moving) t.leg_start = now, t.speed = 0.f;
@@ -160,9 +165,9 @@ void MovingObstacleTracker::fit(Track& t) const {
     // Stopped (or turning: the fit reads slow for half a second over a turn, in which the
     // planner would think the way clear) after walking a second or more: it is expected to walk
     // back the way it came at the speed it went, to the other end of a pacer's two when it is at
-    // one. A walker seen to stand before is expected to stand as long again, less a fit window
-    // (the fit sees it stop about half a window late; the other half is margin); after
-    // first_stand s (or twice its longest stand + 1 s) it is static.
+    // one. A walker seen to stand before is expected to stand as long as its shortest stand, less
+    // a fit window (the fit sees it stop about half a window late; the other half is margin);
+    // after first_stand s (or twice its longest stand + 1 s) it is static.
     const double stood = now - t.moving_stamp;
     if (stood < std::max(config_.first_stand, 2.0 * t.stand + 1.0)) {
       Eigen::Vector2f back = -t.heading;
@@ -175,7 +180,7 @@ void MovingObstacleTracker::fit(Track& t) const {
         t.state.velocity = back * t.speed;
         t.state.moving = true;
         t.standing = true;
-        t.state.wait = std::max(0.0, t.stand - stood - config_.history);
+        t.state.wait = std::max(0.0, t.shortest_stand - stood - config_.history);
       }
     }
   }

@@ -175,6 +175,33 @@ TEST(MovingObstacleTracker, ExpectsAStoppedWalkerToWalkBackAfterItsUsualStand) {
   }
 }
 
+// A pacer standing 5 s at one end and 1.5 s at the other: once it has stood at both, it is
+// expected to stand no longer than its shortest stand (the longest would have the robot start
+// across its way as it leaves after a short one).
+TEST(MovingObstacleTracker, ExpectsAWalkerToStandNoLongerThanItsShortestStand) {
+  auto pacerY = [](double t) {  // -0.9 -> 0.9 (2.25 s), stands 5 s; back (2.25 s), stands 1.5 s
+    const double u = std::fmod(t, 11.0);
+    if (u < 2.25) return -0.9 + 0.8 * u;
+    if (u < 7.25) return 0.9;
+    if (u < 9.5) return 0.9 - 0.8 * (u - 7.25);
+    return -0.9;
+  };
+  MovingObstacleTracker tracker;
+  std::mt19937 rng(9);
+  bool checked = false;
+  for (int k = 0; k <= 200; ++k) {  // stands 2.25-7.25, 9.5-11, 13.25-18.25 s
+    const double t = 0.1 * k;
+    ASSERT_TRUE(tracker.update(visibleArc({3, float(pacerY(t))}, 0.25f, {0, 0}, &rng), 50.0 + t));
+    ASSERT_EQ(tracker.tracks().size(), 1u) << "t " << t;
+    const auto& now = tracker.tracks()[0];
+    if (t > 13.9 && t < 18.2) {  // its third stand, after a 5 s and a 1.5 s one
+      if (now.wait > 0.0) EXPECT_LE(t + now.wait, 13.25 + 1.5) << "expected to stand past its shortest stand, t " << t;
+      checked = true;
+    }
+  }
+  EXPECT_TRUE(checked);
+}
+
 // A walker turning back for the first time (indoor_corridors' at the end of its first leg, head
 // on at the robot following it): the fit reads slow over the turn; instead of static for that
 // half second it is expected to be walking back, and it is seen heading back within 0.3 s (the

@@ -80,6 +80,7 @@ class MovingObstacleTracker {
     double leg_start = 0.0;                                 // when it set off on this leg
     bool standing = false;                                  // stopped after walking
     double stand = 0.0;                                     // s it stood the longest
+    double shortest_stand = -1.0;                           // s, of stands >= history; < 0: none yet
   };
   bool fitVelocity(Track& t) const;
   void fit(Track& t) const;
