@@ -17,6 +17,7 @@ LABEL_BACKGROUND, LABEL_FOOTPATH = 0, 1
 
 
 ASSIST_CLEARANCE = 1.5  # m between an assist's pose and any pedestrian
+ASSIST_LOOKAHEAD = 3.0  # s: an operator sees a walker coming, not only where it is
 
 
 class Pedestrian:
@@ -167,10 +168,16 @@ class Simulator:
 
     def _assist_clear(self, pose):
         """An operator does not set the robot down in a walker's way: no pedestrian within
-        ASSIST_CLEARANCE of the assist pose now. (Set down 0.5 m on into indoor_glass's pacer's
-        lane, the robot was walked into seven times.)"""
-        return all(math.hypot(p.pose(self.t)[0] - pose[0], p.pose(self.t)[1] - pose[1]) > ASSIST_CLEARANCE
-                   for p in self.peds)
+        ASSIST_CLEARANCE of the assist pose now or over the next ASSIST_LOOKAHEAD s. (Set down 0.5 m
+        on into indoor_glass's pacer's lane, the robot was walked into seven times; set down 1.6 m
+        from a walker coming at it in indoor_corners, it was walked into 1.2 s later.)"""
+        steps = int(round(ASSIST_LOOKAHEAD / 0.25))
+        for p in self.peds:
+            for k in range(steps + 1):
+                px, py = p.pose(self.t + 0.25 * k)[:2]
+                if math.hypot(px - pose[0], py - pose[1]) <= ASSIST_CLEARANCE:
+                    return False
+        return True
 
     def _assist_free(self, pose):
         """The robot set down at `pose` would be clear (by near_margin) of everything static, and

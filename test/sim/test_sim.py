@@ -273,6 +273,19 @@ def test_no_assist_into_a_walkers_way():
         assert (sim.metrics.assists > 0) != pedestrians, (pedestrians, sim.metrics.assists)
 
 
+def test_no_assist_before_a_walker_coming():
+    # An operator sees a walker coming: 2.5 m off and walking at the pose at 1 m/s it is not
+    # within the clearance now but will be within 3 s, so that pose is not clear; the same walker
+    # walking away leaves it clear.
+    from sim.core import Pedestrian
+    sim = Simulator(load_world("outdoor_grass", pedestrians=False), camera=False, lidar=False)
+    pose = (5.0, 0.0, 0.0)
+    for toward, clear in ((True, False), (False, True)):
+        way = [[7.5, 0.0], [20.0, 0.0]] if not toward else [[7.5, 0.0], [-10.0, 0.0]]
+        sim.peds = [Pedestrian(dict(waypoints=way, speed=1.0, loop=False, delay=0.0))]
+        assert sim._assist_clear(pose) == clear, (toward, sim.peds[0].pose(sim.t))
+
+
 def test_no_assist_onto_a_table():
     # indoor_corners' route passes under the table at (11, 7.5) (1.2 x 0.8 m): stuck just short of
     # it, the robot is set down beyond the table, not among its legs.
