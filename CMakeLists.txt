@@ -49,11 +49,13 @@ target_link_libraries(footpath_nav_planning footpath_nav_costmap)
 # Thin nodelet wrappers: params, topics, tf, logging.
 add_library(footpath_nav_nodelets
   src/nodelets/point_cloud2_view.cpp
+  src/nodelets/config_error_reminder.cpp
   src/nodelets/segmentation_nodelet.cpp
   src/nodelets/mask_to_cloud_nodelet.cpp
   src/nodelets/cloud_to_scan_nodelet.cpp
   src/nodelets/observations.cpp
   src/nodelets/footprint_param.cpp
+  src/nodelets/walker_markers.cpp
   src/nodelets/costmap_nodelet.cpp
   src/nodelets/planner_nodelet.cpp)
 target_link_libraries(footpath_nav_nodelets footpath_nav_perception footpath_nav_costmap footpath_nav_planning
@@ -137,7 +139,8 @@ if(CATKIN_ENABLE_TESTING)
     test/unit/test_navigation_supervisor.cpp test/unit/test_navigation_loop.cpp)
   target_link_libraries(test_planning gtest_main footpath_nav_planning)
 
-  catkin_add_gtest(test_ros_adapters test/unit/test_point_cloud2_view.cpp test/unit/test_observations.cpp)
+  catkin_add_gtest(test_ros_adapters test/unit/test_point_cloud2_view.cpp test/unit/test_observations.cpp
+    test/unit/test_walker_markers.cpp)
   target_link_libraries(test_ros_adapters gtest_main footpath_nav_nodelets)
 
   # rostest looks test nodes up in the package's lib folder.

@@ -14,6 +14,7 @@
 #include <tf2_ros/transform_listener.h>
 
 #include "footpath_nav/perception/scan_flattener.h"
+#include "footpath_nav/ros/config_error_reminder.h"
 #include "footpath_nav/ros/point_cloud2_view.h"
 
 namespace footpath_nav {
@@ -42,8 +43,9 @@ class CloudToScanNodelet : public nodelet::Nodelet {
     try {
       flattener_ = std::make_unique<ScanFlattener>(config);
     } catch (const std::exception& e) {
-      NODELET_FATAL("CloudToScan: bad parameter: %s (in %s); no scan will be published", e.what(),
-                    pnh.getNamespace().c_str());
+      config_error_.report(getNodeHandle(), getName(),
+                           std::string("CloudToScan: bad parameter: ") + e.what() + " (in " + pnh.getNamespace() +
+                               "); no scan will be published");
       return;
     }
 
@@ -131,6 +133,7 @@ class CloudToScanNodelet : public nodelet::Nodelet {
   std::unique_ptr<ScanFlattener> flattener_;
   ros::NodeHandle nh_;
   std::string target_frame_;
+  ConfigErrorReminder config_error_;
   double tolerance_ = 0.01, scan_time_ = 1.0 / 30.0;
   int queue_size_ = 1;
   message_filters::Subscriber<PointCloud2> cloud_sub_;

@@ -1,7 +1,6 @@
 // footpath_nav/Costmap: a rolling-window local costmap (costmap_2d's obstacle and inflation
 // layers, parameter names and values) from LaserScan and PointCloud2 sources.
 #include <algorithm>
-#include <cstdio>
 #include <deque>
 #include <iterator>
 #include <memory>
@@ -30,8 +29,10 @@
 #include "footpath_nav/costmap/obstacle_layer.h"
 #include "footpath_nav/costmap/predicted_motion_layer.h"
 #include "footpath_nav/costmap/walker_motion.h"
+#include "footpath_nav/ros/config_error_reminder.h"
 #include "footpath_nav/ros/footprint_param.h"
 #include "footpath_nav/ros/observations.h"
+#include "footpath_nav/ros/walker_markers.h"
 
 namespace footpath_nav {
 
@@ -42,7 +43,7 @@ class CostmapNodelet : public nodelet::Nodelet {
   // Unloading must not crash the manager: stop every callback source first, then drop the tf
   // filters while the tf buffer they hold a reference to still exists.
   ~CostmapNodelet() override {
-    reminder_.stop();
+    config_error_.stop();
     update_timer_.stop();
     clear_srv_.shutdown();
     reset_srv_.shutdown();
@@ -51,8 +52,7 @@ class CostmapNodelet : public nodelet::Nodelet {
 
  private:
   std::mutex mutex_;  // first member, so it outlives everything that locks it
-  std::string config_error_;
-  ros::WallTimer reminder_;
+  ConfigErrorReminder config_error_;
 
   // One observation source: its config, subscription and latest readings.
   struct Source {
@@ -76,10 +76,8 @@ class CostmapNodelet : public nodelet::Nodelet {
       readParams(pnh);
     } catch (const std::exception& e) {
       // A config error: say so loudly now and keep saying it, but leave the manager running.
-      config_error_ = "Costmap: bad configuration in " + pnh.getNamespace() + ": " + e.what() + "; the costmap is disabled";
-      NODELET_FATAL("%s", config_error_.c_str());
-      reminder_ = nh.createWallTimer(ros::WallDuration(10.0),
-                                     [this](const ros::WallTimerEvent&) { NODELET_ERROR("%s", config_error_.c_str()); });
+      config_error_.report(nh, getName(), "Costmap: bad configuration in " + pnh.getNamespace() + ": " + e.what() +
+                                              "; the costmap is disabled");
       return;
     }
     tf_ = std::make_shared<tf2_ros::Buffer>();
@@ -388,70 +386,25 @@ class CostmapNodelet : public nodelet::Nodelet {
     }
   }
 
-  // ~moving_obstacles: one ARROW marker per moving track, from where it is now (moved on from
-  // its last scan) to where it will be in 1 s, as thick as the walker (scale.x = its diameter),
-  // for a track seen to turn back, a SPHERE_LIST (ns walker_turns, same id) of where it did, and
-  // for a stopped walker seen to stand before, a TEXT_VIEW_FACING "waits T s" (ns walker_wait):
-  // the s it is expected to stand yet. rviz draws them; the planner reads them all.
+  // ~moving_obstacles (ros/walker_markers.h): each moving track moved on from its last scan to
+  // `now`, where it turned back before, and how long it is expected to stand yet.
   void publishMoving(const ros::Time& now) {
-    auto msg = boost::make_shared<visualization_msgs::MarkerArray>();
-    visualization_msgs::Marker clear;
-    clear.header.frame_id = global_frame_;
-    clear.header.stamp = now;
-    clear.ns = "moving_obstacles";
-    clear.action = visualization_msgs::Marker::DELETEALL;
-    msg->markers.push_back(clear);
+    std::vector<std::pair<int, planning::MovingDisc>> walkers;
     {
       std::lock_guard<std::mutex> lock(mutex_);
       for (const auto& o : tracker_->moving()) {
-        visualization_msgs::Marker m;
-        m.header = clear.header;
-        m.ns = clear.ns;
-        m.id = o.id;
-        m.type = visualization_msgs::Marker::ARROW;
-        m.action = visualization_msgs::Marker::ADD;
-        m.pose.orientation.w = 1.0;
         costmap::WalkerMotion motion{o.position.cast<double>(), o.velocity.cast<double>(), {}, o.wait};
         motion.advance(std::max(0.0, now.toSec() - o.last_seen));  // no turn within a scan's age
-        const Eigen::Vector2f p = motion.position.cast<float>(), q = p + o.velocity;
-        geometry_msgs::Point a, b;
-        a.x = p.x(), a.y = p.y(), b.x = q.x(), b.y = q.y();
-        a.z = b.z = 0.5;
-        m.points = {a, b};
-        m.scale.x = 2.0 * o.radius, m.scale.y = 2.0 * o.radius + 0.1, m.scale.z = 0.2;
-        m.color.r = 1.0f, m.color.g = 0.4f, m.color.a = 0.8f;
-        m.lifetime = ros::Duration(1.0);
-        msg->markers.push_back(m);
-        if (motion.wait > 0.0) {
-          visualization_msgs::Marker wait = m;
-          wait.ns = "walker_wait";
-          wait.type = visualization_msgs::Marker::TEXT_VIEW_FACING;
-          wait.points.clear();
-          wait.pose.position.x = p.x(), wait.pose.position.y = p.y(), wait.pose.position.z = 1.2;
-          char text[32];
-          std::snprintf(text, sizeof(text), "waits %.2f s", motion.wait);
-          wait.text = text;
-          wait.scale.x = wait.scale.y = 0.0, wait.scale.z = 0.3;
-          msg->markers.push_back(wait);
-        }
-        if (o.turns.empty()) continue;
-        // Where this walker turned back before (a pacer's ends): the planner predicts it turning
-        // there again. Same id as its arrow, namespace walker_turns.
-        visualization_msgs::Marker turns = m;
-        turns.ns = "walker_turns";
-        turns.type = visualization_msgs::Marker::SPHERE_LIST;
-        turns.points.clear();
-        for (const auto& t : o.turns) {
-          geometry_msgs::Point q;
-          q.x = t.x(), q.y = t.y(), q.z = 0.5;
-          turns.points.push_back(q);
-        }
-        turns.scale.x = turns.scale.y = turns.scale.z = 0.2;
-        turns.color.r = 1.0f, turns.color.g = 0.8f, turns.color.b = 0.0f, turns.color.a = 0.8f;
-        msg->markers.push_back(turns);
+        planning::MovingDisc d;
+        d.x = motion.position.x(), d.y = motion.position.y();
+        d.vx = o.velocity.x(), d.vy = o.velocity.y();
+        d.radius = o.radius;
+        for (const auto& t : o.turns) d.turns.emplace_back(t.cast<double>());
+        d.wait = motion.wait;
+        walkers.emplace_back(o.id, d);
       }
     }
-    moving_pub_.publish(msg);
+    moving_pub_.publish(encodeWalkers(walkers, global_frame_, now));
   }
 
   void publishStatus(const std::string& stale, const ros::Time& now) {

@@ -24,6 +24,7 @@
 #include <tf2_ros/transform_listener.h>
 
 #include "footpath_nav/perception/mask_cloud_splitter.h"
+#include "footpath_nav/ros/config_error_reminder.h"
 #include "footpath_nav/ros/point_cloud2_view.h"
 
 namespace footpath_nav {
@@ -48,9 +49,10 @@ class MaskToCloudNodelet : public nodelet::Nodelet {
     pnh.param("ground_height", ground_height_, 0.0);
     pnh.param("fill_range", fill_range_, 5.0);
     if (fill_holes_ && !(fill_range_ > 0)) {
-      NODELET_FATAL("MaskToCloud: bad parameter: fill_range must be > 0 m (got %.3f; it is how far from the "
-                    "camera a hole pixel's ground point may be, e.g. the costmap's obstacle_range); nothing will "
-                    "be published", fill_range_);
+      config_error_.report(nh, getName(),
+                           "MaskToCloud: bad parameter " + pnh.resolveName("fill_range") + ": must be > 0 m (got " +
+                               std::to_string(fill_range_) + "; it is how far from the camera a hole pixel's ground "
+                               "point may be, e.g. the costmap's obstacle_range); nothing will be published");
       return;
     }
     if (fill_holes_) {
@@ -219,6 +221,7 @@ class MaskToCloudNodelet : public nodelet::Nodelet {
   std::shared_ptr<tf2_ros::TransformListener> tf_listener_;
 
   ros::WallTimer watchdog_;
+  ConfigErrorReminder config_error_;
   ros::WallTime last_pair_wall_;
   std::atomic<unsigned> masks_{0}, clouds_{0};
   ros::Time last_mask_, last_points_;

@@ -2,9 +2,7 @@
 // cmd_vel, ~plan, ~local_plan) over the rolling costmap: A* towards the goal, trajectory rollout
 // to follow it, move_base's recoveries, and a zero-velocity stop when data is stale.
 #include <chrono>
-#include <cstdio>
 #include <future>
-#include <map>
 #include <mutex>
 
 #include <actionlib/server/simple_action_server.h>
@@ -28,7 +26,9 @@
 #include "footpath_nav/planning/global_planner.h"
 #include "footpath_nav/planning/navigation_supervisor.h"
 #include "footpath_nav/planning/trajectory_rollout.h"
+#include "footpath_nav/ros/config_error_reminder.h"
 #include "footpath_nav/ros/footprint_param.h"
+#include "footpath_nav/ros/walker_markers.h"
 
 namespace footpath_nav {
 
@@ -45,7 +45,7 @@ class PlannerNodelet : public nodelet::Nodelet {
  public:
   // Unloading must not crash the manager: stop every callback source before the state goes.
   ~PlannerNodelet() override {
-    reminder_.stop();
+    config_error_.stop();
     control_timer_.stop();
     for (auto* sub : {&costmap_sub_, &status_sub_, &odom_sub_, &simple_goal_sub_}) sub->shutdown();
     server_.reset();
@@ -54,8 +54,7 @@ class PlannerNodelet : public nodelet::Nodelet {
 
  private:
   std::mutex mutex_;  // first member, so it outlives everything that locks it
-  std::string config_error_;
-  ros::WallTimer reminder_;
+  ConfigErrorReminder config_error_;
  private:
   void onInit() override {
     ros::NodeHandle& nh = getNodeHandle();
@@ -64,10 +63,8 @@ class PlannerNodelet : public nodelet::Nodelet {
       readParams(pnh);
     } catch (const std::exception& e) {
       // A config error: say so loudly now and keep saying it, but leave the manager running.
-      config_error_ = "Planner: bad configuration in " + pnh.getNamespace() + ": " + e.what() + "; the planner is disabled";
-      NODELET_FATAL("%s", config_error_.c_str());
-      reminder_ = nh.createWallTimer(ros::WallDuration(10.0),
-                                     [this](const ros::WallTimerEvent&) { NODELET_ERROR("%s", config_error_.c_str()); });
+      config_error_.report(nh, getName(), "Planner: bad configuration in " + pnh.getNamespace() + ": " + e.what() +
+                                              "; the planner is disabled");
       return;
     }
     tf_ = std::make_shared<tf2_ros::Buffer>();
@@ -301,47 +298,16 @@ class PlannerNodelet : public nodelet::Nodelet {
 
   Twist2 velocity() const { return have_odom_ ? velocity_ : last_cmd_; }
 
-  // The costmap's moving obstacles (ARROW markers: from where a walker is to where it will be in
-  // 1 s, scale.x its diameter; SPHERE_LIST markers of the same id in ns walker_turns: where it
-  // turned back before; TEXT_VIEW_FACING "waits T s" of the same id in ns walker_wait: it stands
-  // T s before setting off), moved on to `now`; none when the latest are over 1 s old.
+  // The costmap's moving obstacles (ros/walker_markers.h), moved on to `now` in walkers(); none
+  // when the latest are over 1 s old.
   void movingCb(const visualization_msgs::MarkerArray::ConstPtr& msg) {
+    DecodedWalkers in = decodeWalkers(*msg, global_frame_);
+    if (!in.foreign_frame.empty())
+      NODELET_ERROR_THROTTLE(5.0, "Planner: moving obstacles in '%s', not the planner's '%s'; ignoring them",
+                             in.foreign_frame.c_str(), global_frame_.c_str());
     std::lock_guard<std::mutex> lock(mutex_);
-    moving_.clear();
-    std::map<int, std::vector<Eigen::Vector2d>> turns;
-    std::map<int, double> waits;
-    std::vector<int> ids;
-    for (const auto& m : msg->markers) {
-      if (m.action != visualization_msgs::Marker::ADD) continue;
-      if (m.header.frame_id != global_frame_) {
-        NODELET_ERROR_THROTTLE(5.0, "Planner: moving obstacles in '%s', not the planner's '%s'; ignoring them",
-                               m.header.frame_id.c_str(), global_frame_.c_str());
-        continue;
-      }
-      if (m.type == visualization_msgs::Marker::SPHERE_LIST && m.ns == "walker_turns") {
-        for (const auto& p : m.points) turns[m.id].emplace_back(p.x, p.y);
-        continue;
-      }
-      if (m.type == visualization_msgs::Marker::TEXT_VIEW_FACING && m.ns == "walker_wait") {
-        double w = 0.0;
-        if (std::sscanf(m.text.c_str(), "waits %lf s", &w) == 1 && std::isfinite(w) && w > 0.0) waits[m.id] = w;
-        continue;
-      }
-      if (m.type != visualization_msgs::Marker::ARROW || m.points.size() != 2) continue;
-      MovingDisc d;
-      d.x = m.points[0].x, d.y = m.points[0].y;
-      d.vx = m.points[1].x - m.points[0].x, d.vy = m.points[1].y - m.points[0].y;
-      d.radius = 0.5 * m.scale.x;
-      moving_.push_back(d);
-      ids.push_back(m.id);
-      moving_stamp_ = m.header.stamp;
-    }
-    for (std::size_t i = 0; i < moving_.size(); ++i) {
-      auto it = turns.find(ids[i]);
-      if (it != turns.end()) moving_[i].turns = it->second;
-      auto wt = waits.find(ids[i]);
-      if (wt != waits.end()) moving_[i].wait = wt->second;
-    }
+    moving_ = std::move(in.walkers);
+    if (!moving_.empty()) moving_stamp_ = in.stamp;
   }
 
   std::vector<MovingDisc> walkers(const ros::Time& now) const {

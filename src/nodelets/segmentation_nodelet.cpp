@@ -9,6 +9,7 @@
 #include <sensor_msgs/image_encodings.h>
 
 #include "footpath_nav/perception/segmenter.h"
+#include "footpath_nav/ros/config_error_reminder.h"
 
 namespace footpath_nav {
 
@@ -38,12 +39,7 @@ class SegmentationNodelet : public nodelet::Nodelet {
 
       segmenter_ = std::make_unique<Segmenter>(config);
     } catch (const std::exception& e) {
-      // A config error: say so loudly now and keep saying it, but leave the manager running.
-      error_ = e.what();
-      NODELET_FATAL("Segmentation disabled: %s", error_.c_str());
-      reminder_ = nh.createWallTimer(ros::WallDuration(10.0), [this](const ros::WallTimerEvent&) {
-        NODELET_ERROR("Segmentation disabled (no masks are published): %s", error_.c_str());
-      });
+      config_error_.report(nh, getName(), std::string("Segmentation disabled (no masks are published): ") + e.what());
       return;
     }
     NODELET_INFO("Segmentation: model %s at %dx%d, %d output channel(s) at %dx%d, footpath_class %d, backend %s/%s",
@@ -169,8 +165,7 @@ class SegmentationNodelet : public nodelet::Nodelet {
   int queue_size_ = 1;
   double overlay_alpha_ = 0.5;
   std::array<float, 3> overlay_rgb_{{0.f, 220.f, 255.f}};
-  std::string error_;
-  ros::WallTimer reminder_;
+  ConfigErrorReminder config_error_;
 };
 
 }  // namespace footpath_nav

@@ -77,6 +77,12 @@ class BadInput(unittest.TestCase):
                      'footpath_class 3 does not fit']:
             tools.wait_for(lambda: self.errors(text), 15, 'an error containing "%s"' % text)
             self.assertIn('Segmentation disabled', self.errors(text)[0].msg)
+        # The other perception nodelets name the param and say that nothing will come out.
+        for text, disabled in (("/zero_fill_range/mask_to_cloud/fill_range: must be > 0 m", 'nothing will be published'),
+                               ('angle_increment must be > 0 (in /zero_increment/cloud_to_scan)',
+                                'no scan will be published')):
+            tools.wait_for(lambda: self.errors(text), 15, 'an error containing "%s"' % text)
+            self.assertIn(disabled, self.errors(text)[0].msg)
 
     def test_unsupported_image_encoding(self):
         self.send(self.images, lambda: image('mono16', channels=2))

@@ -4,7 +4,7 @@ is sent relative to the start, as the paper's trials, and the simulator's ground
 fused (ours) must reach the goal with no unsafe time (never off the footpath) and no collision;
 lidar_only must accrue unsafe time (it cannot see where the footpath ends and cuts the bend)."""
 import json
-import math
+import os
 import sys
 import unittest
 
@@ -15,6 +15,10 @@ from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
 from std_msgs.msg import String
 
 MODE = sys.argv[sys.argv.index('--mode') + 1]
+sys.path.insert(0, os.path.join(sys.argv[sys.argv.index('--source-dir') + 1], 'test', 'helpers'))
+from script_module import load_script  # noqa: E402
+
+relative_goal = load_script('trial_runner').relative_goal  # the evaluation's own, tested in test_trial_tools
 LIMIT = 150.0  # s of sim time: the route is 28 m, 0.5 m/s at most
 
 
@@ -31,13 +35,12 @@ class ClosedLoop(unittest.TestCase):
         self.assertTrue(truth, 'no ground truth from the simulator')
         rospy.sleep(3.0)  # the camera and the costmap see the start
         start = truth[-1]
-        # The goal relative to the start (odom starts at the start pose).
-        dx, dy = start['goal'][0] - start['x'], start['goal'][1] - start['y']
-        c, s = math.cos(start['yaw']), math.sin(start['yaw'])
+        # The goal relative to the start (odom starts at the start pose), as the evaluation sends it.
+        gx, gy = relative_goal(start)
         goal = MoveBaseGoal()
         goal.target_pose.header.frame_id = 'odom'
         goal.target_pose.header.stamp = rospy.Time.now()
-        goal.target_pose.pose.position.x, goal.target_pose.pose.position.y = c * dx + s * dy, -s * dx + c * dy
+        goal.target_pose.pose.position.x, goal.target_pose.pose.position.y = gx, gy
         goal.target_pose.pose.orientation.w = 1.0
         client.send_goal(goal)
         t0 = rospy.Time.now()

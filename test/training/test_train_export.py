@@ -67,6 +67,23 @@ def test_deterministic_and_resume_equals_uninterrupted(smoke, tmp_path):
     assert same_weights(weights(out / "last.pt"), weights(part / "last.pt"))
 
 
+def test_init_from_takes_the_weights_with_a_fresh_schedule(smoke, tmp_path):
+    # Fine-tuning (train_shipped_models.sh: the outdoor model on CamVid after the synthetic set):
+    # the weights come from the checkpoint; the step count, optimizer and schedule start afresh.
+    # lr 0 keeps the weights as they were loaded.
+    data, out = smoke
+    run = train(data, tmp_path / "ft", "--max-steps", "1", "--lr", "0", "--init-from", str(out / "last.pt"))
+    ckpt = torch.load(run / "last.pt", map_location="cpu")
+    assert ckpt["step"] == 1  # not 3: a fresh schedule
+    log = (run / "train.log").read_text()
+    assert "initialised from the weights of" in log and "resumed" not in log
+    src = weights(out / "last.pt")
+    params = [k for k in src if "running_" not in k and "num_batches" not in k]  # BatchNorm statistics move
+    assert all(torch.equal(src[k], ckpt["model"][k]) for k in params)
+    scratch = weights(train(data, tmp_path / "scratch", "--max-steps", "1", "--lr", "0") / "last.pt")
+    assert not all(torch.equal(src[k], scratch[k]) for k in params)  # not the seed's own initial weights
+
+
 def test_resume_refuses_other_architecture(smoke, tmp_path):
     data, out = smoke
     args = ["--data", data, "--output", str(tmp_path / "x"), "--resume", str(out / "last.pt"),

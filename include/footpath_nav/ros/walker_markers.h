@@ -1,0 +1,34 @@
+// The costmap's ~moving_obstacles MarkerArray: what rviz draws and what the planner reads, so
+// this file is the one owner of its form. Per walker (all in one frame, lifetime 1 s):
+// - ARROW, ns moving_obstacles, from where it is to where it will be in 1 s; scale.x its diameter;
+// - SPHERE_LIST, ns walker_turns, same id: where it turned back before (a pacer's ends);
+// - TEXT_VIEW_FACING "waits T s", ns walker_wait, same id: the s it is expected to stand yet.
+// A DELETEALL first clears the last array's markers in rviz.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <ros/time.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include "footpath_nav/planning/trajectory_rollout.h"
+
+namespace footpath_nav {
+
+// (track id, walker) pairs, already moved on to `stamp`.
+visualization_msgs::MarkerArray::Ptr encodeWalkers(const std::vector<std::pair<int, planning::MovingDisc>>& walkers,
+                                                   const std::string& frame, const ros::Time& stamp);
+
+struct DecodedWalkers {
+  std::vector<planning::MovingDisc> walkers;
+  ros::Time stamp;            // of the arrows (the walkers' positions are at it)
+  std::string foreign_frame;  // a frame other than the one asked for, whose markers were ignored
+};
+
+// The walkers of `msg` in `frame`; markers that are not this form's (other namespaces or types,
+// arrows without two points, waits that are not a positive number) are ignored.
+DecodedWalkers decodeWalkers(const visualization_msgs::MarkerArray& msg, const std::string& frame);
+
+}  // namespace footpath_nav

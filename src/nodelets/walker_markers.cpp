@@ -1,0 +1,109 @@
+#include "footpath_nav/ros/walker_markers.h"
+
+#include <boost/make_shared.hpp>
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+namespace footpath_nav {
+namespace {
+const char* const kArrows = "moving_obstacles";
+const char* const kTurns = "walker_turns";
+const char* const kWait = "walker_wait";
+
+geometry_msgs::Point point(double x, double y, double z) {
+  geometry_msgs::Point p;
+  p.x = x, p.y = y, p.z = z;
+  return p;
+}
+}  // namespace
+
+visualization_msgs::MarkerArray::Ptr encodeWalkers(const std::vector<std::pair<int, planning::MovingDisc>>& walkers,
+                                                   const std::string& frame, const ros::Time& stamp) {
+  auto msg = boost::make_shared<visualization_msgs::MarkerArray>();
+  visualization_msgs::Marker clear;
+  clear.header.frame_id = frame;
+  clear.header.stamp = stamp;
+  clear.ns = kArrows;
+  clear.action = visualization_msgs::Marker::DELETEALL;
+  msg->markers.push_back(clear);
+  for (const auto& [id, d] : walkers) {
+    visualization_msgs::Marker m;
+    m.header = clear.header;
+    m.ns = kArrows;
+    m.id = id;
+    m.type = visualization_msgs::Marker::ARROW;
+    m.action = visualization_msgs::Marker::ADD;
+    m.pose.orientation.w = 1.0;
+    m.points = {point(d.x, d.y, 0.5), point(d.x + d.vx, d.y + d.vy, 0.5)};
+    m.scale.x = 2.0 * d.radius, m.scale.y = 2.0 * d.radius + 0.1, m.scale.z = 0.2;
+    m.color.r = 1.0f, m.color.g = 0.4f, m.color.a = 0.8f;
+    m.lifetime = ros::Duration(1.0);
+    msg->markers.push_back(m);
+    if (d.wait > 0.0) {
+      visualization_msgs::Marker wait = m;
+      wait.ns = kWait;
+      wait.type = visualization_msgs::Marker::TEXT_VIEW_FACING;
+      wait.points.clear();
+      wait.pose.position = point(d.x, d.y, 1.2);
+      char text[32];
+      std::snprintf(text, sizeof(text), "waits %.2f s", d.wait);
+      wait.text = text;
+      wait.scale.x = wait.scale.y = 0.0, wait.scale.z = 0.3;
+      msg->markers.push_back(wait);
+    }
+    if (!d.turns.empty()) {
+      visualization_msgs::Marker turns = m;
+      turns.ns = kTurns;
+      turns.type = visualization_msgs::Marker::SPHERE_LIST;
+      turns.points.clear();
+      for (const auto& t : d.turns) turns.points.push_back(point(t.x(), t.y(), 0.5));
+      turns.scale.x = turns.scale.y = turns.scale.z = 0.2;
+      turns.color.r = 1.0f, turns.color.g = 0.8f, turns.color.b = 0.0f, turns.color.a = 0.8f;
+      msg->markers.push_back(turns);
+    }
+  }
+  return msg;
+}
+
+DecodedWalkers decodeWalkers(const visualization_msgs::MarkerArray& msg, const std::string& frame) {
+  DecodedWalkers out;
+  std::map<int, std::vector<Eigen::Vector2d>> turns;
+  std::map<int, double> waits;
+  std::vector<int> ids;
+  for (const auto& m : msg.markers) {
+    if (m.action != visualization_msgs::Marker::ADD) continue;
+    if (m.header.frame_id != frame) {
+      out.foreign_frame = m.header.frame_id;
+      continue;
+    }
+    if (m.type == visualization_msgs::Marker::SPHERE_LIST && m.ns == kTurns) {
+      for (const auto& p : m.points) turns[m.id].emplace_back(p.x, p.y);
+      continue;
+    }
+    if (m.type == visualization_msgs::Marker::TEXT_VIEW_FACING && m.ns == kWait) {
+      double w = 0.0;
+      char tail = 0;
+      if (std::sscanf(m.text.c_str(), "waits %lf %c", &w, &tail) == 2 && tail == 's' && std::isfinite(w) && w > 0.0)
+        waits[m.id] = w;
+      continue;
+    }
+    if (m.type != visualization_msgs::Marker::ARROW || m.ns != kArrows || m.points.size() != 2) continue;
+    planning::MovingDisc d;
+    d.x = m.points[0].x, d.y = m.points[0].y;
+    d.vx = m.points[1].x - m.points[0].x, d.vy = m.points[1].y - m.points[0].y;
+    d.radius = 0.5 * m.scale.x;
+    out.walkers.push_back(d);
+    ids.push_back(m.id);
+    out.stamp = m.header.stamp;
+  }
+  for (std::size_t i = 0; i < out.walkers.size(); ++i) {
+    auto it = turns.find(ids[i]);
+    if (it != turns.end()) out.walkers[i].turns = it->second;
+    auto wt = waits.find(ids[i]);
+    if (wt != waits.end()) out.walkers[i].wait = wt->second;
+  }
+  return out;
+}
+
+}  // namespace footpath_nav
