@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "footpath_nav/costmap/cost_values.h"
+
 namespace footpath_nav {
 namespace costmap {
 
@@ -30,6 +32,21 @@ void WalkerMotion::advance(double dt) {
     velocity = -velocity;
     last = at;
   }
+}
+
+std::optional<Eigen::Vector2d> wallAhead(const Eigen::Vector2d& position, const Eigen::Vector2d& velocity,
+                                         double radius, const CostmapGrid& walls, double reach) {
+  const double speed = velocity.norm();
+  if (!(speed > 0.0) || !(reach > 0.0)) return std::nullopt;
+  const Eigen::Vector2d along = velocity / speed;
+  const double step = 0.5 * walls.resolution();
+  for (double d = radius + 0.25; d <= radius + reach; d += step) {
+    const Eigen::Vector2d p = position + along * d;
+    unsigned mx, my;
+    if (!walls.worldToMap(p.x(), p.y(), mx, my)) return std::nullopt;  // beyond the window: unknown
+    if (walls.cost(mx, my) == LETHAL_OBSTACLE) return Eigen::Vector2d(position + along * std::max(0.0, d - radius));
+  }
+  return std::nullopt;
 }
 
 }  // namespace costmap

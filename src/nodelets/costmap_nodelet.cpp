@@ -347,8 +347,9 @@ class CostmapNodelet : public nodelet::Nodelet {
         std::uint32_t tracking_bits = 0;
         for (const auto& s : sources_)
           if (s->track_motion) tracking_bits |= s->config.bit;
+        walls_ = layer_->marksOf(tracking_bits);
         markPredictedMotion(tracker_->moving(), prediction_, now.toSec(), rx, ry, circumscribedRadius(footprint_),
-                            layer_->marksOf(tracking_bits), master_);
+                            walls_, master_);
       }
       priceUnseenFootpath(layer_->footpathSeen(), unseen_footpath_cost_, master_);
     }
@@ -400,6 +401,17 @@ class CostmapNodelet : public nodelet::Nodelet {
         d.vx = o.velocity.x(), d.vy = o.velocity.y();
         d.radius = o.radius;
         for (const auto& t : o.turns) d.turns.emplace_back(t.cast<double>());
+        // A wall ahead on its way, with no turn known before it: it will turn back there.
+        const double speed = o.velocity.norm(), reach = std::min(4.0, speed * prediction_.prediction_time);
+        const Eigen::Vector2d along = o.velocity.cast<double>() / std::max(speed, 1e-6);
+        const bool known = std::any_of(d.turns.begin(), d.turns.end(), [&](const Eigen::Vector2d& t) {
+          const Eigen::Vector2d to = t - motion.position;
+          return to.dot(along) > 0.0 && to.dot(along) <= reach &&
+                 std::abs(to.x() * along.y() - to.y() * along.x()) <= costmap::kTurnGate;
+        });
+        if (!known && walls_.sizeX() > 0)
+          if (auto wall = costmap::wallAhead(motion.position, o.velocity.cast<double>(), o.radius, walls_, reach))
+            d.turns.push_back(*wall);
         d.wait = motion.wait;
         walkers.emplace_back(o.id, d);
       }
@@ -491,6 +503,7 @@ class CostmapNodelet : public nodelet::Nodelet {
   std::unique_ptr<ObstacleLayer> layer_;
   std::unique_ptr<InflationLayer> inflation_;
   std::unique_ptr<MovingObstacleTracker> tracker_;  // null unless a source has track_motion
+  CostmapGrid walls_;  // the tracking sources' marks: what walkers cannot walk through
   PredictedMotionConfig prediction_;
   CostmapGrid master_;
   std::shared_ptr<tf2_ros::Buffer> tf_;

@@ -254,6 +254,26 @@ TEST(WalkerMotion, TurnsBackOnlyAtItsTurns) {
   EXPECT_NEAR(past.position.x(), 2.0, 1e-9);
 }
 
+// indoor_glass's corridor: a wall (the LiDAR's marks) across y = -1.4 m. A walker 0.84 m from it
+// walking at it will turn at the wall, less its radius; walking away, along it, or too far from it
+// for `reach`, it meets none; its own marks about it are not a wall.
+TEST(WalkerMotion, AWallAheadIsWhereAWalkerTurns) {
+  CostmapGrid walls(200, 200, 0.05, -5.0, -5.0, FREE_SPACE);
+  for (unsigned x = 0; x < 200; ++x) walls.setCost(x, 72, LETHAL_OBSTACLE);  // y in [-1.4, -1.35)
+  const double r = 0.3;
+  const auto at = wallAhead({0.0, -0.56}, {0.0, -0.7}, r, walls, 2.1);
+  ASSERT_TRUE(at.has_value());
+  EXPECT_NEAR(at->x(), 0.0, 1e-9);
+  EXPECT_NEAR(at->y(), -1.35 + r, 0.03);
+  EXPECT_FALSE(wallAhead({0.0, -0.56}, {0.0, 0.7}, r, walls, 2.1)) << "walking away from it";
+  EXPECT_FALSE(wallAhead({0.0, -0.56}, {0.7, 0.0}, r, walls, 2.1)) << "walking along it";
+  EXPECT_FALSE(wallAhead({0.0, 1.5}, {0.0, -0.7}, r, walls, 2.1)) << "2.85 m off: beyond reach";
+  EXPECT_FALSE(wallAhead({0.0, -0.56}, {0.0, 0.0}, r, walls, 2.1)) << "standing";
+  for (unsigned x = 95; x < 105; ++x) walls.setCost(x, 86, LETHAL_OBSTACLE);  // its own marks, y = -0.7
+  ASSERT_TRUE(wallAhead({0.0, -0.56}, {0.0, -0.7}, r, walls, 2.1).has_value());
+  EXPECT_NEAR(wallAhead({0.0, -0.56}, {0.0, -0.7}, r, walls, 2.1)->y(), -1.35 + r, 0.03);
+}
+
 TEST(MovingObstacleTracker, RejectsBadConfig) {
   MovingObstacleConfig c;
   c.cluster_cell = 0;

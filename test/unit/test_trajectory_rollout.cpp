@@ -714,3 +714,65 @@ TEST(TrajectoryRollout, FollowsAWalkerOutOfItsLaneAndSeesItTurnSoon) {
   EXPECT_GT(widest, 0.35) << "out of its lane before it turned";
   EXPECT_LT(widest, 1.5 - 0.215) << "and not into the wall";
 }
+
+// indoor_glass seeds 1 and 2 (session 8): arriving as the pacer began its stand at the far wall,
+// with too little of the stand left to cross, the robot drove up to the edge of the pacer's lane
+// and stood there (standing looked safe: the pacer set off and came past only after the 3 s the
+// walkers are checked over), and the pacer passed 0.02 m from its front on each pass. Whenever
+// it arrives, it must wait clear of the lane and cross within a stand.
+TEST(TrajectoryRollout, WaitsClearOfAPacersLaneWheneverItArrives) {
+  CostmapGrid g(300, 120, kRes, -3.0, -3.0, cv::FREE_SPACE);
+  addObstacle(g, [](double, double y) { return std::abs(y) >= 1.4; });
+  const Path path = polyline({{0, 0}, {5, 0}});
+  const std::vector<Eigen::Vector2d> ends = {{3.0, -0.9}, {3.0, 0.9}};
+  auto truth = [](double t, double* vy, double* left) {  // as CrossesAPacersWayWhileItStands
+    const double u = std::fmod(t, 14.5);
+    *left = 0.0;
+    if (u < 2.25) return *vy = 0.8, -0.9 + 0.8 * u;
+    if (u < 7.25) return *vy = -0.8, *left = 7.25 - u, 0.9;
+    if (u < 9.5) return *vy = -0.8, 0.9 - 0.8 * (u - 7.25);
+    return *vy = 0.8, *left = 14.5 - u, -0.9;
+  };
+  double worst = 1e9, worst_phase = 0.0;
+  int crossed = 0, runs = 0;
+  for (double phase = 0.0; phase < 14.5; phase += 0.5) {
+    TrajectoryRollout rollout;
+    Pose2 pose{0, 0, 0};
+    Twist2 velocity;
+    double least = 1e9;
+    for (int step = 0; step < 500 && !rollout.goalReached(pose, path.back()); ++step) {
+      const double t = phase + 0.1 * step;
+      double vy, left;
+      const double y = truth(t, &vy, &left);
+      MovingDisc pacer{3.0, y, 0.0, vy, 0.25, ends};
+      pacer.wait = std::max(0.0, left - 1.0);
+      velocity = rollout.compute(g, jackalFootprint(), pose, velocity, path, {pacer}).velocity;
+      pose = drive(pose, velocity, 0.1);
+      least = std::min(least, gap(jackalFootprint(), pose, 3.0, truth(t + 0.1, &vy, &left), 0.25));
+    }
+    ++runs;
+    if (pose.x > 4.5) ++crossed;
+    if (least < worst) worst = least, worst_phase = phase;
+  }
+  EXPECT_GT(worst, 0.2) << "arriving at phase " << worst_phase << " s, the pacer came within " << worst << " m";
+  EXPECT_EQ(crossed, runs) << "it crossed within 50 s at every phase";
+}
+
+// indoor_glass seed 1 (session 8): the pacer, not yet seen to turn, walked away across the
+// robot's way to the wall 0.84 m on; judged walking on, its wake was free, and the robot drove
+// into its lane behind it, where the pacer, back from the wall, walked into it. Told of the turn
+// at the wall (the costmap's wallAhead), the robot stops short of the lane.
+TEST(TrajectoryRollout, DoesNotDriveIntoTheLaneOfAWalkerWalkingToAWall) {
+  CostmapGrid g(300, 120, kRes, -3.0, -3.0, cv::FREE_SPACE);
+  addObstacle(g, [](double, double y) { return std::abs(y) >= 1.4; });
+  const Path path = polyline({{0, 0}, {6, 0}});
+  TrajectoryRollout rollout;
+  MovingDisc walker{3.0, -0.56, 0.0, -0.72, 0.3, {}};
+  const Command blind = rollout.compute(g, jackalFootprint(), {2.3, 0.0, 0.0}, {0.5, 0.0}, path, {walker});
+  ASSERT_FALSE(blind.trajectory.empty());
+  EXPECT_GT(blind.trajectory.back().x + 0.21, 3.0 - 0.3) << "without the wall the wake looks free (the test can fail)";
+  walker.turns = {{3.0, -1.4 + 0.3}};
+  const Command told = rollout.compute(g, jackalFootprint(), {2.3, 0.0, 0.0}, {0.5, 0.0}, path, {walker});
+  ASSERT_FALSE(told.trajectory.empty());
+  EXPECT_LT(told.trajectory.back().x + 0.21, 3.0 - 0.3) << told.velocity.linear << " m/s ends in the walker's lane";
+}

@@ -5,9 +5,12 @@
 // the way free, drove into it as it came back.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
+
+#include "footpath_nav/costmap/costmap_grid.h"
 
 namespace footpath_nav {
 namespace costmap {
@@ -26,6 +29,15 @@ struct WalkerMotion {
   // reaches on the way.
   void advance(double dt);
 };
+
+// Where a walker walking on from `position` at `velocity` meets a wall: the first lethal cell of
+// `walls` within `reach` m ahead, less its `radius` (beyond its own marks, radius + 0.25 m about
+// it). People do not walk through walls; they stop or turn there, so the prediction turns them
+// back (indoor_glass's pacer, walking to the wall across the corridor and not yet seen to turn,
+// was predicted to walk on through it, and the robot drove into its lane behind it: it stopped
+// at the wall and walked back into the robot). None when no wall is within reach.
+std::optional<Eigen::Vector2d> wallAhead(const Eigen::Vector2d& position, const Eigen::Vector2d& velocity,
+                                         double radius, const CostmapGrid& walls, double reach);
 
 }  // namespace costmap
 }  // namespace footpath_nav
