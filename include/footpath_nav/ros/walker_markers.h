@@ -1,7 +1,8 @@
 // The costmap's ~moving_obstacles MarkerArray: what rviz draws and what the planner reads, so
 // this file is the one owner of its form. Per walker (all in one frame, lifetime 1 s):
 // - ARROW, ns moving_obstacles, from where it is to where it will be in 1 s; scale.x its diameter;
-// - SPHERE_LIST, ns walker_turns, same id: where it turned back before (a pacer's ends);
+// - SPHERE_LIST, ns walker_turns, same id: where it turned back before (a pacer's ends) or will
+//   turn (a wall ahead on its way, costmap/walker_motion.h);
 // - TEXT_VIEW_FACING "waits T s", ns walker_wait, same id: the s it is expected to stand yet.
 // A DELETEALL first clears the last array's markers in rviz.
 #pragma once
