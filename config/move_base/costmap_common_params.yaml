@@ -2,7 +2,7 @@
 # sources both costmaps share. Loaded into local_costmap/ and global_costmap/ by move_base.launch.
 # Jackal: 0.508 x 0.430 m, as config/footprint.yaml.
 footprint: [[-0.254, -0.215], [-0.254, 0.215], [0.254, 0.215], [0.254, -0.215]]
-footprint_padding: 0.05
+footprint_padding: 0.1
 
 # Named `obstacles`: move_base's default clear_costmap_recovery clears the layer of that name.
 obstacles:

@@ -290,7 +290,15 @@ class PlannerNodelet : public nodelet::Nodelet {
       if (path_.empty() || (now - last_plan_).toSec() >= 1.0 / planner_frequency_) replan(in);
       in.plan_usable = plan_usable_;
       in.plan_problem = plan_problem_;
-      if (!in.goal_reached) in.command = rollout_->compute(costs_, footprint_, in.pose, velocity(), path_, walkers(now));
+      if (!in.goal_reached) {
+        const auto people = walkers(now);
+        in.command = rollout_->compute(costs_, footprint_, in.pose, velocity(), path_, people);
+        // The padding is the margin kept while there is a choice. Wedged by it (near a pole or a
+        // corner no padded sample or turn is clear, and the robot cannot reverse), the robot
+        // would stand for good: it may creep out with its body clear (planner rostest test_3).
+        if (in.command.status == Command::Status::kNoValidTrajectory)
+          in.command = rollout_->compute(costs_, body_, in.pose, velocity(), path_, people);
+      }
     }
     const Decision d = supervisor_->step(in);
     act(d, in);
