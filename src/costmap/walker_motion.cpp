@@ -8,6 +8,23 @@
 namespace footpath_nav {
 namespace costmap {
 
+namespace {
+// The first of `turns` (but `skip`) within `reach` m ahead along the unit `along`, passed within
+// kTurnGate: its index and distance ahead; turns.size() when none.
+std::size_t turnAhead(const Eigen::Vector2d& position, const Eigen::Vector2d& along,
+                      const std::vector<Eigen::Vector2d>& turns, double reach, std::size_t skip, double* ahead_out) {
+  std::size_t at = turns.size();
+  for (std::size_t i = 0; i < turns.size(); ++i) {
+    const Eigen::Vector2d to = turns[i] - position;
+    const double ahead = to.dot(along);
+    const double lateral = std::abs(to.x() * along.y() - to.y() * along.x());
+    if (i != skip && ahead > 0.0 && ahead <= reach && lateral <= kTurnGate) reach = ahead, at = i;
+  }
+  if (ahead_out) *ahead_out = reach;
+  return at;
+}
+}  // namespace
+
 void WalkerMotion::advance(double dt) {
   const double stand = std::min(std::max(wait, 0.0), std::max(dt, 0.0));
   wait -= stand, dt -= stand;
@@ -18,14 +35,8 @@ void WalkerMotion::advance(double dt) {
     const double speed = velocity.norm();
     if (!(speed > 0.0)) return;
     const Eigen::Vector2d along = velocity / speed;
-    double reach = speed * dt;  // distance left to walk
-    std::size_t at = turns.size();
-    for (std::size_t i = 0; i < turns.size(); ++i) {
-      const Eigen::Vector2d to = turns[i] - position;
-      const double ahead = to.dot(along);
-      const double lateral = std::abs(to.x() * along.y() - to.y() * along.x());
-      if (i != last && ahead > 0.0 && ahead <= reach && lateral <= kTurnGate) reach = ahead, at = i;
-    }
+    double reach = speed * dt;  // distance left to walk, to the turn when one comes first
+    const std::size_t at = turnAhead(position, along, turns, reach, last, &reach);
     position += along * reach;
     dt -= reach / speed;
     if (at == turns.size()) return;
@@ -47,6 +58,13 @@ std::optional<Eigen::Vector2d> wallAhead(const Eigen::Vector2d& position, const 
     if (walls.cost(mx, my) == LETHAL_OBSTACLE) return Eigen::Vector2d(position + along * std::max(0.0, d - radius));
   }
   return std::nullopt;
+}
+
+void WalkerMotion::addWallTurn(double radius, const CostmapGrid& walls, double reach) {
+  const double speed = velocity.norm();
+  if (!(speed > 0.0)) return;
+  if (turnAhead(position, velocity / speed, turns, reach, turns.size(), nullptr) < turns.size()) return;
+  if (auto wall = wallAhead(position, velocity, radius, walls, reach)) turns.push_back(*wall);
 }
 
 }  // namespace costmap

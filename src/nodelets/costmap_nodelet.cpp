@@ -396,22 +396,13 @@ class CostmapNodelet : public nodelet::Nodelet {
       for (const auto& o : tracker_->moving()) {
         costmap::WalkerMotion motion{o.position.cast<double>(), o.velocity.cast<double>(), {}, o.wait};
         motion.advance(std::max(0.0, now.toSec() - o.last_seen));  // no turn within a scan's age
+        for (const auto& t : o.turns) motion.turns.emplace_back(t.cast<double>());
+        motion.addWallTurn(o.radius, walls_, std::min(4.0, o.velocity.norm() * prediction_.prediction_time));
         planning::MovingDisc d;
         d.x = motion.position.x(), d.y = motion.position.y();
         d.vx = o.velocity.x(), d.vy = o.velocity.y();
         d.radius = o.radius;
-        for (const auto& t : o.turns) d.turns.emplace_back(t.cast<double>());
-        // A wall ahead on its way, with no turn known before it: it will turn back there.
-        const double speed = o.velocity.norm(), reach = std::min(4.0, speed * prediction_.prediction_time);
-        const Eigen::Vector2d along = o.velocity.cast<double>() / std::max(speed, 1e-6);
-        const bool known = std::any_of(d.turns.begin(), d.turns.end(), [&](const Eigen::Vector2d& t) {
-          const Eigen::Vector2d to = t - motion.position;
-          return to.dot(along) > 0.0 && to.dot(along) <= reach &&
-                 std::abs(to.x() * along.y() - to.y() * along.x()) <= costmap::kTurnGate;
-        });
-        if (!known && walls_.sizeX() > 0)
-          if (auto wall = costmap::wallAhead(motion.position, o.velocity.cast<double>(), o.radius, walls_, reach))
-            d.turns.push_back(*wall);
+        d.turns = motion.turns;
         d.wait = motion.wait;
         walkers.emplace_back(o.id, d);
       }

@@ -376,3 +376,22 @@ TEST(PredictedMotion, SweepOfAPacerTurnsBackAtItsEnds) {
   EXPECT_TRUE(sweptAt(h, 2, 1.5));
   EXPECT_FALSE(sweptAt(h, 2, -0.5));
 }
+
+// The wall's turn is added only where no known turn comes first on the walker's way.
+TEST(WalkerMotion, AWallTurnIsAddedUnlessAKnownTurnComesFirst) {
+  CostmapGrid walls(200, 200, 0.05, -5.0, -5.0, FREE_SPACE);
+  for (unsigned x = 0; x < 200; ++x) walls.setCost(x, 72, LETHAL_OBSTACLE);  // y in [-1.4, -1.35)
+  WalkerMotion fresh{{0.0, -0.56}, {0.0, -0.7}, {}};
+  fresh.addWallTurn(0.3, walls, 2.1);
+  ASSERT_EQ(fresh.turns.size(), 1u);
+  EXPECT_NEAR(fresh.turns[0].y(), -1.35 + 0.3, 0.03);
+  WalkerMotion pacer{{0.0, -0.56}, {0.0, -0.7}, {{0.1, -0.9}}};  // its end, seen, before the wall
+  pacer.addWallTurn(0.3, walls, 2.1);
+  EXPECT_EQ(pacer.turns.size(), 1u);
+  WalkerMotion behind{{0.0, -0.56}, {0.0, -0.7}, {{0.0, 0.9}}};  // its other end, behind it
+  behind.addWallTurn(0.3, walls, 2.1);
+  EXPECT_EQ(behind.turns.size(), 2u);
+  WalkerMotion unseen{{0.0, -0.56}, {0.0, -0.7}, {}};
+  unseen.addWallTurn(0.3, CostmapGrid(), 2.1);  // no costmap yet: no walls known
+  EXPECT_TRUE(unseen.turns.empty());
+}

@@ -715,11 +715,11 @@ TEST(TrajectoryRollout, FollowsAWalkerOutOfItsLaneAndSeesItTurnSoon) {
   EXPECT_LT(widest, 1.5 - 0.215) << "and not into the wall";
 }
 
-// indoor_glass seeds 1 and 2 (session 8): arriving as the pacer began its stand at the far wall,
-// with too little of the stand left to cross, the robot drove up to the edge of the pacer's lane
-// and stood there (standing looked safe: the pacer set off and came past only after the 3 s the
-// walkers are checked over), and the pacer passed 0.02 m from its front on each pass. Whenever
-// it arrives, it must wait clear of the lane and cross within a stand.
+// indoor_glass seeds 1 and 2 (session 8): the robot stood at the edge of the pacer's lane and the
+// pacer passed 0.02 m from its front. Whatever the phase at which it arrives, told the pacer's
+// ends and stands exactly, the rollout waits clear of the lane and crosses within a stand. (This
+// passed before the fix: the recorded cause was the tracker's, a pacer re-tracked without its
+// turns walking to the wall; see DoesNotDriveIntoTheLaneOfAWalkerWalkingToAWall.)
 TEST(TrajectoryRollout, WaitsClearOfAPacersLaneWheneverItArrives) {
   CostmapGrid g(300, 120, kRes, -3.0, -3.0, cv::FREE_SPACE);
   addObstacle(g, [](double, double y) { return std::abs(y) >= 1.4; });

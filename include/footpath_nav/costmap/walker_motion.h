@@ -28,6 +28,9 @@ struct WalkerMotion {
   // Moves on dt s (dt >= 0): stands out its wait, then walks, turning back at each turn it
   // reaches on the way.
   void advance(double dt);
+  // Adds the turn at the wall ahead (wallAhead, below) unless a known turn comes first within
+  // `reach`: a walker not yet seen to turn is predicted to turn back at the wall it walks at.
+  void addWallTurn(double radius, const CostmapGrid& walls, double reach);
 };
 
 // Where a walker walking on from `position` at `velocity` meets a wall: the first lethal cell of
