@@ -66,9 +66,12 @@ EVAL_ARGS ?=
 eval: build
 	$(ROS_ENV) && scripts/evaluate_navigation --out output/eval $(EVAL_ARGS)
 
-bench: build
+# The perception path (with the shipped U-Nets at their size), the costmap, and the U-Net's
+# size / decoder trade-off table against smp's default decoder at 256x320 (models/README.md).
+bench: build train-setup
 	$(ROS_ENV) && rosrun footpath_nav perception_bench
 	$(ROS_ENV) && rosrun footpath_nav costmap_bench
+	.venv/bin/python bench/segmentation_bench.py --sizes 256x320,192x256,160x224,128x160 --decoders "default;64,32,16,16,8"
 
 seg-bench: train-setup
 	.venv/bin/python bench/segmentation_bench.py

@@ -28,6 +28,7 @@
 #include <sensor_msgs/PointCloud2.h>
 
 #include "footpath_nav/perception/mask_cloud_splitter.h"
+#include "footpath_nav/perception/onnx_input_shape.h"
 #include "footpath_nav/perception/scan_flattener.h"
 #include "footpath_nav/perception/segmenter.h"
 #include "footpath_nav/ros/point_cloud2_view.h"
@@ -38,6 +39,9 @@ namespace {
 
 constexpr double kHfovDeg = 69.4, kPitchDeg = 20.0, kMaxDepth = 10.0;
 const char* const kStandInModel = FOOTPATH_NAV_SOURCE_DIR "/models/test/grey_vs_green.onnx";
+const char* const kShippedModels[] = {FOOTPATH_NAV_SOURCE_DIR "/models/footpath_outdoor.onnx",
+                                      FOOTPATH_NAV_SOURCE_DIR "/models/footpath_indoor.onnx"};
+constexpr double kSegmentationGoalMs = 60.0;  // issue 5: per frame, OpenCV DNN, 2 threads
 
 // ------------------------------------------------------------------------------------------------
 // Timing
@@ -300,7 +304,7 @@ bool benchFrame(int width, int height, Segmenter& seg, int reps) {
   row("preprocess (rgb8 -> 320x256 blob)", timeIt([&] { seg.preprocess(f.rgb, PixelOrder::RGB, blob); }, reps));
   cv::setNumThreads(2);
   row("inference (stand-in model, 2 thr)", timeIt([&] { scores = seg.infer(blob); }, std::max(20, reps / 2)),
-      "grey_vs_green.onnx; real U-Net timed later");
+      "grey_vs_green.onnx; the U-Nets: below");
   cv::setNumThreads(1);
   row("postprocess (scores -> mask)", timeIt([&] { seg.postprocess(scores, f.rgb.size(), mask); }, reps));
 
@@ -344,6 +348,46 @@ bool benchFrame(int width, int height, Segmenter& seg, int reps) {
   return true;
 }
 
+// The shipped U-Nets at their export size on the camera's 424x240 frame, as the Segmentation
+// nodelet runs them (OpenCV's 2 threads for the whole of segment()). The baseline (smp's default
+// decoder at 256x320) is timed side by side in `make seg-bench`, which needs PyTorch to build it.
+bool benchShippedModels(int reps) {
+  const Frame f = makeFrame(424, 240);
+  std::printf("\nshipped U-Nets (ResNet18 encoder), 424x240 rgb8 frame, OpenCV DNN, 2 threads\n");
+  std::printf("  %-34s %9s %9s\n", "stage", "median ms", "min ms");
+  bool ok = true;
+  for (const char* path : kShippedModels) {
+    try {
+      const std::vector<std::int64_t> shape = onnxInputShape(path);
+      if (shape.size() != 4 || shape[2] <= 0 || shape[3] <= 0) throw std::runtime_error("no fixed NCHW input shape");
+      SegmenterConfig config;
+      config.model = path;
+      config.input_height = int(shape[2]);
+      config.input_width = int(shape[3]);
+      config.threads = 2;
+      Segmenter seg(config);
+      cv::Mat blob, scores, mask;
+      seg.preprocess(f.rgb, PixelOrder::RGB, blob);
+      const Stat infer = timeIt([&] { scores = seg.infer(blob); }, reps, 3);
+      const Stat whole = timeIt([&] { seg.segment(f.rgb, PixelOrder::RGB, mask); }, reps, 3);
+      std::string name = std::string(path).substr(std::string(path).rfind('/') + 1);  // footpath_X.onnx
+      name = name.substr(9, name.size() - 9 - 5);
+      char label[96], note[96];
+      std::snprintf(label, sizeof label, "%s %dx%d: forward only", name.c_str(), config.input_width, config.input_height);
+      row(label, infer);
+      std::snprintf(label, sizeof label, "%s: segment() (pre+net+post)", name.c_str());
+      std::snprintf(note, sizeof note, "goal <= %.0f ms: %s", kSegmentationGoalMs,
+                    whole.median_ms <= kSegmentationGoalMs ? "met" : "MISSED");
+      row(label, whole, note);
+      if (mask.size() != f.rgb.size()) throw std::runtime_error("mask is not the frame's size");
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "FAIL %s: %s\n", path, e.what());
+      ok = false;
+    }
+  }
+  return ok;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -357,10 +401,10 @@ int main(int argc, char** argv) {
     Segmenter seg(config);
     std::printf("perception_bench: medians of %d runs after warm-up, one core for our code (OpenCV %s)\n", reps,
                 CV_VERSION);
-    std::printf("inference uses the stand-in model %s; the real U-Net/ResNet18 is timed in a later issue\n",
-                kStandInModel);
+    std::printf("per-stage rows use the stand-in model %s; the shipped U-Nets follow\n", kStandInModel);
     bool ok = true;
     for (const cv::Size size : {cv::Size(640, 480), cv::Size(424, 240)}) ok = benchFrame(size.width, size.height, seg, reps) && ok;
+    ok = benchShippedModels(std::max(10, reps / 2)) && ok;
     return ok ? 0 : 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "perception_bench: %s\n", e.what());

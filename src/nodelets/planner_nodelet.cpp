@@ -291,13 +291,7 @@ class PlannerNodelet : public nodelet::Nodelet {
       in.plan_usable = plan_usable_;
       in.plan_problem = plan_problem_;
       if (!in.goal_reached) {
-        const auto people = walkers(now);
-        in.command = rollout_->compute(costs_, footprint_, in.pose, velocity(), path_, people);
-        // The padding is the margin kept while there is a choice. Wedged by it (near a pole or a
-        // corner no padded sample or turn is clear, and the robot cannot reverse), the robot
-        // would stand for good: it may creep out with its body clear (planner rostest test_3).
-        if (in.command.status == Command::Status::kNoValidTrajectory)
-          in.command = rollout_->compute(costs_, body_, in.pose, velocity(), path_, people);
+        in.command = rollout_->computePreferringPadding(costs_, footprint_, body_, in.pose, velocity(), path_, walkers(now));
       }
     }
     const Decision d = supervisor_->step(in);

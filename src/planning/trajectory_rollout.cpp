@@ -288,6 +288,16 @@ double TrajectoryRollout::walkerClearance(const costmap::Polygon& footprint, con
   return least;
 }
 
+Command TrajectoryRollout::computePreferringPadding(const costmap::CostmapGrid& costs, const costmap::Polygon& padded,
+                                                   const costmap::Polygon& body, const Pose2& pose,
+                                                   const Twist2& current_velocity, const Path& global_path,
+                                                   const std::vector<MovingDisc>& walkers) const {
+  Command command = compute(costs, padded, pose, current_velocity, global_path, walkers);
+  if (command.status == Command::Status::kNoValidTrajectory)
+    command = compute(costs, body, pose, current_velocity, global_path, walkers);
+  return command;
+}
+
 Command TrajectoryRollout::compute(const costmap::CostmapGrid& costs, const costmap::Polygon& footprint,
                                    const Pose2& pose, const Twist2& current_velocity,
                                    const Path& global_path, const std::vector<MovingDisc>& walkers) const {

@@ -776,3 +776,31 @@ TEST(TrajectoryRollout, DoesNotDriveIntoTheLaneOfAWalkerWalkingToAWall) {
   ASSERT_FALSE(told.trajectory.empty());
   EXPECT_LT(told.trajectory.back().x + 0.21, 3.0 - 0.3) << told.velocity.linear << " m/s ends in the walker's lane";
 }
+
+TEST(TrajectoryRollout, ThePaddingIsAPreferenceTheBodyTheLimit) {
+  // A pole (cells 0.2-0.25 m left of the centre line) beside the robot's body: inside the 0.1 m
+  // padding, clear of the body. Driving on keeps the body clear, but every padded sample starts
+  // on the pole.
+  CostmapGrid g = freeWindow();
+  addObstacle(g, [](double x, double y) { return std::abs(x) < 0.03 && std::abs(y - 0.225) < 0.01; });
+  const Polygon body = jackalFootprint(), padded = cv::padFootprint(body, 0.1);
+  const Path path = polyline({{0, 0}, {2.5, 0}});
+  TrajectoryRollout rollout;
+
+  const Command padded_only = rollout.compute(g, padded, {0, 0, 0}, {0, 0}, path);
+  ASSERT_EQ(padded_only.status, Command::Status::kNoValidTrajectory) << statusName(padded_only.status);
+
+  const Command wedged = rollout.computePreferringPadding(g, padded, body, {0, 0, 0}, {0, 0}, path);
+  EXPECT_TRUE(wedged.moving()) << statusName(wedged.status);
+  EXPECT_GT(wedged.velocity.linear, 0.0);  // it creeps out along the path, not round into the pole
+  EXPECT_FALSE(collides(g, body, wedged.trajectory));
+
+  // With a padded choice, that choice: 0.5 m further on, the pole is behind the padding's reach.
+  const Command free = rollout.computePreferringPadding(g, padded, body, {0.5, 0, 0}, {0.3, 0}, path);
+  const Command padded_choice = rollout.compute(g, padded, {0.5, 0, 0}, {0.3, 0}, path);
+  ASSERT_TRUE(padded_choice.moving()) << statusName(padded_choice.status);
+  EXPECT_EQ(free.status, padded_choice.status);
+  EXPECT_DOUBLE_EQ(free.velocity.linear, padded_choice.velocity.linear);
+  EXPECT_DOUBLE_EQ(free.velocity.angular, padded_choice.velocity.angular);
+  EXPECT_FALSE(collides(g, padded, free.trajectory));
+}

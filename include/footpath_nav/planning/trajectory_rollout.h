@@ -116,6 +116,14 @@ class TrajectoryRollout {
                   const Twist2& current_velocity, const Path& global_path,
                   const std::vector<MovingDisc>& walkers = {}) const;
 
+  // compute() with `padded`, the footprint kept clear while there is a choice; when no sample of
+  // it is valid (wedged by the padding beside a pole or in a corner, and the base cannot reverse),
+  // compute() with `body`, the robot itself, so that it creeps out rather than stands for good:
+  // the padding is a preference, the body the limit.
+  Command computePreferringPadding(const costmap::CostmapGrid& costs, const costmap::Polygon& padded,
+                                   const costmap::Polygon& body, const Pose2& pose, const Twist2& current_velocity,
+                                   const Path& global_path, const std::vector<MovingDisc>& walkers = {}) const;
+
   // The least distance (m) between the footprint and any walker's disc over dynamic_sim_time from
   // `pose`, (v, w) held for sim_time and then v straight on (or, with stop_after, standing there),
   // the walkers moving on as walker_motion.h predicts; +inf with no walkers.
