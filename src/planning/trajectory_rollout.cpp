@@ -392,19 +392,24 @@ Command TrajectoryRollout::compute(const costmap::CostmapGrid& costs, const cost
     return cost;
   };
   const double still_clearance = dynamic ? walkerClearance(footprint, pose, {0.0, 0.0}, walkers) : 0.0;
-  // Standing still only while the walkers stay a comfortable way off: a blind walker heading at
-  // the robot is not stopped for.
-  if (dynamic && still_clearance >= config_.walker_comfort) {
-    result.status = Command::Status::kYielding;
-    result.trajectory = {pose};
+  // Standing still is scored as the zero-length trajectory it is, occupancy included: without it,
+  // beside a chair's inflation (indoor_corners) standing beat every move while a walker was in
+  // view 3 m off, and the robot stood for good. It is a candidate only while the walkers stay a
+  // comfortable way off (a blind walker heading at the robot is not stopped for), and it is taken
+  // (below) only when some sample was dropped or marked down for a walker: otherwise there is
+  // nothing to yield to, and the robot moves as it would with no walkers about.
+  const bool may_stand = dynamic && still_clearance >= config_.walker_comfort;
+  double stand_score = std::numeric_limits<double>::infinity();
+  if (may_stand) {
+    const double stand_occupancy = trajectoryCost(costs, footprint, {pose});
     const double goal_distance = std::hypot(pose.x - global_path[local_goal].x, pose.y - global_path[local_goal].y);
     double path_distance = std::hypot(pose.x - global_path[nearest].x, pose.y - global_path[nearest].y);
     for (std::size_t k = nearest; k < local_goal; ++k)
       path_distance = std::min(path_distance, distanceToSegment(pose.x, pose.y, global_path[k], global_path[k + 1]));
-    best_score = config_.path_distance_bias * path_distance + config_.goal_distance_bias * goal_distance +
-                 laneCost(pose);
-    result.score = best_score;
+    stand_score = config_.path_distance_bias * path_distance + config_.goal_distance_bias * goal_distance +
+                  config_.occdist_scale * std::max(0.0, stand_occupancy) + laneCost(pose);
   }
+  bool walker_in_the_way = false;  // some valid sample passes a walker nearer than walker_comfort
   for (int i = 0; i < config_.vx_samples; ++i) {
     const double speed = sample(v, i, config_.vx_samples);
     for (double turn : turns) {
@@ -421,6 +426,7 @@ Command TrajectoryRollout::compute(const costmap::CostmapGrid& costs, const cost
       if (!pacers.empty() && clearance >= config_.walker_clearance)
         clearance = std::min(clearance, walkerClearance(footprint, pose, {speed, turn}, pacers, true));
       if (dynamic) {
+        if (clearance < config_.walker_comfort) walker_in_the_way = true;
         if (clearance < config_.walker_clearance) {
           if (clearance > evade_clearance) {
             evade_clearance = clearance;
@@ -455,6 +461,14 @@ Command TrajectoryRollout::compute(const costmap::CostmapGrid& costs, const cost
         result.score = score;
       }
     }
+  }
+  // Ties go to standing: near a walker, waiting is the safe choice.
+  if (may_stand && walker_in_the_way && stand_score <= best_score) {
+    result = Command{};
+    result.status = Command::Status::kYielding;
+    result.trajectory = {pose};
+    result.score = stand_score;
+    return result;
   }
   if (result.status == Command::Status::kNoValidTrajectory && evade.status == Command::Status::kEvading) {
     // Standing still would be walked into: a sample keeping more clearance than that beats it.

@@ -804,3 +804,37 @@ TEST(TrajectoryRollout, ThePaddingIsAPreferenceTheBodyTheLimit) {
   EXPECT_DOUBLE_EQ(free.velocity.angular, padded_choice.velocity.angular);
   EXPECT_FALSE(collides(g, padded, free.trajectory));
 }
+
+TEST(TrajectoryRollout, DoesNotStandForAWalkerThatIsNotInTheWay) {
+  // indoor_corners, recorded (a fresh-clone evaluation, seed 0 with pedestrians): the robot beside
+  // a chair, its padded footprint over the chair's inflation, the path squeezing past the chair's
+  // far side; the room's pacer 3.6 m off, walking away across the room. Standing still was scored
+  // without the chair's cost under the footprint and beat every move: the robot stood there for
+  // 20 s until the operator assisted. With no walker in the way it must do what it does with none.
+  CostmapGrid g(120, 120, kRes, 6.63, 3.71, cv::FREE_SPACE);  // the rolling window round the robot
+  auto box = [](double x0, double x1, double y0, double y1) {
+    return [=](double x, double y) { return x >= x0 && x <= x1 && y >= y0 && y <= y1; };
+  };
+  const auto chair = box(9.9, 10.4, 7.1, 7.6), table = box(10.55, 11.4, 6.95, 7.8), chair2 = box(10.85, 11.4, 6.3, 6.8);
+  addObstacle(g, [&](double x, double y) { return chair(x, y) || table(x, y) || chair2(x, y); });
+  const Polygon padded = cv::padFootprint(
+      cv::parseFootprint("[[-0.254, -0.215], [-0.254, 0.215], [0.254, 0.215], [0.254, -0.215]]"), 0.1);
+  const Path path = polyline({{9.63, 6.71}, {9.38, 7.43}, {9.73, 8.13}, {10.48, 8.38}, {11.23, 8.38}, {11.98, 8.38}});
+  const Pose2 pose{9.63, 6.71, 1.14};
+  TrajectoryRollout rollout;
+  ASSERT_GT(rollout.trajectoryCost(g, padded, {pose}), 0.0) << "the footprint must start over the chair's inflation";
+
+  footpath_nav::planning::MovingDisc pacer;
+  pacer.x = 9.75, pacer.y = 10.35, pacer.vx = -0.59, pacer.vy = 0.49;
+  const Command alone = rollout.compute(g, padded, pose, {0, 0}, path);
+  const Command with_walker = rollout.compute(g, padded, pose, {0, 0}, path, {pacer});
+  ASSERT_TRUE(alone.moving()) << statusName(alone.status);
+  EXPECT_TRUE(with_walker.moving()) << statusName(with_walker.status);
+  EXPECT_DOUBLE_EQ(with_walker.velocity.linear, alone.velocity.linear);
+  EXPECT_DOUBLE_EQ(with_walker.velocity.angular, alone.velocity.angular);
+
+  // The same walker coming at the robot's way is still yielded to or evaded.
+  pacer.x = 9.4, pacer.y = 8.4, pacer.vx = 0.0, pacer.vy = -0.8;
+  const Command coming = rollout.compute(g, padded, pose, {0, 0}, path, {pacer});
+  EXPECT_NE(coming.status, Command::Status::kFollowing) << statusName(coming.status);
+}

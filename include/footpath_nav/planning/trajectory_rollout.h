@@ -62,7 +62,8 @@ struct TrajectoryRolloutConfig {
                                           // (the window is unseen behind the camera)
   // Extension, for moving obstacles: each sample is held for dynamic_sim_time against where the
   // walkers will be; one passing nearer than walker_clearance to the footprint is dropped, and
-  // standing still becomes a candidate (yielding). When every sample, standing still included,
+  // standing still becomes a candidate (yielding), taken only when some sample was dropped or
+  // marked down for a walker and it scores no worse. When every sample, standing still included,
   // would be walked into, the one keeping the most clearance is taken (evading): a blind walker
   // heading down the robot's lane walks into a robot that stops.
   double dynamic_sim_time = 3.0;          // s
