@@ -292,6 +292,10 @@ class PlannerNodelet : public nodelet::Nodelet {
       in.plan_problem = plan_problem_;
       if (!in.goal_reached) {
         in.command = rollout_->computePreferringPadding(costs_, footprint_, body_, in.pose, velocity(), path_, walkers(now));
+        if (in.command.body_only)
+          NODELET_WARN_THROTTLE(5.0, "Planner: wedged inside footprint_padding (an obstacle within it where the robot "
+                                     "stands); moving with the robot's body footprint until clear: %s",
+                                planning::statusName(in.command.status));
       }
     }
     const Decision d = supervisor_->step(in);

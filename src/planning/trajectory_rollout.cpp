@@ -293,8 +293,12 @@ Command TrajectoryRollout::computePreferringPadding(const costmap::CostmapGrid& 
                                                    const Twist2& current_velocity, const Path& global_path,
                                                    const std::vector<MovingDisc>& walkers) const {
   Command command = compute(costs, padded, pose, current_velocity, global_path, walkers);
-  if (command.status == Command::Status::kNoValidTrajectory)
+  // Only once the padding is already broken where the robot stands: ahead of a narrowing (a glass
+  // door's leaf) the robot stops and recovers rather than creeps past nearer than the padding.
+  if (command.status == Command::Status::kNoValidTrajectory && trajectoryCost(costs, padded, {pose}) < 0.0) {
     command = compute(costs, body, pose, current_velocity, global_path, walkers);
+    command.body_only = true;
+  }
   return command;
 }
 

@@ -794,6 +794,18 @@ TEST(TrajectoryRollout, ThePaddingIsAPreferenceTheBodyTheLimit) {
   EXPECT_TRUE(wedged.moving()) << statusName(wedged.status);
   EXPECT_GT(wedged.velocity.linear, 0.0);  // it creeps out along the path, not round into the pole
   EXPECT_FALSE(collides(g, body, wedged.trajectory));
+  EXPECT_TRUE(wedged.body_only);
+
+  // Padding clear where it stands, every padded sample blocked (two posts 0.14 m ahead of the
+  // padded front, within the sweep of its corners either way): it stops, where the body alone
+  // would still turn.
+  CostmapGrid narrowing = freeWindow();
+  addObstacle(narrowing, [](double x, double y) { return std::abs(x - 0.375) < 0.01 && std::abs(std::abs(y) - 0.125) < 0.01; });
+  const Command ahead = rollout.computePreferringPadding(narrowing, padded, body, {0, 0, 0}, {0, 0}, path);
+  ASSERT_GE(rollout.trajectoryCost(narrowing, padded, {{0, 0, 0}}), 0.0) << "the padding must be clear where it stands";
+  EXPECT_EQ(ahead.status, Command::Status::kNoValidTrajectory) << statusName(ahead.status);
+  EXPECT_FALSE(ahead.body_only);
+  EXPECT_TRUE(rollout.compute(narrowing, body, {0, 0, 0}, {0, 0}, path).moving()) << "the body alone would move";
 
   // With a padded choice, that choice: 0.5 m further on, the pole is behind the padding's reach.
   const Command free = rollout.computePreferringPadding(g, padded, body, {0.5, 0, 0}, {0.3, 0}, path);
