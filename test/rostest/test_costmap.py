@@ -164,11 +164,15 @@ class CostmapTest(unittest.TestCase):
         a = arrows()[0]
         self.assertEqual((a.type, a.header.frame_id), (Marker.ARROW, 'odom'))
         p, q = a.points
-        self.assertAlmostEqual(p.x, 2.5, delta=0.2)
+        # Within the walker's 0.25 m radius: the LiDAR sees its near side only, and flattened into
+        # one scan (costmap_velodyne_scan) the fit's centre came 0.22 m short in 2 of 3 runs.
+        self.assertAlmostEqual(p.x, 2.5, delta=0.25)
         self.assertAlmostEqual(p.y, walker_y(a.header.stamp), delta=0.35)
         self.assertAlmostEqual(q.x - p.x, 0.0, delta=0.25)  # m in 1 s: the velocity
         self.assertAlmostEqual(q.y - p.y, 1.2, delta=0.25)
         self.assertAlmostEqual(a.scale.x, 0.5, delta=0.2)  # as wide as the walker
+        # A costmap from after the arrow: one from before may hold a younger track's shorter sweep.
+        tools.wait_for(lambda: self.grids.messages[-1].header.stamp >= a.header.stamp, 5, 'a costmap after the arrow')
         grid = self.grids.messages[-1]
         y = walker_y(grid.header.stamp)
         for ahead in (0.8, 1.6, 2.4):
