@@ -39,8 +39,12 @@ namespace {
 
 constexpr double kHfovDeg = 69.4, kPitchDeg = 20.0, kMaxDepth = 10.0;
 const char* const kStandInModel = FOOTPATH_NAV_SOURCE_DIR "/models/test/grey_vs_green.onnx";
-const char* const kShippedModels[] = {FOOTPATH_NAV_SOURCE_DIR "/models/footpath_outdoor.onnx",
-                                      FOOTPATH_NAV_SOURCE_DIR "/models/footpath_indoor.onnx"};
+struct ShippedModel {
+  const char* label;
+  const char* path;
+};
+const ShippedModel kShippedModels[] = {{"outdoor", FOOTPATH_NAV_SOURCE_DIR "/models/footpath_outdoor.onnx"},
+                                       {"indoor", FOOTPATH_NAV_SOURCE_DIR "/models/footpath_indoor.onnx"}};
 constexpr double kSegmentationGoalMs = 60.0;  // issue 5: per frame, OpenCV DNN, 2 threads
 
 // ------------------------------------------------------------------------------------------------
@@ -356,7 +360,8 @@ bool benchShippedModels(int reps) {
   std::printf("\nshipped U-Nets (ResNet18 encoder), 424x240 rgb8 frame, OpenCV DNN, 2 threads\n");
   std::printf("  %-34s %9s %9s\n", "stage", "median ms", "min ms");
   bool ok = true;
-  for (const char* path : kShippedModels) {
+  for (const ShippedModel& model : kShippedModels) {
+    const char* const path = model.path;
     try {
       const std::vector<std::int64_t> shape = onnxInputShape(path);
       if (shape.size() != 4 || shape[2] <= 0 || shape[3] <= 0) throw std::runtime_error("no fixed NCHW input shape");
@@ -370,8 +375,7 @@ bool benchShippedModels(int reps) {
       seg.preprocess(f.rgb, PixelOrder::RGB, blob);
       const Stat infer = timeIt([&] { scores = seg.infer(blob); }, reps, 3);
       const Stat whole = timeIt([&] { seg.segment(f.rgb, PixelOrder::RGB, mask); }, reps, 3);
-      std::string name = std::string(path).substr(std::string(path).rfind('/') + 1);  // footpath_X.onnx
-      name = name.substr(9, name.size() - 9 - 5);
+      const std::string name = model.label;
       char label[96], note[96];
       std::snprintf(label, sizeof label, "%s %dx%d: forward only", name.c_str(), config.input_width, config.input_height);
       row(label, infer);

@@ -395,6 +395,15 @@ Command TrajectoryRollout::compute(const costmap::CostmapGrid& costs, const cost
     }
     return cost;
   };
+  // Where a candidate ends, against the path in use: off it (path_distance_bias) and short of the
+  // local goal (goal_distance_bias). Standing still and every sample are scored by this one rule.
+  auto endPoseScore = [&](const Pose2& end) {
+    double path_distance = std::hypot(end.x - global_path[nearest].x, end.y - global_path[nearest].y);
+    for (std::size_t k = nearest; k < local_goal; ++k)
+      path_distance = std::min(path_distance, distanceToSegment(end.x, end.y, global_path[k], global_path[k + 1]));
+    const double goal_distance = std::hypot(end.x - global_path[local_goal].x, end.y - global_path[local_goal].y);
+    return config_.path_distance_bias * path_distance + config_.goal_distance_bias * goal_distance;
+  };
   const double still_clearance = dynamic ? walkerClearance(footprint, pose, {0.0, 0.0}, walkers) : 0.0;
   // Standing still is scored as the zero-length trajectory it is, occupancy included: without it,
   // beside a chair's inflation (indoor_corners) standing beat every move while a walker was in
@@ -406,12 +415,7 @@ Command TrajectoryRollout::compute(const costmap::CostmapGrid& costs, const cost
   double stand_score = std::numeric_limits<double>::infinity();
   if (may_stand) {
     const double stand_occupancy = trajectoryCost(costs, footprint, {pose});
-    const double goal_distance = std::hypot(pose.x - global_path[local_goal].x, pose.y - global_path[local_goal].y);
-    double path_distance = std::hypot(pose.x - global_path[nearest].x, pose.y - global_path[nearest].y);
-    for (std::size_t k = nearest; k < local_goal; ++k)
-      path_distance = std::min(path_distance, distanceToSegment(pose.x, pose.y, global_path[k], global_path[k + 1]));
-    stand_score = config_.path_distance_bias * path_distance + config_.goal_distance_bias * goal_distance +
-                  config_.occdist_scale * std::max(0.0, stand_occupancy) + laneCost(pose);
+    stand_score = endPoseScore(pose) + config_.occdist_scale * std::max(0.0, stand_occupancy) + laneCost(pose);
   }
   bool walker_in_the_way = false;  // some valid sample passes a walker nearer than walker_comfort
   for (int i = 0; i < config_.vx_samples; ++i) {
@@ -443,12 +447,7 @@ Command TrajectoryRollout::compute(const costmap::CostmapGrid& costs, const cost
         }
       }
       const Pose2& end = trajectory.back();
-      double path_distance = std::hypot(end.x - global_path[nearest].x, end.y - global_path[nearest].y);
-      for (std::size_t k = nearest; k < local_goal; ++k)
-        path_distance = std::min(path_distance, distanceToSegment(end.x, end.y, global_path[k], global_path[k + 1]));
-      const double goal_distance = std::hypot(end.x - global_path[local_goal].x, end.y - global_path[local_goal].y);
-      double score = config_.path_distance_bias * path_distance + config_.goal_distance_bias * goal_distance +
-                     config_.occdist_scale * occupancy;
+      double score = endPoseScore(end) + config_.occdist_scale * occupancy;
       if (dynamic) {  // room to spare from walkers is worth leaving the path for
         score += config_.walker_distance_bias * std::max(0.0, config_.walker_comfort - clearance);
         score += laneCost(end);
