@@ -14,6 +14,7 @@ GlobalPlanner:
   allow_unknown: true         # there is no map: unseen cells are not walls
   neutral_cost: 50
   cost_factor: 3.0
+  min_exit_distance: 0.5      # m: a goal beyond the window is planned past an exit this near the robot
 
 TrajectoryPlannerROS:         # Jackal limits; rotation capped so the camera's view keeps up
   max_vel_x: 0.5

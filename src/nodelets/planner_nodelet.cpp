@@ -109,6 +109,7 @@ class PlannerNodelet : public nodelet::Nodelet {
     if (lethal_cost < 1 || lethal_cost > 254) throw std::invalid_argument("GlobalPlanner/lethal_cost must be in 1..254");
     g.lethal_cost = unsigned(lethal_cost);
     gnh.param("unknown_cost", g.unknown_cost, g.unknown_cost);
+    gnh.param("min_exit_distance", g.min_exit_distance, g.min_exit_distance);
     planner_ = std::make_unique<GlobalPlanner>(g);
 
     TrajectoryRolloutConfig t;

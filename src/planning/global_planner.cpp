@@ -49,6 +49,7 @@ GlobalPlanner::GlobalPlanner(const GlobalPlannerConfig& config) : config_(config
   require(config.neutral_cost > 0.0 || config.cost_factor > 0.0,
           "neutral_cost and cost_factor must not both be 0");
   require(config.unknown_cost >= 0.0 && config.unknown_cost < 253.0, "unknown_cost must be in 0..252");
+  require(config.min_exit_distance >= 0.0, "min_exit_distance must be >= 0");
   for (int c = 0; c < 256; ++c) {
     double step = config.neutral_cost + config.cost_factor * c;
     if (c == costmap::NO_INFORMATION)
@@ -155,9 +156,14 @@ Plan GlobalPlanner::plan(const costmap::CostmapGrid& costs, const Pose2& start, 
     }
   }
 
-  // Where leaving from the start is cheapest (the way on leads away from the goal for a while),
-  // the nearest cell keeps the robot moving.
-  if (!goal_inside && exit_cell != start_cell) best_cell = exit_cell;
+  // Where leaving from the start or next to it is cheapest, the nearest cell keeps the robot
+  // moving: the way on leads away from the goal for a while, or through cells dearer than the
+  // unknown price (a 1.2 m corridor's inflation, indoor_corridors with the LiDAR alone: the plan
+  // ended at its mouth, where the robot stood as at a goal until recovered).
+  const auto cellDistance = [&](std::int32_t a, std::int32_t b) {
+    return res * std::hypot(double(a % size_x - b % size_x), double(a / size_x - b / size_x));
+  };
+  if (!goal_inside && cellDistance(exit_cell, start_cell) >= config_.min_exit_distance) best_cell = exit_cell;
   if (reached) {
     result.status = Plan::Status::kReachedGoal;
   } else if (best_cell == start_cell) {

@@ -103,7 +103,7 @@ const char* statusName(Command::Status status) {
     case Command::Status::kEvading: return "evading a walker heading into the robot";
     case Command::Status::kRotatingToPath: return "turning in place towards the path";
     case Command::Status::kRotatingToGoalYaw: return "turning in place to the goal's yaw";
-    case Command::Status::kGoalReached: return "goal reached";
+    case Command::Status::kGoalReached: return "at the path's end (the goal, or as near it as the plan reaches)";
     case Command::Status::kNoValidTrajectory: return "no valid trajectory: every sample collides or leaves the costmap";
     case Command::Status::kEmptyPath: return "empty path";
   }

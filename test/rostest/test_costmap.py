@@ -231,8 +231,10 @@ class CostmapTest(unittest.TestCase):
         if MODE == 'ss_only':
             self.skipTest('the walker tracker runs on the LiDAR')
         # indoor_glass's pacer now: across 2.5 m ahead, 2 s walking (0.8 m/s) and 4 s standing at
-        # each end. After its first stand, its next stand comes with a walker_wait marker (same id
+        # each end. After its first stand, its next stands come with a walker_wait marker (same id
         # as its arrow, "waits T s") counting down the 4 s it stood before, less the fit's 1 s.
+        # Three stands, so that a track lost once (unseen for track_timeout, 0.6 s of scans: a
+        # fresh-clone CI once had no marker in the second stand) still shows it in the third.
         self.publish_without_walker(1.0)  # any earlier track times out
 
         def pacer_y(t):
@@ -245,25 +247,34 @@ class CostmapTest(unittest.TestCase):
                 return 0.8 - 0.8 * (u - 6.0)
             return -0.8
         t0 = rospy.Time.now()
-        waits = []
-        while (rospy.Time.now() - t0).to_sec() < 12.0:  # stands 2-6 s and 8-12 s
+        waits, arrows_seen = [], {}
+        while (rospy.Time.now() - t0).to_sec() < 18.0:  # stands 2-6, 8-12 and 14-18 s
             stamp = rospy.Time.now()
             self.cloud_pub.publish(velodyne_cloud(stamp, walker=(2.5, pacer_y(stamp))))
             self.scan_pub.publish(footpath_scan(stamp))
             rospy.sleep(0.1)
             if self.moving.count():
-                markers = [m for m in self.moving.messages[-1].markers if m.action == Marker.ADD]
+                msg = self.moving.messages[-1]
+                markers = [m for m in msg.markers if m.action == Marker.ADD]
                 arrows = [m.id for m in markers if m.type == Marker.ARROW]
+                for a in arrows:
+                    first, _ = arrows_seen.get(a, ((msg.markers[0].header.stamp - t0).to_sec(), 0))
+                    arrows_seen[a] = (first, (msg.markers[0].header.stamp - t0).to_sec())
                 for m in markers:
                     if m.ns == 'walker_wait':
                         self.assertEqual(m.type, Marker.TEXT_VIEW_FACING)
                         self.assertIn(m.id, arrows, 'the same id as its arrow')
                         waits.append(((m.header.stamp - t0).to_sec(), float(m.text.split()[1])))
-        self.assertTrue(waits, 'no walker_wait marker in its second stand')
+        tracks = ', '.join('id %d %.1f-%.1f s' % (a, f, l) for a, (f, l) in sorted(arrows_seen.items()))
+        self.assertTrue(waits, 'no walker_wait marker in its second or third stand; arrows seen: ' + tracks)
+        ends = {}
         for t, w in waits:
             self.assertGreater(t, 8.0, 'none in its first stand (not yet seen to stand)')
-            self.assertLessEqual(t + w, 12.0 + 0.2, 'expected to stand past when it sets off')
-        self.assertGreater(max(t + w for t, w in waits), 10.0, 'it is expected to stand most of its 4 s')
+            end = 6.0 * math.ceil((t - 0.5) / 6.0)  # the stand it is in (the fit sees it late)
+            self.assertLessEqual(t + w, end + 0.2, 'expected to stand past when it sets off (stand ending %.0f s)' % end)
+            ends[end] = max(ends.get(end, 0.0), t + w)
+        for end, latest in ends.items():
+            self.assertGreater(latest, end - 2.0, 'expected to stand most of its 4 s (stand ending %.0f s)' % end)
 
 if __name__ == '__main__':
     rostest.rosrun('footpath_nav', 'costmap_' + MODE, CostmapTest)

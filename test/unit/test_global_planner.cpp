@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <iostream>
@@ -9,6 +10,7 @@
 
 #include "footpath_nav/costmap/cost_values.h"
 #include "footpath_nav/costmap/costmap_grid.h"
+#include "footpath_nav/costmap/inflation_layer.h"
 #include "footpath_nav/planning/global_planner.h"
 
 using footpath_nav::costmap::CostmapGrid;
@@ -232,6 +234,45 @@ TEST(GlobalPlanner, GoalOutsideBehindTheStartStillMakesProgress) {
   expectRespectsCosts(g, plan, cv::LETHAL_OBSTACLE);
 }
 
+// indoor_corridors as the LiDAR alone sees it: the corridor, 1.8 m between the walls' centres,
+// narrows to 1.2 m 0.2 m ahead of the robot (walls 0.15 m thick: 1.65 and 1.05 m clear); all
+// beyond the walls unknown. Inflated with costmap.yaml's settings, the narrow part's middle costs
+// 99, a step there 347, more than the unknown price of the way on (unknown_cost 20: 110), so the
+// cheapest exit was the narrowing's mouth 0.15 m ahead: the robot took the path's end for the
+// goal and stood there until recovered (2 of 3 seeds of the session 10 baselines, assisted).
+TEST(GlobalPlanner, GoalOutsideDownANarrowingCorridorGoesThroughIt) {
+  cv::InflationConfig ic;
+  ic.inflation_radius = 0.5, ic.cost_scaling_factor = 5.0, ic.inscribed_radius = 0.315;  // padded Jackal
+  CostmapGrid walls(200, 200, kRes, 0.0, 0.0, cv::NO_INFORMATION), g = walls;
+  const Pose2 start = centreOf(walls, 100, 100);
+  const double mouth = start.x + 0.2, wide = 0.825, narrow = 0.525;  // the walls' faces
+  for (unsigned my = 0; my < 200; ++my)
+    for (unsigned mx = 0; mx < 200; ++mx) {
+      double x, y;
+      walls.mapToWorld(mx, my, x, y);
+      // The corridor's middle on a cell boundary, as the rolling window happens to fall.
+      const double dy = std::abs(y - start.y - 0.025), half = x < mouth ? wide : narrow;
+      const bool stub = x >= mouth && x < mouth + 0.15 && dy > narrow && dy <= wide + 0.15;  // the step's wall
+      // The LiDAR marks the cell its hit on the face falls in (within half a cell of the face) and
+      // clears the cells its rays crossed.
+      if (dy < half - kRes / 2 && !stub) walls.setCost(mx, my, cv::FREE_SPACE);
+      else if (dy <= half + 0.15 || stub) walls.setCost(mx, my, cv::LETHAL_OBSTACLE);
+    }
+  cv::InflationLayer(ic).apply(walls, g);
+  ASSERT_EQ(int(g.cost(140, 100)), 99) << "the narrow part's middle";
+  for (double unknown_cost : {20.0, 150.0}) {  // lidar_only's; with the camera
+    SCOPED_TRACE("unknown_cost " + std::to_string(unknown_cost));
+    GlobalPlannerConfig config;
+    config.unknown_cost = unknown_cost;
+    GlobalPlanner planner(config);
+    const Plan plan = planner.plan(g, start, {start.x + 21.0, start.y, 0.0});
+    ASSERT_EQ(plan.status, Plan::Status::kGoalOutsideGrid) << statusName(plan.status);
+    EXPECT_GE(plan.poses.back().x, start.x + 4.0) << "the plan stops at the narrowing, "
+                                                  << plan.poses.back().x - start.x << " m ahead";
+    expectRespectsCosts(g, plan);
+  }
+}
+
 TEST(GlobalPlanner, StartInCollisionIsReported) {
   CostmapGrid g = freeGrid(50, 50);
   GlobalPlanner planner;
@@ -416,4 +457,7 @@ TEST(GlobalPlanner, RejectsBadConfigNamingTheParameter) {
   c = {};
   c.unknown_cost = 253.0;
   EXPECT_NE(message(c).find("unknown_cost"), std::string::npos);
+  c = {};
+  c.min_exit_distance = -0.1;
+  EXPECT_NE(message(c).find("min_exit_distance"), std::string::npos);
 }

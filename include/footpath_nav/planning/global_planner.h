@@ -1,7 +1,7 @@
 // A* on the rolling local costmap, move_base global_planner's costs: with no map, the goal is
 // often outside the window or not yet reachable. Outside, the plan ends at the reachable cell from
 // which the whole way is cheapest, the rest of it priced as unknown cells (the nearest cell when
-// that is the start); unreachable, at the reachable cell nearest the goal. Either way it says so,
+// that is within min_exit_distance of the start); unreachable, at the reachable cell nearest the goal. Either way it says so,
 // and the robot keeps making progress while the window rolls on.
 #pragma once
 
@@ -27,6 +27,9 @@ struct GlobalPlannerConfig {
   unsigned lethal_cost = 253;    // cells of this cost or more (inscribed, lethal) are impassable
   double neutral_cost = 50.0;    // cost of a step into a free cell (navfn, global_planner)
   double cost_factor = 3.0;      // a step into a cell of cost c costs neutral_cost + cost_factor * c
+  // m: goal outside, an end cell this near the start would stop the robot short of a goal it has
+  // not reached (the local planner takes the path's end for the goal): the nearest cell instead
+  double min_exit_distance = 0.5;
 };
 
 struct Plan {

@@ -88,7 +88,7 @@ struct Command {
     kEvading,            // leaving a walker's way (every sample would meet it; this one least)
     kRotatingToPath,     // turning in place towards the path's heading
     kRotatingToGoalYaw,  // at the goal position, turning to the goal's yaw
-    kGoalReached,        // within tolerance: the velocity is zero
+    kGoalReached,        // at the path's end (xy_goal_tolerance), the goal or as near it as the plan got: zero velocity
     kNoValidTrajectory,  // every sample collides or leaves the costmap: the velocity is zero
     kEmptyPath,          // nothing to follow: the velocity is zero
   };
