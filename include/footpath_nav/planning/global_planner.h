@@ -1,8 +1,8 @@
 // A* on the rolling local costmap, move_base global_planner's costs: with no map, the goal is
 // often outside the window or not yet reachable. Outside, the plan ends at the reachable cell from
 // which the whole way is cheapest, the rest of it priced as unknown cells (the nearest cell when
-// that is within min_exit_distance of the start); unreachable, at the reachable cell nearest the goal. Either way it says so,
-// and the robot keeps making progress while the window rolls on.
+// that is within min_exit_distance of the start); unreachable, at the reachable cell nearest the
+// goal. Either way it says so, and the robot keeps making progress while the window rolls on.
 #pragma once
 
 #include <cstdint>
