@@ -65,7 +65,7 @@ moving_obstacles:
   turn_window: 0.35        # s of the latest positions that show a turn back early (0: off)
   prediction_time: 3.0     # s ahead that is marked
   prediction_step: 0.1     # s
-  padding: 0.1             # m around each walker
+  padding: 0.2             # m around each walker (0.1 until the walker's disc became its body, not ~0.1 m wider)
   cost: 200                # of a swept cell (1..252)
 
 inflation:

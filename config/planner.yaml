@@ -36,7 +36,10 @@ TrajectoryPlannerROS:         # Jackal limits; rotation capped so the camera's v
   # passing nearer than walker_clearance is dropped, standing still (yielding) is a candidate, and
   # when even standing still would be walked into, the sample keeping most clearance is driven.
   dynamic_sim_time: 3.0
-  walker_clearance: 0.3       # m: a track's centre was ~0.15 m off (one-off diagnosis in outdoor_shadows: the LiDAR sees one side)
-  walker_comfort: 0.8
+  # A walker's disc is its body: the tracker infers the far side the LiDAR does not see. Before
+  # it did, the disc was centred on the near side's points, ~0.14 m short and ~0.1 m too wide,
+  # which padded these two by 0.1-0.24 m; they were raised by 0.15 m to keep that margin.
+  walker_clearance: 0.45      # m
+  walker_comfort: 0.95        # m
   walker_lane_bias: 48.0      # following a walker: out of its lane (it may turn back unforeseen)
   walker_lane_range: 5.0

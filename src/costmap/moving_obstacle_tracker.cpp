@@ -30,26 +30,32 @@ void MovingObstacleTracker::clear() {
 
 std::vector<MovingObstacleTracker::Cluster> MovingObstacleTracker::cluster(
     const std::vector<Eigen::Vector2f>& points, const Eigen::Vector2f& origin, double range) const {
-  // Cells keyed by (ix, iy); the value counts the points, then holds the cluster index.
+  // Cells keyed by (ix, iy) with their point counts; flood fill labels each with its cluster.
   const double s = config_.cluster_cell;
   auto key = [](long long ix, long long iy) { return (ix << 32) ^ (iy & 0xffffffffLL); };
+  auto cellCentre = [s](const std::pair<long long, long long>& m) {
+    return Eigen::Vector2f(float((m.first + 0.5) * s), float((m.second + 0.5) * s));
+  };
   std::unordered_map<long long, int> count;
   std::vector<std::pair<long long, long long>> cells;
+  std::vector<std::pair<long long, int>> kept;  // (cell key, index in points)
   const float range2 = float(range * range);
-  for (const auto& p : points) {
+  for (int i = 0; i < int(points.size()); ++i) {
+    const auto& p = points[i];
     if (!std::isfinite(p.x()) || !std::isfinite(p.y()) || (p - origin).squaredNorm() > range2) continue;
     const long long ix = std::llround(std::floor(p.x() / s)), iy = std::llround(std::floor(p.y() / s));
     if (count[key(ix, iy)]++ == 0) cells.emplace_back(ix, iy);
+    kept.emplace_back(key(ix, iy), i);
   }
-  std::unordered_map<long long, int> label;
-  std::vector<Cluster> out;
+  std::unordered_map<long long, int> label;  // cell -> cluster index, -1: none (too few points, cut)
+  std::vector<Eigen::Vector2f> middles;      // of each cluster's cells
   std::vector<std::pair<long long, long long>> stack, members;
   for (const auto& c0 : cells) {
     if (label.count(key(c0.first, c0.second))) continue;
     // Flood fill over 8-neighbours.
     members.clear();
     stack.assign(1, c0);
-    label[key(c0.first, c0.second)] = 1;
+    label[key(c0.first, c0.second)] = -1;
     int n = 0;
     while (!stack.empty()) {
       const auto c = stack.back();
@@ -61,33 +67,51 @@ std::vector<MovingObstacleTracker::Cluster> MovingObstacleTracker::cluster(
           const long long k = key(c.first + dx, c.second + dy);
           auto it = count.find(k);
           if (it == count.end() || it->second == 0 || label.count(k)) continue;
-          label[k] = 1;
+          label[k] = -1;
           stack.emplace_back(c.first + dx, c.second + dy);
         }
     }
     if (n < config_.min_points) continue;
     const float edge = float(range - 2.0 * s);
-    if (std::any_of(members.begin(), members.end(), [&](const auto& m) {
-          return (Eigen::Vector2f(float((m.first + 0.5) * s), float((m.second + 0.5) * s)) - origin).norm() > edge;
-        }))
+    if (std::any_of(members.begin(), members.end(), [&](const auto& m) { return (cellCentre(m) - origin).norm() > edge; }))
       continue;  // cut by the range: its visible part moves with the sensor
-    // Centroid of the cells, not the points: near points are denser and would pull it.
-    Eigen::Vector2f centroid = Eigen::Vector2f::Zero();
-    for (const auto& m : members) centroid += Eigen::Vector2f(float((m.first + 0.5) * s), float((m.second + 0.5) * s));
-    centroid /= float(members.size());
+    Eigen::Vector2f middle = Eigen::Vector2f::Zero();
+    for (const auto& m : members) middle += cellCentre(m);
+    for (const auto& m : members) label[key(m.first, m.second)] = int(middles.size());
+    middles.push_back(middle / float(members.size()));
+  }
+  std::vector<std::vector<int>> members_of(middles.size());
+  for (const auto& [k, i] : kept)
+    if (label[k] >= 0) members_of[label[k]].push_back(i);
+
+  // A sensor sees the near side of a walker only: the middle of those points lies ~0.4 radii
+  // short of its centre. Its width across the line of sight is its diameter, so the centre lies
+  // half that beyond the nearest point (half the depth, for a thing seen end-on that is deeper
+  // than wide). The radius then covers every point.
+  std::vector<Cluster> out;
+  for (int ci = 0; ci < int(middles.size()); ++ci) {
+    Eigen::Vector2f u = middles[ci] - origin;
+    u = u.norm() > 1e-6f ? Eigen::Vector2f(u.normalized()) : Eigen::Vector2f(1.f, 0.f);
+    const Eigen::Vector2f across(-u.y(), u.x());
+    float near = 1e30f, far = -1e30f, lo = 1e30f, hi = -1e30f;
+    for (int i : members_of[ci]) {
+      const Eigen::Vector2f d = points[i] - origin;
+      near = std::min(near, d.dot(u)), far = std::max(far, d.dot(u));
+      lo = std::min(lo, d.dot(across)), hi = std::max(hi, d.dot(across));
+    }
+    const float half = 0.5f * std::max(hi - lo, far - near);
+    const Eigen::Vector2f centre = origin + u * (near + half) + across * (0.5f * (lo + hi));
     float radius = 0.f;
-    for (const auto& m : members)
-      radius = std::max(radius, (Eigen::Vector2f(float((m.first + 0.5) * s), float((m.second + 0.5) * s)) - centroid).norm());
-    radius += float(s / 2);
+    for (int i : members_of[ci]) radius = std::max(radius, (points[i] - centre).norm());
     if (radius > config_.max_radius) continue;
-    out.push_back({centroid, radius, n});
+    out.push_back({centre, radius, int(members_of[ci].size())});
   }
   return out;
 }
 
 namespace {
-// Velocity of the least-squares line through the centroids stamped `since` or later (one noisy
-// centroid moves it little); false with fewer than 3 of them.
+// Velocity of the least-squares line through the centres stamped `since` or later (one noisy
+// centre moves it little); false with fewer than 3 of them.
 bool lineVelocity(const std::vector<std::pair<double, Eigen::Vector2f>>& h, double since, Eigen::Vector2d* v) {
   double mt = 0;
   Eigen::Vector2d mp = Eigen::Vector2d::Zero();
@@ -142,7 +166,7 @@ void MovingObstacleTracker::fit(Track& t) const {
     if (!was_moving) t.leg_start = now, t.speed = 0.f;
     const Eigen::Vector2f heading = t.state.velocity.normalized();
     if (t.heading.squaredNorm() > 0.f && heading.dot(t.heading) < -0.5f) {
-      // Turned back: it turned at the centroid furthest along the old heading. The fit over the
+      // Turned back: it turned at the centre furthest along the old heading. The fit over the
       // turn lags (it averages both ways), so refit from there on.
       std::size_t at = 0;
       for (std::size_t i = 1; i < t.history.size(); ++i)
@@ -218,7 +242,7 @@ bool MovingObstacleTracker::update(const std::vector<Eigen::Vector2f>& points, d
     const Eigen::Vector2f predicted = st.position + st.velocity * float(since);
     const float gate = float(0.3 + config_.max_speed * since);
     for (int ci = 0; ci < int(clusters.size()); ++ci) {
-      const float d = (clusters[ci].centroid - predicted).norm();
+      const float d = (clusters[ci].centre - predicted).norm();
       if (d <= gate) pairs.emplace_back(d, ti, ci);
     }
   }
@@ -228,10 +252,10 @@ bool MovingObstacleTracker::update(const std::vector<Eigen::Vector2f>& points, d
     if (track_used[ti] || cluster_used[ci]) continue;
     track_used[ti] = cluster_used[ci] = 1;
     auto& t = track_state_[ti];
-    t.state.position = clusters[ci].centroid;
+    t.state.position = clusters[ci].centre;
     t.state.radius = clusters[ci].radius;
     t.state.last_seen = stamp;
-    t.history.emplace_back(stamp, clusters[ci].centroid);
+    t.history.emplace_back(stamp, clusters[ci].centre);
     while (t.history.size() > 2 && stamp - t.history.front().first > config_.history) t.history.erase(t.history.begin());
     fit(t);
   }
@@ -243,10 +267,10 @@ bool MovingObstacleTracker::update(const std::vector<Eigen::Vector2f>& points, d
     if (cluster_used[ci]) continue;
     Track t;
     t.state.id = next_id_++;
-    t.state.position = clusters[ci].centroid;
+    t.state.position = clusters[ci].centre;
     t.state.radius = clusters[ci].radius;
     t.state.last_seen = stamp;
-    t.history.emplace_back(stamp, clusters[ci].centroid);
+    t.history.emplace_back(stamp, clusters[ci].centre);
     track_state_.push_back(std::move(t));
   }
   tracks_.clear();

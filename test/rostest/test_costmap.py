@@ -151,33 +151,42 @@ class CostmapTest(unittest.TestCase):
         # A pedestrian crossing 2.5 m ahead at 1.2 m/s (+y): the cells it will cross in the next
         # seconds cost moving_obstacles/cost (200: 77 in the OccupancyGrid) before it gets
         # there, the same cells beside its line do not, and the static pole is no walker.
+        # It walks on until a costmap newer than its arrow is in: a costmap stamped after the last
+        # scan would show its last marks where the test expects it already gone on. It starts at
+        # y = -3.2 so that by then it is short of the pole's shadow (y > -0.7), where the Velodyne
+        # flattened into one scan (costmap_velodyne_scan) sees only its part beside the pole.
         t0 = rospy.Time.now()
-        walker_y = lambda t: -2.5 + 1.2 * (t - t0).to_sec()  # noqa: E731
-        while (rospy.Time.now() - t0).to_sec() < 1.8:
+        walker_y = lambda t: -3.2 + 1.2 * (t - t0).to_sec()  # noqa: E731
+        arrows = lambda: [m for m in self.moving.messages[-1].markers if m.action == Marker.ADD]  # noqa: E731
+        found = grid = None
+        while grid is None:
+            self.assertLess((rospy.Time.now() - t0).to_sec(), 4.0, 'no moving obstacle and a costmap after it in 4 s')
             stamp = rospy.Time.now()
             self.cloud_pub.publish(velodyne_cloud(stamp, walker=(2.5, walker_y(stamp))))
             self.scan_pub.publish(footpath_scan(stamp))
             rospy.sleep(0.1)
-        arrows = lambda: [m for m in self.moving.messages[-1].markers if m.action == Marker.ADD]  # noqa: E731
-        tools.wait_for(lambda: self.moving.count() > 0 and arrows(), 5, 'a moving obstacle')
-        self.assertEqual(len(arrows()), 1, 'the pole is static')
-        a = arrows()[0]
+            if found is None and (rospy.Time.now() - t0).to_sec() >= 1.4 and self.moving.count() and arrows():
+                found = arrows()
+            if found and self.grids.messages[-1].header.stamp >= found[0].header.stamp:
+                grid = self.grids.messages[-1]  # one from before may hold a younger track's shorter sweep
+        self.assertEqual(len(found), 1, 'the pole is static')
+        a = found[0]
         self.assertEqual((a.type, a.header.frame_id), (Marker.ARROW, 'odom'))
         p, q = a.points
-        # Within the walker's 0.25 m radius: the LiDAR sees its near side only, and flattened into
-        # one scan (costmap_velodyne_scan) the fit's centre came 0.22 m short in 2 of 3 runs.
-        self.assertAlmostEqual(p.x, 2.5, delta=0.25)
-        self.assertAlmostEqual(p.y, walker_y(a.header.stamp), delta=0.35)
+        # The walker itself, though the LiDAR sees its near side only (its points' middle lies
+        # 0.1 m short and their far ends 0.35 m from it: arrows 0.6-0.8 m wide before cluster()
+        # inferred the far side).
+        self.assertAlmostEqual(p.x, 2.5, delta=0.08)
+        self.assertAlmostEqual(p.y, walker_y(a.header.stamp), delta=0.15)
         self.assertAlmostEqual(q.x - p.x, 0.0, delta=0.25)  # m in 1 s: the velocity
         self.assertAlmostEqual(q.y - p.y, 1.2, delta=0.25)
-        self.assertAlmostEqual(a.scale.x, 0.5, delta=0.2)  # as wide as the walker
-        # A costmap from after the arrow: one from before may hold a younger track's shorter sweep.
-        tools.wait_for(lambda: self.grids.messages[-1].header.stamp >= a.header.stamp, 5, 'a costmap after the arrow')
-        grid = self.grids.messages[-1]
+        self.assertAlmostEqual(a.scale.x, 0.5, delta=0.08)  # as wide as the walker
         y = walker_y(grid.header.stamp)
-        for ahead in (0.8, 1.6, 2.4):
+        self.assertTrue(-1.1 < y < -0.5, y)
+        # Beyond y = 0.3 the lawn edge's own cost (fused mode) would pass for the walker's.
+        for ahead in (0.5, 1.0) + ((2.4,) if MODE == 'lidar_only' else ()):
             self.assertGreaterEqual(self.cell(grid, 2.5, y + ahead), 77, 'the walker will be %.1f m on' % ahead)
-        self.assertLess(self.cell(grid, 3.5, y + 1.6), 77, 'only its own lane')
+        self.assertLess(self.cell(grid, 3.5, y + 1.0), 77, 'only its own lane')
         # Where it walked 1 s ago its marks are gone (no ray in this test crosses them).
         self.assertLess(self.cell(grid, 2.5, y - 1.0), 99, 'the trail behind the walker is cleared')
 

@@ -52,10 +52,33 @@ TEST(MovingObstacleTracker, ClustersPeopleAndSkipsWalls) {
   const auto clusters = tracker.cluster(pts, {0, 0}, 5.0);
   ASSERT_EQ(clusters.size(), 2u);
   for (const auto& c : clusters) {
-    EXPECT_NEAR(c.centroid.x(), 2.9, 0.12);
-    EXPECT_TRUE(std::abs(c.centroid.y()) < 0.1 || std::abs(c.centroid.y() - 1.0) < 0.1) << c.centroid.transpose();
-    EXPECT_LT(c.radius, 0.45);
+    EXPECT_NEAR(c.centre.x(), 3.0, 0.03);
+    EXPECT_TRUE(std::abs(c.centre.y()) < 0.03 || std::abs(c.centre.y() - 1.0) < 0.03) << c.centre.transpose();
+    EXPECT_NEAR(c.radius, 0.25, 0.03);
   }
+}
+
+// The sensor sees a walker's near half: the middle of those points lies ~0.1 m short of its centre
+// and the farthest of them ~0.35 m from that middle. The cluster gives the walker's own centre and
+// radius wherever it stands, from a dense arc (a cloud) or a sparse one (a cloud flattened into a
+// scan), with range noise; a thing seen end-on (a bench's side) is centred on its middle.
+TEST(MovingObstacleTracker, ClusterIsTheWalkerItselfNotTheSideItSees) {
+  MovingObstacleTracker tracker;
+  std::mt19937 rng(11);
+  for (int n : {24, 12})
+    for (float bearing = -2.5f; bearing <= 2.5f; bearing += 0.5f)
+      for (float range : {1.0f, 2.5f, 4.0f}) {
+        const Vector2f eye(0.3f, -0.2f), c = eye + range * Vector2f(std::cos(bearing), std::sin(bearing));
+        const auto clusters = tracker.cluster(visibleArc(c, 0.25f, eye, &rng, n), eye, 5.0);
+        ASSERT_EQ(clusters.size(), 1u) << "bearing " << bearing << " range " << range;
+        EXPECT_LT((clusters[0].centre - c).norm(), 0.05f) << "bearing " << bearing << " range " << range << " n " << n
+                                                          << ": " << clusters[0].centre.transpose();
+        EXPECT_NEAR(clusters[0].radius, 0.25, 0.05) << "bearing " << bearing << " range " << range << " n " << n;
+      }
+  const auto side = tracker.cluster(wall({2.f, 0.f}, {2.8f, 0.f}), {0, 0}, 5.0);
+  ASSERT_EQ(side.size(), 1u);
+  EXPECT_LT((side[0].centre - Vector2f(2.4f, 0.f)).norm(), 0.02f) << side[0].centre.transpose();
+  EXPECT_NEAR(side[0].radius, 0.4, 0.02);
 }
 
 TEST(MovingObstacleTracker, WalkerGetsItsVelocityAndStaticsStayStatic) {

@@ -14,25 +14,25 @@ namespace costmap {
 struct MovingObstacleConfig {
   double cluster_cell = 0.1;     // m: points in 8-connected cells of this size are one cluster
   int min_points = 4;            // fewer points: noise, not tracked
-  double max_radius = 0.6;       // m from the centroid; larger clusters (walls, hedges) are static
+  double max_radius = 0.6;       // m from the centre; larger clusters (walls, hedges) are static
   double max_speed = 2.5;        // m/s: the association gate grows with it
-  double min_speed = 0.35;       // m/s: slower tracks are static (centroids drift as views change)
-  double history = 1.0;          // s of centroids the velocity is fitted over
+  double min_speed = 0.35;       // m/s: slower tracks are static (centres drift as views change)
+  double history = 1.0;          // s of centres the velocity is fitted over
   double min_history = 0.4;      // s: a track younger than this has no velocity yet
   double track_timeout = 0.6;    // s unseen before a track is dropped
   double turn_memory = 30.0;     // s a place where a track turned back is remembered (pacing walkers)
   // s a walker that stopped is still expected to set off back the way it came (then it is
   // static); one seen to stand longer before, twice that + 1 s.
   double first_stand = 6.0;
-  // s of the latest centroids that show a turn back before the fit over `history` does; 0: off.
+  // s of the latest centres that show a turn back before the fit over `history` does; 0: off.
   double turn_window = 0.35;
 };
 
 struct MovingObstacle {
   int id = 0;
-  Eigen::Vector2f position = Eigen::Vector2f::Zero();  // centroid now, global frame
+  Eigen::Vector2f position = Eigen::Vector2f::Zero();  // centre now, global frame (cluster())
   Eigen::Vector2f velocity = Eigen::Vector2f::Zero();  // m/s, zero until min_history
-  float radius = 0.f;                                  // m, the cluster's extent about its centroid
+  float radius = 0.f;                                  // m about the centre, covering its points
   double last_seen = 0.0;
   bool moving = false;                                 // speed >= min_speed over >= min_history
   // Where it turned back within turn_memory (at most two: a pacing walker's ends). Constant
@@ -60,7 +60,7 @@ class MovingObstacleTracker {
   const MovingObstacleConfig& config() const { return config_; }
 
   struct Cluster {
-    Eigen::Vector2f centroid;
+    Eigen::Vector2f centre;  // of the thing seen: its near side's points, its far side inferred
     float radius;
     int points;
   };

@@ -15,7 +15,7 @@
 namespace footpath_nav {
 namespace costmap {
 
-// A turn is reached when the walker passes it within this lateral distance (m): the centroids of
+// A turn is reached when the walker passes it within this lateral distance (m): the centres of
 // one walker's passes scatter by about its radius.
 constexpr double kTurnGate = 0.5;
 
