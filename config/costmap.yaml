@@ -21,7 +21,7 @@ obstacles:
     raytrace_range: 6.0
     min_obstacle_height: 0.1   # ground returns (lawn included) are not obstacles to a LiDAR
     max_obstacle_height: 1.0
-    expected_update_rate: 2.0  # Hz at least; the Velodyne runs at 10
+    expected_update_rate: 0.5  # s between readings at most, as costmap_2d; the Velodyne runs at 10 Hz
     track_motion: true         # extension: pedestrians tracked in its points (moving_obstacles)
   footpath_scan:          # the camera's footpath edges (footpath_nav/CloudToScan)
     topic: footpath/scan
@@ -33,7 +33,7 @@ obstacles:
     raytrace_range: 6.0
     min_obstacle_height: -0.5  # the scan lies in base_link's z = 0 plane
     max_obstacle_height: 1.0
-    expected_update_rate: 2.0
+    expected_update_rate: 0.5  # s
     decay_time: 0.0
     # Only the camera may clear the camera's edges: the Velodyne cannot tell lawn from footpath,
     # and its rays to a tree across the lawn would erase the edge they pass over.

@@ -62,7 +62,8 @@ class CostmapNodelet : public nodelet::Nodelet {
     bool inf_is_valid = false;
     bool track_motion = false;  // extension: its points feed the moving-obstacle tracker
     double tracked_stamp = -1.0;  // of its last reading tracked
-    double persistence = 0.0, expected_update_rate = 0.0;
+    double persistence = 0.0;
+    double expected_update_rate = 0.0;  // s between readings at most (costmap_2d counts seconds); 0: any
     std::unique_ptr<message_filters::SubscriberBase> sub;
     std::unique_ptr<tf2_ros::MessageFilterBase> filter;
     std::deque<std::pair<ros::Time, Observation>> readings;
@@ -159,6 +160,8 @@ class CostmapNodelet : public nodelet::Nodelet {
       snh.param("track_motion", s->track_motion, false);
       if (s->config.max_obstacle_height < s->config.min_obstacle_height)
         throw std::invalid_argument("source '" + name + "': max_obstacle_height < min_obstacle_height");
+      if (!(s->expected_update_rate >= 0.0))
+        throw std::invalid_argument("source '" + name + "': expected_update_rate must be >= 0 (s between readings; 0: any)");
       sources_.push_back(std::move(s));
     }
     if (sources_.empty())
@@ -334,7 +337,7 @@ class CostmapNodelet : public nodelet::Nodelet {
       for (auto& s : sources_) {
         for (const auto& r : s->readings) observations.push_back(r.second);
         if (s->expected_update_rate > 0.0 && s->config.marking &&
-            (s->last_received.isZero() || (now - s->last_received).toSec() > 1.0 / s->expected_update_rate))
+            (s->last_received.isZero() || (now - s->last_received).toSec() > s->expected_update_rate))
           stale += (stale.empty() ? "" : ", ") + s->config.name;
       }
       layer_->update(observations, now.toSec());
@@ -420,7 +423,7 @@ class CostmapNodelet : public nodelet::Nodelet {
     } else {
       status->level = diagnostic_msgs::DiagnosticStatus::ERROR;
       status->message = "stale sources: " + stale;
-      NODELET_WARN_THROTTLE(5.0, "Costmap: %s have not sent data within 1/expected_update_rate; check them",
+      NODELET_WARN_THROTTLE(5.0, "Costmap: %s have not sent data within expected_update_rate (s); check them",
                             stale.c_str());
     }
     diagnostic_msgs::KeyValue stamp;

@@ -134,6 +134,21 @@ class CostmapTest(unittest.TestCase):
         self.feed(0.5)
         self.assertEqual(self.status.messages[-1].level, DiagnosticStatus.OK, self.status.messages[-1].message)
 
+    def test_d2_a_silent_sensor_is_stale_after_expected_update_rate_seconds(self):
+        # costmap.yaml: 0.5 s for both sources, in seconds as costmap_2d (read as Hz, 0.5 would
+        # allow 2 s). The Velodyne (a marking source in every mode that has it) falls silent 1 s.
+        if MODE == 'ss_only':
+            self.skipTest('no Velodyne in ss_only')
+        self.feed(0.5)
+        t0 = rospy.Time.now()
+        while (rospy.Time.now() - t0).to_sec() < 1.0:
+            self.scan_pub.publish(footpath_scan(rospy.Time.now()))
+            rospy.sleep(0.1)
+        self.assertEqual(self.status.messages[-1].level, DiagnosticStatus.ERROR, self.status.messages[-1].message)
+        self.assertIn('velodyne', self.status.messages[-1].message)
+        self.feed(0.5)
+        self.assertEqual(self.status.messages[-1].level, DiagnosticStatus.OK, self.status.messages[-1].message)
+
     def test_e_nan_ranges_and_unknown_frames_do_not_stop_it(self):
         if MODE == 'lidar_only':
             self.skipTest('no camera scan in lidar_only')
@@ -266,9 +281,9 @@ class CostmapTest(unittest.TestCase):
                 msg = self.moving.messages[-1]
                 markers = [m for m in msg.markers if m.action == Marker.ADD]
                 arrows = [m.id for m in markers if m.type == Marker.ARROW]
+                seen = (msg.markers[0].header.stamp - t0).to_sec()
                 for a in arrows:
-                    first, _ = arrows_seen.get(a, ((msg.markers[0].header.stamp - t0).to_sec(), 0))
-                    arrows_seen[a] = (first, (msg.markers[0].header.stamp - t0).to_sec())
+                    arrows_seen.setdefault(a, [seen, seen])[1] = seen  # first and last seen
                 for m in markers:
                     if m.ns == 'walker_wait':
                         self.assertEqual(m.type, Marker.TEXT_VIEW_FACING)

@@ -20,6 +20,7 @@ EXPECTED = {
     '/negative_radius/costmap': ['/negative_radius/costmap/robot_radius'],
     '/bad_type/costmap': ["source 'scan'", "data_type must be LaserScan or PointCloud2, not 'Laserscan'"],
     '/no_sources/costmap': ['observation_sources is empty'],
+    '/negative_update_rate/costmap': ["source 'scan': expected_update_rate must be >= 0"],
     '/cleared_by_typo/costmap': ["source 'scan': cleared_by names 'lidr', which is no source under"],
     '/zero_width/costmap': ['/zero_width/costmap/width must be > 0'],
     '/negative_padding/planner': ['/negative_padding/planner/footprint_padding must be'],
