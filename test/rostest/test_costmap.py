@@ -197,7 +197,7 @@ class CostmapTest(unittest.TestCase):
         self.assertAlmostEqual(q.y - p.y, 1.2, delta=0.25)
         self.assertAlmostEqual(a.scale.x, 0.5, delta=0.08)  # as wide as the walker
         y = walker_y(grid.header.stamp)
-        self.assertTrue(-1.1 < y < -0.5, y)
+        self.assertTrue(-1.6 < y < -0.5, y)  # from -1.52 (its arrow at 1.4 s) on, short of the lawn edge's reach
         # Beyond y = 0.3 the lawn edge's own cost (fused mode) would pass for the walker's.
         for ahead in (0.5, 1.0) + ((2.4,) if MODE == 'lidar_only' else ()):
             self.assertGreaterEqual(self.cell(grid, 2.5, y + ahead), 77, 'the walker will be %.1f m on' % ahead)
