@@ -1,5 +1,5 @@
 """Diff-drive Jackal kinematics with velocity/acceleration limits and a cmd_vel timeout, and
-wheel-encoder odometry with drift (per-wheel scale errors and noise)."""
+odometry as the Jackal's filtered one: wheel encoders for distance, a gyro for heading, with drift."""
 import math
 
 import numpy as np
@@ -56,20 +56,29 @@ class DiffDrive:
 
 
 class EncoderOdometry:
-    """Integrates noisy wheel encoder ticks in the odom frame (starts at the identity).
-    The per-wheel scale error is what bends a straight drive: +-0.02 % stands for the Jackal's
-    /odometry/filtered (wheels fused with the IMU's gyro by robot_localization), whose heading
-    drifts far less than wheels alone (+-0.05 % left 0.8 m of lateral error after the 24 m
-    indoor_glass corridor, more than the goal tolerance, in every mode alike)."""
+    """The Jackal's /odometry/filtered in the odom frame (starts at the identity): distance from
+    the wheel encoders (noisy ticks, per-wheel scale error), heading from the IMU's gyro, as
+    robot_localization fuses them there (the gyro's yaw rate, the wheels' forward speed).
+    Heading from the wheels alone is what bends a straight drive: their 0.02 % scale error and
+    1 % tick noise left a median 0.30 m (up to 0.54 m) of lateral error over a 24 m straight at
+    0.5 m/s in 20 seeds, the size of the 0.5 m goal judge; with the gyro, 0.07 m (up to 0.21 m). The gyro's error is the bias left after
+    its start-up zeroing, drawn per seed (gyro_bias_sd, 0.01 deg/s = 36 deg/h, a consumer MEMS
+    gyro's in-run stability), its white noise (gyro_noise, deg/s/sqrt(Hz)) and a scale error
+    that only net turns feel. gyro=False gives the wheels' heading (track_error applies)."""
 
     def __init__(self, track=0.37559, wheel_radius=0.098, ticks_per_rev=78000 / 2 / math.pi,
-                 scale_error=(0.0002, -0.0002), track_error=0.01, noise=0.01, seed=0):
+                 scale_error=(0.0002, -0.0002), track_error=0.01, noise=0.01, seed=0, gyro=True,
+                 gyro_bias_sd=math.radians(0.01), gyro_noise=math.radians(0.005), gyro_scale_error=0.003):
         self.track, self.r = track, wheel_radius
         self.rng = np.random.default_rng(seed)
         self.scale = (1.0 + scale_error[0], 1.0 + scale_error[1])
         self.track_est = track * (1.0 + track_error)
         self.noise = noise
         self.tick = 2 * math.pi / ticks_per_rev
+        self.gyro = gyro
+        self.gyro_bias = gyro_bias_sd * self.rng.standard_normal()
+        self.gyro_noise = gyro_noise
+        self.gyro_scale = 1.0 + gyro_scale_error
         self.x = self.y = self.yaw = 0.0
         self.v = self.w = 0.0
         self.acc = [0.0, 0.0]  # true wheel angles, quantised into ticks
@@ -91,6 +100,8 @@ class EncoderOdometry:
         self.v = self.w = 0.0
 
     def update(self, wl, wr, dt):
+        """wl, wr: the true wheel speeds (rad/s) over the step dt; the gyro sees the yaw rate they
+        make (the robot does not skid in this model)."""
         deltas = []
         for i, w in enumerate((wl, wr)):
             self.acc[i] += w * dt * (1.0 + self.noise * self.rng.standard_normal())
@@ -99,7 +110,12 @@ class EncoderOdometry:
             self.ticks[i] = t
         dl, dr = deltas
         ds = (dl + dr) / 2
-        dth = (dr - dl) / self.track_est
+        if self.gyro:
+            rate = (wr - wl) * self.r / self.track
+            noise = self.gyro_noise / math.sqrt(dt) * self.rng.standard_normal() if dt > 0 else 0.0
+            dth = (rate * self.gyro_scale + self.gyro_bias + noise) * dt
+        else:
+            dth = (dr - dl) / self.track_est
         self.x += ds * math.cos(self.yaw + dth / 2)
         self.y += ds * math.sin(self.yaw + dth / 2)
         self.yaw = math.atan2(math.sin(self.yaw + dth), math.cos(self.yaw + dth))

@@ -8,7 +8,7 @@ import pytest
 from sim import WorldError, known_scenarios, load_world, parse_world
 from sim.core import LABEL_FOOTPATH, Simulator
 from sim.lidar import HDL32_ELEVATIONS_DEG
-from sim.robot import DiffDrive
+from sim.robot import DiffDrive, EncoderOdometry
 
 SCENARIOS = ["outdoor_grass", "outdoor_garden", "outdoor_materials", "outdoor_shadows",
              "indoor_corridors", "indoor_corners", "indoor_glass"]
@@ -205,6 +205,29 @@ def test_odometry_drift_is_realistic():
     assert sim.robot.x > 15.0
     assert 0.0 < err < 1.0
     assert 0.0 < abs(sim.odom.yaw - sim.robot.yaw) < 0.1
+
+
+def _straight_lateral_errors(**odometry):
+    errors = []
+    for seed in range(20):
+        robot, odom, t = DiffDrive(), EncoderOdometry(seed=seed, **odometry), 0.0
+        while robot.x < 24.0:
+            robot.command(0.5, 0.0, t)
+            robot.step(0.01, t)
+            odom.update(*robot.wheel_speeds(), 0.01)
+            t += 0.01
+        errors.append(abs(odom.y - robot.y))
+    return np.array(errors)
+
+
+def test_odometry_heading_follows_the_gyro():
+    # The Jackal's filtered odometry takes its heading from the IMU's gyro: over indoor_glass's
+    # 24 m straight the lateral error stays well inside the 0.5 m goal judge in every seed, where
+    # the wheels' own heading (their scale error and tick noise) bends it by about that much.
+    gyro, wheels = _straight_lateral_errors(), _straight_lateral_errors(gyro=False)
+    assert np.median(gyro) < 0.15 and gyro.max() < 0.35
+    assert gyro.max() > 0.005  # it drifts all the same
+    assert np.median(wheels) > 0.2
 
 
 def test_unsafe_time_on_lawn():
