@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <tuple>
 #include <unordered_map>
@@ -24,6 +25,7 @@ MovingObstacleTracker::MovingObstacleTracker(const MovingObstacleConfig& c) : co
 
 void MovingObstacleTracker::clear() {
   track_state_.clear();
+  lost_.clear();
   tracks_.clear();
   last_stamp_ = -1e18;
 }
@@ -259,10 +261,20 @@ bool MovingObstacleTracker::update(const std::vector<Eigen::Vector2f>& points, d
     while (t.history.size() > 2 && stamp - t.history.front().first > config_.history) t.history.erase(t.history.begin());
     fit(t);
   }
-  // Tracks unseen too long go; new clusters start tracks.
-  track_state_.erase(std::remove_if(track_state_.begin(), track_state_.end(),
-                                    [&](const Track& t) { return stamp - t.state.last_seen > config_.track_timeout; }),
-                     track_state_.end());
+  // Tracks unseen too long go (those that turned or stood are kept a while as lost); new
+  // clusters start tracks, taking a lost track's turns and stands when it could have walked
+  // there since it was last seen.
+  for (auto it = track_state_.begin(); it != track_state_.end();) {
+    if (stamp - it->state.last_seen <= config_.track_timeout) {
+      ++it;
+      continue;
+    }
+    if (!it->turns.empty() || it->stand > 0.0) lost_.push_back(std::move(*it));
+    it = track_state_.erase(it);
+  }
+  lost_.erase(std::remove_if(lost_.begin(), lost_.end(),
+                             [&](const Track& t) { return stamp - t.state.last_seen > config_.turn_memory; }),
+              lost_.end());
   for (int ci = 0; ci < int(clusters.size()); ++ci) {
     if (cluster_used[ci]) continue;
     Track t;
@@ -271,6 +283,28 @@ bool MovingObstacleTracker::update(const std::vector<Eigen::Vector2f>& points, d
     t.state.radius = clusters[ci].radius;
     t.state.last_seen = stamp;
     t.history.emplace_back(stamp, clusters[ci].centre);
+    // The same walker: no farther from where it was lost than it walks in the time (at its leg's
+    // speed + 0.3 m/s) and on its beat's line (within 1 m of the line from its last turn through
+    // where it was lost): a turn inherited by another walker would foresee a turn it never makes.
+    auto found = lost_.end();
+    float best = std::numeric_limits<float>::infinity();
+    for (auto it = lost_.begin(); it != lost_.end(); ++it) {
+      const Eigen::Vector2f from = it->state.position, to = t.state.position;
+      const float d = (to - from).norm();
+      if (d > float(0.3 + (it->speed + 0.3) * (stamp - it->state.last_seen)) || d >= best) continue;
+      if (!it->turns.empty()) {
+        const Eigen::Vector2f line = from - it->turns.back().second;
+        if (line.norm() > 0.3f && std::abs(line.x() * (to - from).y() - line.y() * (to - from).x()) / line.norm() > 1.0f)
+          continue;
+      }
+      best = d, found = it;
+    }
+    if (found != lost_.end()) {
+      t.turns = found->turns;
+      t.stand = found->stand, t.shortest_stand = found->shortest_stand;
+      for (const auto& e : t.turns) t.state.turns.push_back(e.second);
+      lost_.erase(found);
+    }
     track_state_.push_back(std::move(t));
   }
   tracks_.clear();

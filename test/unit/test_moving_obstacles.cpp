@@ -418,3 +418,45 @@ TEST(WalkerMotion, AWallTurnIsAddedUnlessAKnownTurnComesFirst) {
   unseen.addWallTurn(0.3, CostmapGrid(), 2.1);  // no costmap yet: no walls known
   EXPECT_TRUE(unseen.turns.empty());
 }
+
+// outdoor_materials (session 12): a pacer at x = 3 walking between y = -2 and y = 5 at 1.2 m/s,
+// seen only within 2.8 m of the robot's line: lost beyond, its turn at y = 5 unseen. Found again
+// coming back, it is the same walker and keeps the turn it was seen to make at y = -2; a walker
+// found elsewhere (across the robot's way at x = 6) does not get it.
+TEST(MovingObstacleTracker, APacerLostAtItsFarEndKeepsItsTurnsWhenFoundAgain) {
+  MovingObstacleTracker tracker;
+  std::mt19937 rng(5);
+  auto pacerY = [](double t) {  // from y = 0 going -y: turns at -2 (t 1.67 s) and 5 (t 7.5 s)
+    const double u = std::fmod(1.2 * t, 14.0);
+    return u < 2.0 ? -u : (u < 9.0 ? -2.0 + (u - 2.0) : 5.0 - (u - 9.0));
+  };
+  int first_id = -1;
+  bool refound = false;
+  for (int k = 0; k <= 100; ++k) {  // 10 s: out of view from 4.0 s to 8.7 s
+    const double t = 0.1 * k;
+    const float y = float(pacerY(t));
+    std::vector<Vector2f> points;
+    if (std::abs(y) < 2.8f) points = visibleArc({3, y}, 0.25f, {0, 0}, &rng);
+    if (t > 9.0) {
+      for (const auto& p : visibleArc({6, float(-1.5 + (t - 9.0))}, 0.25f, {0, 0}, &rng)) points.push_back(p);
+    }
+    tracker.update(points, 100.0 + t);
+    if (t < 3.5) {
+      ASSERT_EQ(tracker.tracks().size(), 1u);
+      if (first_id < 0) first_id = tracker.tracks()[0].id;
+    }
+    if (t > 9.5) {
+      for (const auto& track : tracker.tracks()) {
+        if (track.position.x() < 4.5f) {
+          refound = true;
+          EXPECT_NE(track.id, first_id) << "it was lost while out of view";
+          ASSERT_EQ(track.turns.size(), 1u) << "t " << t;
+          EXPECT_NEAR(track.turns[0].y(), -2.0f, 0.2f);
+        } else {
+          EXPECT_TRUE(track.turns.empty()) << "another walker, t " << t;
+        }
+      }
+    }
+  }
+  EXPECT_TRUE(refound);
+}

@@ -87,6 +87,11 @@ class MovingObstacleTracker {
 
   MovingObstacleConfig config_;
   std::vector<Track> track_state_;
+  // Dropped tracks that had turned or stood (their last sighting kept): a pacer lost at a beat's
+  // end beyond the sensor's reach and found again coming back is the same walker, and its ends
+  // are what lets the planner cross its way (outdoor_materials: re-found without them, each of
+  // its legs looked like a walker that might turn back anywhere, and the robot waited 30 s).
+  std::vector<Track> lost_;
   std::vector<MovingObstacle> tracks_;
   double last_stamp_ = -1e18;
   int next_id_ = 1;
