@@ -43,3 +43,7 @@ TrajectoryPlannerROS:         # Jackal limits; rotation capped so the camera's v
   walker_comfort: 0.95        # m
   walker_lane_bias: 48.0      # following a walker: out of its lane (it may turn back unforeseen)
   walker_lane_range: 5.0
+  # A walker walking away across the robot's way, no turn known ahead, may turn back now: samples
+  # are held this long against that too, so the robot waits clear of its wake until it could not
+  # be back that soon (the whole dynamic_sim_time waited out a far-pacing walker for 30 s).
+  walker_turn_back_time: 1.5  # s; 0: off

@@ -134,6 +134,7 @@ class PlannerNodelet : public nodelet::Nodelet {
     tnh.param("walker_distance_bias", t.walker_distance_bias, t.walker_distance_bias);
     tnh.param("walker_lane_bias", t.walker_lane_bias, t.walker_lane_bias);
     tnh.param("walker_lane_range", t.walker_lane_range, t.walker_lane_range);
+    tnh.param("walker_turn_back_time", t.walker_turn_back_time, t.walker_turn_back_time);
     t.controller_frequency = controller_frequency_;
     rollout_ = std::make_unique<TrajectoryRollout>(t);
 

@@ -115,6 +115,7 @@ TrajectoryRollout::TrajectoryRollout(const TrajectoryRolloutConfig& c) : config_
   require(c.dynamic_sim_time >= 0.0, "dynamic_sim_time must be >= 0");
   require(c.walker_clearance >= 0.0, "walker_clearance must be >= 0");
   require(c.walker_lane_bias >= 0.0, "walker_lane_bias must be >= 0");
+  require(c.walker_turn_back_time >= 0.0, "walker_turn_back_time must be >= 0 (0: off)");
   require(c.min_vel_x <= c.max_vel_x, "min_vel_x must be <= max_vel_x");
   require(c.max_vel_theta > 0.0, "max_vel_theta must be > 0");
   require(c.min_in_place_vel_theta >= 0.0 && c.min_in_place_vel_theta <= c.max_vel_theta,
@@ -238,7 +239,7 @@ Command rotateTowards(const TrajectoryRollout& rollout, const costmap::CostmapGr
 
 double TrajectoryRollout::walkerClearance(const costmap::Polygon& footprint, const Pose2& pose,
                                           const Twist2& velocity, const std::vector<MovingDisc>& walkers,
-                                          bool stop_after) const {
+                                          bool stop_after, double horizon) const {
   double least = std::numeric_limits<double>::infinity();
   if (walkers.empty() || footprint.empty()) return least;
   // Where each walker will be, step by step: straight on, turning back where it turned before
@@ -248,7 +249,7 @@ double TrajectoryRollout::walkerClearance(const costmap::Polygon& footprint, con
   std::vector<costmap::WalkerMotion> at;
   for (const auto& w : walkers) at.push_back({{w.x, w.y}, {w.vx, w.vy}, w.turns, w.wait});
   const double step = 0.1;  // s: at 1.5 m/s closing, 0.15 m between checks
-  const int n = std::max(1, int(std::ceil(config_.dynamic_sim_time / step)));
+  const int n = std::max(1, int(std::ceil((horizon > 0.0 ? horizon : config_.dynamic_sim_time) / step)));
   Pose2 p = pose;
   for (int k = 0; k <= n; ++k) {
     const double t = k * step;  // s from now
@@ -386,6 +387,28 @@ Command TrajectoryRollout::compute(const costmap::CostmapGrid& costs, const cost
       lanes.push_back({w.x, w.y, w.vx / speed, w.vy / speed, w.radius + half_width + config_.walker_clearance});
     }
   }
+  // Walkers that may turn back now (walker_turn_back_time): walking away across the robot's way,
+  // no turn known ahead; held against as walking back from where they are.
+  std::vector<MovingDisc> turning_back;
+  if (config_.walker_turn_back_time > 0.0) {
+    const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
+    for (const auto& w : walkers) {
+      const double dx = w.x - pose.x, dy = w.y - pose.y, speed = std::hypot(w.vx, w.vy);
+      if (w.wait > 0.0 || speed < 0.3 || std::hypot(dx, dy) > config_.walker_lane_range) continue;
+      if (std::abs(w.vx * c + w.vy * s) / speed > std::cos(M_PI / 4)) continue;  // along, not across
+      if ((-s * dx + c * dy) * (-s * w.vx + c * w.vy) <= 0.0) continue;  // coming to the robot's line
+      bool turn_ahead = false;
+      for (const auto& t : w.turns) {
+        const double tx = t.x() - w.x, ty = t.y() - w.y;
+        if (tx * w.vx + ty * w.vy > 0.0 && std::abs(tx * w.vy - ty * w.vx) / speed < costmap::kTurnGate)
+          turn_ahead = true;
+      }
+      if (turn_ahead) continue;
+      MovingDisc back = w;
+      back.vx = -w.vx, back.vy = -w.vy;
+      turning_back.push_back(back);
+    }
+  }
   auto laneCost = [&](const Pose2& end) {
     double cost = 0.0;
     for (const auto& l : lanes) {
@@ -433,6 +456,9 @@ Command TrajectoryRollout::compute(const costmap::CostmapGrid& costs, const cost
       double clearance = dynamic ? walkerClearance(footprint, pose, {speed, turn}, walkers) : 0.0;
       if (!pacers.empty() && clearance >= config_.walker_clearance)
         clearance = std::min(clearance, walkerClearance(footprint, pose, {speed, turn}, pacers, true));
+      if (!turning_back.empty() && clearance >= config_.walker_clearance)
+        clearance = std::min(clearance, walkerClearance(footprint, pose, {speed, turn}, turning_back, false,
+                                                        config_.walker_turn_back_time));
       if (dynamic) {
         if (clearance < config_.walker_comfort) walker_in_the_way = true;
         if (clearance < config_.walker_clearance) {

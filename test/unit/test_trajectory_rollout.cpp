@@ -512,8 +512,9 @@ double gap(const Polygon& footprint, const Pose2& pose, double wx, double wy, do
 // robot did.
 double closedLoopWithWalker(const CostmapGrid& g, const Path& path, MovingDisc walker, double seconds, Pose2& pose,
                             bool* yielded = nullptr, double* widest = nullptr,
-                            const std::vector<Eigen::Vector2d>* true_turns = nullptr) {
-  TrajectoryRollout rollout;
+                            const std::vector<Eigen::Vector2d>* true_turns = nullptr,
+                            const TrajectoryRolloutConfig& config = TrajectoryRolloutConfig()) {
+  TrajectoryRollout rollout(config);
   Twist2 velocity;
   double least = 1e9;
   const double dt = 1.0 / rollout.config().controller_frequency;
@@ -559,7 +560,9 @@ TEST(TrajectoryRollout, YieldsToAWalkerCrossingAhead) {
   // Crossing 1.2 m ahead at 1 m/s: at full speed the robot would meet it.
   Pose2 pose{0, 0, 0};
   bool yielded = false;
-  const double least = closedLoopWithWalker(g, path, {1.2, -1.8, 0.0, 1.0, 0.25, {}}, 12.0, pose, &yielded);
+  // (Once it has passed, walking away, it might turn back: walker_turn_back_time holds the robot
+  // until it could not be back within 1.5 s.)
+  const double least = closedLoopWithWalker(g, path, {1.2, -1.8, 0.0, 1.0, 0.25, {}}, 14.0, pose, &yielded);
   EXPECT_GT(least, 0.1) << "the walker came within " << least << " m";
   EXPECT_TRUE(yielded) << "it waited for the walker";
   EXPECT_GT(pose.x, 4.0) << "and went on once it had passed";
@@ -608,11 +611,16 @@ TEST(TrajectoryRollout, DoesNotDriveIntoAPacingWalker) {
   const double least = closedLoopWithWalker(g, path, pacer, 40.0, pose);
   EXPECT_GT(least, 0.0) << "the pacer came within " << least << " m";
   EXPECT_LT(pose.x, 3.0 - 0.25 - 0.21) << "it waits short of the pacer's way (the gaps are too short to cross)";
-  // The same walker with its turns unknown to the rollout: the robot is walked into or drives
-  // into it, so the test can fail.
+  // The same walker with its turns unknown to the rollout and taken to walk on (no
+  // walker_turn_back_time): the robot is walked into or drives into it, so the test can fail.
   MovingDisc unknown{3.0, -0.5, 0.0, 0.8, 0.25, {}};
   Pose2 blind{0, 0, 0};
-  EXPECT_LT(closedLoopWithWalker(g, path, unknown, 40.0, blind, nullptr, nullptr, &ends), 0.0);
+  TrajectoryRolloutConfig walks_on;
+  walks_on.walker_turn_back_time = 0.0;
+  EXPECT_LT(closedLoopWithWalker(g, path, unknown, 40.0, blind, nullptr, nullptr, &ends, walks_on), 0.0);
+  // Taken to be able to turn back at any moment, it is not: the rule covers an unseen pacer too.
+  Pose2 careful{0, 0, 0};
+  EXPECT_GT(closedLoopWithWalker(g, path, unknown, 40.0, careful, nullptr, nullptr, &ends), 0.0);
 }
 
 // Creeping: just short of a pacer's lane with the pacer far up it, turning back at y = 2.5 m and
@@ -766,11 +774,17 @@ TEST(TrajectoryRollout, DoesNotDriveIntoTheLaneOfAWalkerWalkingToAWall) {
   CostmapGrid g(300, 120, kRes, -3.0, -3.0, cv::FREE_SPACE);
   addObstacle(g, [](double, double y) { return std::abs(y) >= 1.4; });
   const Path path = polyline({{0, 0}, {6, 0}});
-  TrajectoryRollout rollout;
+  TrajectoryRolloutConfig walks_on;
+  walks_on.walker_turn_back_time = 0.0;
+  TrajectoryRollout rollout, blind_rollout(walks_on);
   MovingDisc walker{3.0, -0.56, 0.0, -0.72, 0.3, {}};
-  const Command blind = rollout.compute(g, jackalFootprint(), {2.3, 0.0, 0.0}, {0.5, 0.0}, path, {walker});
+  const Command blind = blind_rollout.compute(g, jackalFootprint(), {2.3, 0.0, 0.0}, {0.5, 0.0}, path, {walker});
   ASSERT_FALSE(blind.trajectory.empty());
   EXPECT_GT(blind.trajectory.back().x + 0.21, 3.0 - 0.3) << "without the wall the wake looks free (the test can fail)";
+  // (walker_turn_back_time keeps the robot out of that lane even without the wall.)
+  const Command careful = rollout.compute(g, jackalFootprint(), {2.3, 0.0, 0.0}, {0.5, 0.0}, path, {walker});
+  ASSERT_FALSE(careful.trajectory.empty());
+  EXPECT_LT(careful.trajectory.back().x + 0.21, 3.0 - 0.3) << careful.velocity.linear << " m/s ends in the lane";
   walker.turns = {{3.0, -1.4 + 0.3}};
   const Command told = rollout.compute(g, jackalFootprint(), {2.3, 0.0, 0.0}, {0.5, 0.0}, path, {walker});
   ASSERT_FALSE(told.trajectory.empty());
@@ -849,4 +863,73 @@ TEST(TrajectoryRollout, DoesNotStandForAWalkerThatIsNotInTheWay) {
   pacer.x = 9.4, pacer.y = 8.4, pacer.vx = 0.0, pacer.vy = -0.8;
   const Command coming = rollout.compute(g, padded, pose, {0, 0}, path, {pacer});
   EXPECT_NE(coming.status, Command::Status::kFollowing) << statusName(coming.status);
+}
+
+// outdoor_shadows seed 0 (session 11): a walker paces across the footpath at x = 14 between
+// y = 4 and y = -2.5 at 1 m/s; the tracker had seen it turn at y = 4, not yet at -2.5. As it
+// walked away to -2.5, 2 m off, the robot set off across its wake (predicted straight on, the
+// wake was free) and the walker, turning back, walked into its side. Here at x = 3: the robot
+// 0.9 m short of the lane as the walker passes it walking away. A walker walking away across the
+// robot's way with no turn known ahead may turn back now: the robot waits clear of its lane and
+// crosses once the walker has come back past it (0.31 m off as it passes, walker_clearance
+// 0.3). Without that rule it sets off across the wake and, with the tracker's 0.5 s lag and
+// commands acting 0.2 s late, the walker back from its turn passes it 0.10 m off (in the trial,
+// with the costmap's lag too, it walked into it).
+TEST(TrajectoryRollout, DoesNotCrossBehindAWalkerThatMayTurnBack) {
+  CostmapGrid g(300, 120, kRes, -3.0, -3.0, cv::FREE_SPACE);
+  addObstacle(g, [](double, double y) { return std::abs(y) >= 1.25; });  // the footpath's edges
+  const Path path = polyline({{0, 0}, {6, 0}});
+  const std::vector<Eigen::Vector2d> ends = {{3.0, 4.0}, {3.0, -2.5}};
+  auto run = [&](bool may_turn_back) {
+    TrajectoryRolloutConfig c;
+    c.walker_turn_back_time = may_turn_back ? 1.5 : 0.0;
+    TrajectoryRollout rollout(c);
+    Pose2 pose{1.8, 0.0, 0.0};
+    Twist2 velocity;
+    cv::WalkerMotion truth{{3.0, -1.5}, {0.0, -1.0}, ends};
+    std::vector<Eigen::Vector2d> seen = {ends[0]};
+    std::vector<double> vys(5, -1.0);  // the tracker's velocity is 0.5 s old (its fit's window)
+    std::vector<Twist2> queued;
+    double least = 1e9;
+    for (int step = 0; step < 300 && !rollout.goalReached(pose, path.back()); ++step) {
+      MovingDisc walker{truth.position.x(), truth.position.y(), 0.0, vys.front(), 0.25, seen};
+      queued.push_back(rollout.compute(g, jackalFootprint(), pose, velocity, path, {walker}).velocity);
+      velocity = queued.front();  // commands act 0.2 s late
+      if (queued.size() > 2) queued.erase(queued.begin());
+      pose = drive(pose, velocity, 0.1);
+      truth.advance(0.1);
+      vys.erase(vys.begin());
+      vys.push_back(truth.velocity.y());
+      if (vys.front() > 0.0) seen = ends;  // seen turning at -2.5
+      least = std::min(least, gap(jackalFootprint(), pose, truth.position.x(), truth.position.y(), 0.25));
+    }
+    std::printf("may turn back %d: least gap %.3f m, at x %.2f\n", int(may_turn_back), least, pose.x);
+    if (may_turn_back) {
+      EXPECT_GT(pose.x, 5.5) << "it went on once the walker was back past it";
+    }
+    return least;
+  };
+  const double careful = run(true), blind = run(false);
+  EXPECT_GT(careful, 0.25) << "the walker came within " << careful << " m";
+  EXPECT_LT(blind, 0.15) << "taking the wake as free, the robot is passed a third as near (the test can fail)";
+}
+
+// The rule asks no more than it must: a walker walking away 3.5 m off cannot be back within the
+// rollout's horizon, and one walking to a turn it is known to make far off is foreseen; the robot
+// drives on across their wakes at full speed.
+TEST(TrajectoryRollout, CrossesTheWakeOfAWalkerThatCannotBeBackInTime) {
+  CostmapGrid g(300, 120, kRes, -3.0, -3.0, cv::FREE_SPACE);
+  const Path path = polyline({{0, 0}, {6, 0}});
+  TrajectoryRollout rollout;
+  const MovingDisc far_off{3.0, -3.5, 0.0, -1.0, 0.25, {}};
+  const MovingDisc to_a_known_end{3.0, -1.2, 0.0, -1.0, 0.25, {{3.0, 4.0}, {3.0, -8.0}}};
+  const MovingDisc near{3.0, -1.2, 0.0, -1.0, 0.25, {{3.0, 4.0}}};
+  for (const auto& w : {far_off, to_a_known_end}) {
+    const Command cmd = rollout.compute(g, jackalFootprint(), {1.8, 0.0, 0.0}, {0.5, 0.0}, path, {w});
+    EXPECT_TRUE(cmd.moving()) << statusName(cmd.status);
+    EXPECT_GT(cmd.velocity.linear, 0.45) << "walker at y " << w.y;
+  }
+  const Command wait = rollout.compute(g, jackalFootprint(), {1.8, 0.0, 0.0}, {0.5, 0.0}, path, {near});
+  ASSERT_FALSE(wait.trajectory.empty());
+  EXPECT_LT(wait.trajectory.back().x + 0.21, 3.0 - 0.25) << wait.velocity.linear << " m/s ends in the walker's lane";
 }

@@ -79,6 +79,14 @@ struct TrajectoryRolloutConfig {
   // follows out of its lane where there is room. 0 disables.
   double walker_lane_bias = 48.0;
   double walker_lane_range = 5.0;         // m
+  // Crossing behind a walker: one walking away across the robot's way (more than 45 degrees off
+  // its heading), within walker_lane_range, with no turn known ahead of it, may turn back at any
+  // moment (outdoor_shadows' pacer at its beat's unseen end walked into the robot crossing its
+  // wake). Each sample is held for walker_turn_back_time against it turning back now, too: the
+  // robot waits clear of its lane until it could not be back that soon. Held for all of
+  // dynamic_sim_time, the robot waited out 30 s of outdoor_materials' pacer, whose ends lie beyond
+  // the tracker's reach (so each leg looked like one that might turn back). 0 disables.
+  double walker_turn_back_time = 1.5;     // s
 };
 
 struct Command {
@@ -131,11 +139,13 @@ class TrajectoryRollout {
                                    const costmap::Polygon& body, const Pose2& pose, const Twist2& current_velocity,
                                    const Path& global_path, const std::vector<MovingDisc>& walkers = {}) const;
 
-  // The least distance (m) between the footprint and any walker's disc over dynamic_sim_time from
-  // `pose`, (v, w) held for sim_time and then v straight on (or, with stop_after, standing there),
-  // the walkers moving on as walker_motion.h predicts; +inf with no walkers.
+  // The least distance (m) between the footprint and any walker's disc over dynamic_sim_time (or
+  // `horizon` s, when > 0) from `pose`, (v, w) held for sim_time and then v straight on (or, with
+  // stop_after, standing there), the walkers moving on as walker_motion.h predicts; +inf with no
+  // walkers.
   double walkerClearance(const costmap::Polygon& footprint, const Pose2& pose, const Twist2& velocity,
-                         const std::vector<MovingDisc>& walkers, bool stop_after = false) const;
+                         const std::vector<MovingDisc>& walkers, bool stop_after = false,
+                         double horizon = -1.0) const;
 
   // Within xy_goal_tolerance of the goal, and within yaw_goal_tolerance of its yaw.
   bool goalReached(const Pose2& pose, const Pose2& goal) const;
