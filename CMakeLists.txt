@@ -26,7 +26,7 @@ include_directories(include ${catkin_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS} ${EIGE
 add_library(footpath_nav_perception
   src/perception/segmentation_io.cpp
   src/perception/segmenter.cpp src/perception/onnx_input_shape.cpp
-  src/perception/ground_ray_fill.cpp
+  src/perception/ground_ray_fill.cpp src/perception/ground_seam_bridge.cpp
   src/perception/mask_cloud_splitter.cpp
   src/perception/scan_flattener.cpp)
 target_link_libraries(footpath_nav_perception ${OpenCV_LIBS})
@@ -124,7 +124,7 @@ if(CATKIN_ENABLE_TESTING)
 
   catkin_add_gtest(test_mask_cloud_splitter test/unit/test_mask_cloud_splitter.cpp)
   target_link_libraries(test_mask_cloud_splitter gtest_main footpath_nav_perception)
-  catkin_add_gtest(test_ground_ray_fill test/unit/test_ground_ray_fill.cpp)
+  catkin_add_gtest(test_ground_ray_fill test/unit/test_ground_ray_fill.cpp test/unit/test_ground_seam_bridge.cpp)
   target_link_libraries(test_ground_ray_fill gtest_main footpath_nav_perception)
 
   catkin_add_gtest(test_scan_flattener test/unit/test_scan_flattener.cpp)

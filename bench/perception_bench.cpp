@@ -15,6 +15,7 @@
 #include <cstring>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,7 @@
 #include <sensor_msgs/LaserScan.h>
 #include <sensor_msgs/PointCloud2.h>
 
+#include "footpath_nav/perception/ground_seam_bridge.h"
 #include "footpath_nav/perception/mask_cloud_splitter.h"
 #include "footpath_nav/perception/onnx_input_shape.h"
 #include "footpath_nav/perception/scan_flattener.h"
@@ -173,6 +175,10 @@ struct OurPath {
   MaskCloudSplitter splitter;  // a nodelet member: its LUTs persist across frames
   ScanFlattener flattener{scanConfig()};
   Eigen::Isometry3f to_base = baseFromOptical();
+  // MaskToCloud's bridge_ground_seams, on by default: the floor z = 0 of base_link in the cloud's
+  // frame, its default seam_ground_tolerance, seam_max_depth and seam_min_width.
+  std::optional<GroundSeamBridge> bridge{std::in_place, to_base.linear().transpose() * Eigen::Vector3f::UnitZ(),
+                                         -to_base.translation().z(), 0.06f, 0.5f, 1.0f};
 
   boost::shared_ptr<sensor_msgs::PointCloud2> obstacle, footpath;
   boost::shared_ptr<sensor_msgs::LaserScan> scan;
@@ -183,7 +189,7 @@ struct OurPath {
     obstacle = boost::make_shared<sensor_msgs::PointCloud2>();
     footpath = boost::make_shared<sensor_msgs::PointCloud2>();
     const PointCloudView view = viewOf(cloud);
-    counts = splitter.split(mask, view, &obstacle->data, &footpath->data);
+    counts = splitter.split(mask, view, &obstacle->data, &footpath->data, nullptr, bridge ? &*bridge : nullptr);
     obstacle->header = footpath->header = cloud.header;
     describeXyzCloud(*obstacle);
     describeXyzCloud(*footpath);
@@ -315,6 +321,9 @@ bool benchFrame(int width, int height, Segmenter& seg, int reps) {
   // Mask -> cloud -> scan, ours stage by stage, then ours and PCL interleaved so both see the
   // same machine load.
   const Stat split = timeIt([&] { ours.maskToCloud(f.mask, f.cloud); }, reps);
+  OurPath plain;  // the same split without MaskToCloud's seam bridge (its column pass + components)
+  plain.bridge.reset();
+  const Stat split_plain = timeIt([&] { plain.maskToCloud(f.mask, f.cloud); }, reps);
   const Stat flatten = timeIt([&] { ours.cloudToScan(); }, reps);
   std::vector<double> ours_ms, pcl_ms;
   for (int i = 0; i < 5; ++i) ours.maskToCloud(f.mask, f.cloud), ours.cloudToScan(), pcl.run(f.mask, f.cloud);
@@ -331,9 +340,12 @@ bool benchFrame(int width, int height, Segmenter& seg, int reps) {
   std::vector<std::uint8_t> copy(f.cloud.data.size(), 1);
   const Stat memcpy_stat = timeIt([&] { std::memcpy(copy.data(), f.cloud.data.data(), copy.size()); }, reps);
 
-  row("mask -> cloud (split, both outputs)", split);
-  row("cloud -> scan (flatten)", flatten);
   char note[128];
+  std::snprintf(note, sizeof note, "bridge_ground_seams on: %zu px bridged", ours.counts.bridged);
+  row("mask -> cloud (split, both outputs)", split, note);
+  std::snprintf(note, sizeof note, "the bridge costs %.2fx", split.median_ms / split_plain.median_ms);
+  row("  ... without the seam bridge", split_plain, note);
+  row("cloud -> scan (flatten)", flatten);
   std::snprintf(note, sizeof note, "goal < 3 ms at 640x480: %s", total.median_ms < 3.0 ? "met" : "MISSED");
   row("total mask -> cloud -> scan (ours)", total, width == 640 ? note : "");
   row("PCL baseline mask -> cloud -> scan", baseline);

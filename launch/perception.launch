@@ -18,6 +18,7 @@
   <arg name="camera_info" default="/camera/color/camera_info"
        doc="intrinsics of the cloud's pixels, for putting background pixels without depth (glass) on the ground"/>
   <arg name="fill_holes_on_ground" default="true"/>
+  <arg name="bridge_ground_seams" default="true" doc="narrow background seams on the ground between footpath are footpath"/>
   <arg name="approximate_sync" default="false"/>
   <arg name="scan_frame" default="base_link"/>
   <arg name="min_height" default="-0.2" doc="height band of the scan in scan_frame, metres"/>
@@ -55,6 +56,7 @@
       <remap from="camera_info" to="$(arg camera_info)"/>
       <param name="approximate_sync" value="$(arg approximate_sync)"/>
       <param name="fill_holes_on_ground" value="$(arg fill_holes_on_ground)"/>
+      <param name="bridge_ground_seams" value="$(arg bridge_ground_seams)"/>
       <param name="ground_frame" value="$(arg scan_frame)"/>
       <param name="queue_size" value="5"/>
     </node>

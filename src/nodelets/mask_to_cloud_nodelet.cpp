@@ -2,6 +2,8 @@
 // (background pixels) and footpath_points (footpath pixels). With fill_holes_on_ground, background
 // pixels without depth go where their rays meet the ground (glass, see ground_ray_fill.h), which
 // needs camera_info (the intrinsics) and tf from ground_frame to the cloud's frame.
+// With bridge_ground_seams, narrow background seams on the ground between footpath are footpath
+// (ground_seam_bridge.h), which needs that tf too.
 #include <atomic>
 #include <memory>
 #include <mutex>
@@ -48,6 +50,22 @@ class MaskToCloudNodelet : public nodelet::Nodelet {
     pnh.param("ground_frame", ground_frame_, std::string("base_link"));
     pnh.param("ground_height", ground_height_, 0.0);
     pnh.param("fill_range", fill_range_, 5.0);
+    pnh.param("bridge_ground_seams", bridge_seams_, true);
+    pnh.param("seam_max_depth", seam_max_depth_, 0.5);
+    pnh.param("seam_ground_tolerance", seam_ground_tolerance_, 0.06);
+    pnh.param("seam_min_width", seam_min_width_, 1.0);
+    if (bridge_seams_ && !(seam_max_depth_ > 0 && seam_ground_tolerance_ > 0 && seam_min_width_ >= 0)) {
+      config_error_.report(nh, getName(),
+                           "MaskToCloud: bad parameter " + pnh.resolveName("seam_max_depth") + " (" +
+                               std::to_string(seam_max_depth_) + "), " + pnh.resolveName("seam_ground_tolerance") +
+                               " (" + std::to_string(seam_ground_tolerance_) + ") or " +
+                               pnh.resolveName("seam_min_width") + " (" + std::to_string(seam_min_width_) +
+                               "): the first two must be > 0 m and the last >= 0 m (the deepest seam between "
+                               "pavings taken for footpath, how far off the ground its points may lie, and how wide "
+                               "across the view it must be), or set bridge_ground_seams:=false; nothing will be "
+                               "published");
+      return;
+    }
     if (fill_holes_ && !(fill_range_ > 0)) {
       config_error_.report(nh, getName(),
                            "MaskToCloud: bad parameter " + pnh.resolveName("fill_range") + ": must be > 0 m (got " +
@@ -55,7 +73,7 @@ class MaskToCloudNodelet : public nodelet::Nodelet {
                                "point may be, e.g. the costmap's obstacle_range); nothing will be published");
       return;
     }
-    if (fill_holes_) {
+    if (fill_holes_ || bridge_seams_) {
       tf_buffer_ = std::make_shared<tf2_ros::Buffer>();
       tf_listener_ = std::make_shared<tf2_ros::TransformListener>(*tf_buffer_);
     }
@@ -127,6 +145,34 @@ class MaskToCloudNodelet : public nodelet::Nodelet {
     info_ = info;
   }
 
+  // The ground plane n . p = d in the cloud's frame, or false (with a warning naming what is missing).
+  bool groundPlane(const PointCloud2& cloud, Eigen::Vector3f& n, float& d) {
+    try {
+      // The camera's mount is rigid: the latest transform is as good as the stamp's.
+      const Eigen::Isometry3d cloud_from_ground = tf2::transformToEigen(
+          tf_buffer_->lookupTransform(cloud.header.frame_id, ground_frame_, ros::Time(0)));
+      const Eigen::Vector3d up = cloud_from_ground.linear() * Eigen::Vector3d::UnitZ();
+      const Eigen::Vector3d on_ground = cloud_from_ground * Eigen::Vector3d(0, 0, ground_height_);
+      n = up.cast<float>(), d = float(up.dot(on_ground));
+      return true;
+    } catch (const tf2::TransformException& e) {
+      NODELET_WARN_THROTTLE(10.0, "MaskToCloud: no transform from ground_frame '%s' to the cloud's frame '%s' (%s); "
+                                  "until tf has it, background pixels without depth are dropped and seams are "
+                                  "not bridged",
+                            ground_frame_.c_str(), cloud.header.frame_id.c_str(), e.what());
+    }
+    return false;
+  }
+
+  // Background seams on the ground between footpath, taken for footpath (ground_seam_bridge.h).
+  std::unique_ptr<GroundSeamBridge> seamBridge(const PointCloud2& cloud) {
+    Eigen::Vector3f n;
+    float d;
+    if (!groundPlane(cloud, n, d)) return nullptr;
+    return std::make_unique<GroundSeamBridge>(n, d, float(seam_ground_tolerance_), float(seam_max_depth_),
+                                              float(seam_min_width_));
+  }
+
   // The ground seen from this cloud's camera, or null (then holes are dropped, with a warning).
   std::unique_ptr<GroundRayFill> groundFill(const PointCloud2& cloud) {
     CameraInfo::ConstPtr info;
@@ -140,19 +186,14 @@ class MaskToCloudNodelet : public nodelet::Nodelet {
                                   "or set fill_holes_on_ground:=false", info_sub_.getTopic().c_str());
       return nullptr;
     }
+    Eigen::Vector3f n;
+    float d;
+    if (!groundPlane(cloud, n, d)) return nullptr;
     try {
-      // The camera's mount is rigid: the latest transform is as good as the stamp's.
-      const Eigen::Isometry3d cloud_from_ground = tf2::transformToEigen(
-          tf_buffer_->lookupTransform(cloud.header.frame_id, ground_frame_, ros::Time(0)));
-      const Eigen::Vector3d n = cloud_from_ground.linear() * Eigen::Vector3d::UnitZ();
-      const Eigen::Vector3d on_ground = cloud_from_ground * Eigen::Vector3d(0, 0, ground_height_);
-      return std::make_unique<GroundRayFill>(GroundRayFill::forGrid(
-          info->K[0], info->K[4], info->K[2], info->K[5], int(info->width), int(info->height), int(cloud.width),
-          int(cloud.height), n.cast<float>(), float(n.dot(on_ground)), float(fill_range_)));
-    } catch (const tf2::TransformException& e) {
-      NODELET_WARN_THROTTLE(10.0, "MaskToCloud: no transform from ground_frame '%s' to the cloud's frame '%s' (%s); "
-                                  "background pixels without depth are dropped until tf has it",
-                            ground_frame_.c_str(), cloud.header.frame_id.c_str(), e.what());
+      return std::make_unique<GroundRayFill>(GroundRayFill::forGrid(info->K[0], info->K[4], info->K[2], info->K[5],
+                                                                    int(info->width), int(info->height),
+                                                                    int(cloud.width), int(cloud.height), n, d,
+                                                                    float(fill_range_)));
     } catch (const std::invalid_argument& e) {
       NODELET_ERROR_THROTTLE(10.0, "MaskToCloud: cannot fill depth holes: %s; background pixels without depth "
                                    "are dropped", e.what());
@@ -179,12 +220,16 @@ class MaskToCloudNodelet : public nodelet::Nodelet {
     auto obstacle = boost::make_shared<PointCloud2>();
     auto footpath = boost::make_shared<PointCloud2>();
     const std::unique_ptr<GroundRayFill> fill = (fill_holes_ && want_obstacles) ? groundFill(*cloud) : nullptr;
+    const std::unique_ptr<GroundSeamBridge> bridge = bridge_seams_ ? seamBridge(*cloud) : nullptr;
     try {
       const PointCloudView view = viewOf(*cloud);
       const cv::Mat mask_view(int(mask->height), int(mask->width), CV_8UC1,
                               const_cast<std::uint8_t*>(mask->data.data()), mask->step);
-      splitter_.split(mask_view, view, want_obstacles ? &obstacle->data : nullptr,
-                      want_footpath ? &footpath->data : nullptr, fill.get());
+      const auto counts = splitter_.split(mask_view, view, want_obstacles ? &obstacle->data : nullptr,
+                                          want_footpath ? &footpath->data : nullptr, fill.get(), bridge.get());
+      if (counts.bridged > 0)
+        NODELET_INFO_THROTTLE(10.0, "MaskToCloud: %zu background pixels lying on the ground between footpath taken "
+                                    "for a seam in it (bridge_ground_seams)", counts.bridged);
     } catch (const std::exception& e) {
       NODELET_ERROR_THROTTLE(5.0, "MaskToCloud: %s; dropping frames", e.what());
       return;
@@ -214,6 +259,8 @@ class MaskToCloudNodelet : public nodelet::Nodelet {
   bool fill_holes_ = true;
   std::string ground_frame_;
   double ground_height_ = 0.0, fill_range_ = 5.0;
+  bool bridge_seams_ = true;
+  double seam_max_depth_ = 0.5, seam_ground_tolerance_ = 0.06, seam_min_width_ = 1.0;
   ros::Subscriber info_sub_;
   std::mutex info_mutex_;
   CameraInfo::ConstPtr info_;

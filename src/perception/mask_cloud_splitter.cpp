@@ -37,7 +37,7 @@ void MaskCloudSplitter::checkSizes(int mask_width, int mask_height, const PointC
 MaskCloudSplitter::Counts MaskCloudSplitter::split(const cv::Mat& mask, const PointCloudView& cloud,
                                                    std::vector<std::uint8_t>* obstacle,
                                                    std::vector<std::uint8_t>* footpath,
-                                                   const GroundRayFill* fill) {
+                                                   const GroundRayFill* fill, const GroundSeamBridge* bridge) {
   if (mask.type() != CV_8UC1) throw std::invalid_argument("the mask must be mono8");
   checkSizes(mask.cols, mask.rows, cloud);
 
@@ -54,8 +54,12 @@ MaskCloudSplitter::Counts MaskCloudSplitter::split(const cv::Mat& mask, const Po
   // Size each output for its worst case and trim at the end: one allocation, no per-point growth
   // checks. A same-size mask bounds each side by its pixel count (cheap to count), which halves
   // what resize() zero-fills.
+  Counts counts;
+  if (bridge) counts.bridged = bridge->mark(mask, column_lut_, row_lut_, cloud, bridged_);
+  const std::uint8_t* bridged = counts.bridged ? bridged_.data() : nullptr;
+
   std::size_t footpath_bound = cloud.size(), obstacle_bound = cloud.size();
-  if (mask.cols == int(cloud.width) && mask.rows == int(cloud.height)) {
+  if (mask.cols == int(cloud.width) && mask.rows == int(cloud.height) && !bridged) {
     footpath_bound = std::size_t(cv::countNonZero(mask));
     obstacle_bound = cloud.size() - footpath_bound;
   }
@@ -63,7 +67,6 @@ MaskCloudSplitter::Counts MaskCloudSplitter::split(const cv::Mat& mask, const Po
   if (footpath) footpath->resize(footpath_bound * kPointStep);
   std::uint8_t* out[2] = {obstacle ? obstacle->data() : nullptr, footpath ? footpath->data() : nullptr};
   std::size_t written[2] = {0, 0};
-  Counts counts;
 
   for (std::uint32_t v = 0; v < cloud.height; ++v) {
     const std::uint8_t* mask_row = mask.ptr<std::uint8_t>(row_lut_[v]);
@@ -71,7 +74,7 @@ MaskCloudSplitter::Counts MaskCloudSplitter::split(const cv::Mat& mask, const Po
     for (std::uint32_t u = 0; u < cloud.width; ++u, p += cloud.point_step) {
       float xyz[3];
       cloud.xyz(p, xyz[0], xyz[1], xyz[2]);
-      const int is_footpath = mask_row[column_lut_[u]] != 0;
+      const int is_footpath = mask_row[column_lut_[u]] != 0 || (bridged && bridged[std::size_t(v) * cloud.width + u]);
       if (!isValidPoint(xyz[0], xyz[1], xyz[2])) {
         ++counts.invalid;
         if (is_footpath || !fill || !fill->groundPoint(int(u), int(v), xyz)) continue;

@@ -10,33 +10,19 @@
 #include "footpath_nav/perception/ground_ray_fill.h"
 #include "footpath_nav/perception/mask_cloud_splitter.h"
 #include "cloud_builder.h"
+#include "floor_camera.h"
 
 using namespace footpath_nav;
 using footpath_nav::testing::CloudBuilder;
 using footpath_nav::testing::Point3;
 using footpath_nav::testing::unpackXyz;
+using namespace footpath_nav::testing;
 
 namespace {
 
-constexpr int kW = 160, kH = 90;
-constexpr double kFx = 116.5, kFy = 116.5, kCx = 79.5, kCy = 44.5;  // ~69 deg HFOV
-constexpr float kCamHeight = 0.4f, kPitch = 15.0f * float(M_PI) / 180.0f;
-const float kNan = std::numeric_limits<float>::quiet_NaN();
-
-// Optical axes in base_link (x forward, z up): z ahead and down, x right, y down.
-Eigen::Matrix3f baseFromOptical() {
-  const float c = std::cos(kPitch), s = std::sin(kPitch);
-  Eigen::Matrix3f r;
-  r.col(0) = Eigen::Vector3f(0, -1, 0);
-  r.col(1) = Eigen::Vector3f(-s, 0, -c);
-  r.col(2) = Eigen::Vector3f(c, 0, -s);
-  return r;
-}
-
 // The floor in the optical frame: n . p = d with n the base's up seen from the camera.
 GroundRayFill floorFill(float max_range = 5.f) {
-  const Eigen::Vector3f n = baseFromOptical().transpose() * Eigen::Vector3f::UnitZ();
-  return GroundRayFill(kFx, kFy, kCx, kCy, n, -kCamHeight, max_range);
+  return GroundRayFill(kFx, kFy, kCx, kCy, floorNormal(), -kCamHeight, max_range);
 }
 
 Eigen::Vector3f rayOf(int u, int v) { return Eigen::Vector3f(float((u - kCx) / kFx), float((v - kCy) / kFy), 1.f); }

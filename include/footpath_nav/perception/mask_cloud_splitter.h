@@ -8,6 +8,7 @@
 #include <opencv2/core.hpp>
 
 #include "footpath_nav/perception/ground_ray_fill.h"
+#include "footpath_nav/perception/ground_seam_bridge.h"
 #include "footpath_nav/perception/point_cloud_view.h"
 
 namespace footpath_nav {
@@ -19,6 +20,7 @@ class MaskCloudSplitter {
     std::size_t footpath = 0;
     std::size_t invalid = 0;  // NaN, inf or all-zero points (those filled included)
     std::size_t filled = 0;   // background pixels without depth put on the ground (in obstacle)
+    std::size_t bridged = 0;  // background pixels taken for a seam in the footpath (in footpath)
   };
 
   // Bytes per output point: packed float32 x, y, z (what the scan and the costmap read).
@@ -30,9 +32,11 @@ class MaskCloudSplitter {
 
   // mask: CV_8UC1, nonzero = footpath. Either output may be null when nobody needs it. Outputs
   // are overwritten with kPointStep-byte points. fill (optional): background pixels without depth
-  // become obstacle points where their rays meet the ground (ground_ray_fill.h says why).
+  // become obstacle points where their rays meet the ground (ground_ray_fill.h says why). bridge
+  // (optional): background seams on the ground between footpath are footpath (ground_seam_bridge.h).
   Counts split(const cv::Mat& mask, const PointCloudView& cloud, std::vector<std::uint8_t>* obstacle,
-               std::vector<std::uint8_t>* footpath, const GroundRayFill* fill = nullptr);
+               std::vector<std::uint8_t>* footpath, const GroundRayFill* fill = nullptr,
+               const GroundSeamBridge* bridge = nullptr);
 
   // The mask pixel that decides cloud pixel `cloud_index` along one axis: the one under the
   // centre of the cloud pixel. Exposed for tests.
@@ -43,6 +47,7 @@ class MaskCloudSplitter {
  private:
   std::vector<int> column_lut_, row_lut_;  // cached per size pair: cloud column/row -> mask
   int lut_mask_w_ = -1, lut_mask_h_ = -1, lut_cloud_w_ = -1, lut_cloud_h_ = -1;
+  std::vector<std::uint8_t> bridged_;  // per cloud pixel, reused
 };
 
 }  // namespace footpath_nav
