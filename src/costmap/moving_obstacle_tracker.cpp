@@ -145,6 +145,11 @@ bool MovingObstacleTracker::fitVelocity(Track& t) const {
   return t.state.moving;
 }
 
+void MovingObstacleTracker::publishTurns(Track& t) {
+  t.state.turns.clear();
+  for (const auto& e : t.turns) t.state.turns.push_back(e.second);
+}
+
 void MovingObstacleTracker::fit(Track& t) const {
   const double now = t.history.back().first;
   t.state.wait = 0.0;
@@ -225,8 +230,7 @@ void MovingObstacleTracker::fit(Track& t) const {
   t.turns.erase(std::remove_if(t.turns.begin(), t.turns.end(),
                                [&](const auto& e) { return now - e.first > config_.turn_memory; }),
                 t.turns.end());
-  t.state.turns.clear();
-  for (const auto& e : t.turns) t.state.turns.push_back(e.second);
+  publishTurns(t);
 }
 
 bool MovingObstacleTracker::update(const std::vector<Eigen::Vector2f>& points, double stamp,
@@ -302,7 +306,7 @@ bool MovingObstacleTracker::update(const std::vector<Eigen::Vector2f>& points, d
     if (found != lost_.end()) {
       t.turns = found->turns;
       t.stand = found->stand, t.shortest_stand = found->shortest_stand;
-      for (const auto& e : t.turns) t.state.turns.push_back(e.second);
+      publishTurns(t);
       lost_.erase(found);
     }
     track_state_.push_back(std::move(t));

@@ -60,10 +60,13 @@ std::optional<Eigen::Vector2d> wallAhead(const Eigen::Vector2d& position, const 
   return std::nullopt;
 }
 
-void WalkerMotion::addWallTurn(double radius, const CostmapGrid& walls, double reach) {
+bool WalkerMotion::turnsAhead(double reach) const {
   const double speed = velocity.norm();
-  if (!(speed > 0.0)) return;
-  if (turnAhead(position, velocity / speed, turns, reach, turns.size(), nullptr) < turns.size()) return;
+  return speed > 0.0 && turnAhead(position, velocity / speed, turns, reach, turns.size(), nullptr) < turns.size();
+}
+
+void WalkerMotion::addWallTurn(double radius, const CostmapGrid& walls, double reach) {
+  if (!(velocity.norm() > 0.0) || turnsAhead(reach)) return;
   if (auto wall = wallAhead(position, velocity, radius, walls, reach)) turns.push_back(*wall);
 }
 

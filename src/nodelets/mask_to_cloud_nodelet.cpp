@@ -7,6 +7,7 @@
 #include <atomic>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -164,17 +165,9 @@ class MaskToCloudNodelet : public nodelet::Nodelet {
     return false;
   }
 
-  // Background seams on the ground between footpath, taken for footpath (ground_seam_bridge.h).
-  std::unique_ptr<GroundSeamBridge> seamBridge(const PointCloud2& cloud) {
-    Eigen::Vector3f n;
-    float d;
-    if (!groundPlane(cloud, n, d)) return nullptr;
-    return std::make_unique<GroundSeamBridge>(n, d, float(seam_ground_tolerance_), float(seam_max_depth_),
-                                              float(seam_min_width_));
-  }
-
-  // The ground seen from this cloud's camera, or null (then holes are dropped, with a warning).
-  std::unique_ptr<GroundRayFill> groundFill(const PointCloud2& cloud) {
+  // The ground (n . p = d) seen from this cloud's camera, or null (then holes are dropped, with a
+  // warning).
+  std::unique_ptr<GroundRayFill> groundFill(const PointCloud2& cloud, const Eigen::Vector3f& n, float d) {
     CameraInfo::ConstPtr info;
     {
       std::lock_guard<std::mutex> lock(info_mutex_);
@@ -186,9 +179,6 @@ class MaskToCloudNodelet : public nodelet::Nodelet {
                                   "or set fill_holes_on_ground:=false", info_sub_.getTopic().c_str());
       return nullptr;
     }
-    Eigen::Vector3f n;
-    float d;
-    if (!groundPlane(cloud, n, d)) return nullptr;
     try {
       return std::make_unique<GroundRayFill>(GroundRayFill::forGrid(info->K[0], info->K[4], info->K[2], info->K[5],
                                                                     int(info->width), int(info->height),
@@ -219,14 +209,22 @@ class MaskToCloudNodelet : public nodelet::Nodelet {
 
     auto obstacle = boost::make_shared<PointCloud2>();
     auto footpath = boost::make_shared<PointCloud2>();
-    const std::unique_ptr<GroundRayFill> fill = (fill_holes_ && want_obstacles) ? groundFill(*cloud) : nullptr;
-    const std::unique_ptr<GroundSeamBridge> bridge = bridge_seams_ ? seamBridge(*cloud) : nullptr;
+    // One tf lookup per frame for both uses of the ground plane.
+    const bool fill_holes = fill_holes_ && want_obstacles;
+    Eigen::Vector3f n;
+    float d = 0.f;
+    const bool have_ground = (fill_holes || bridge_seams_) && groundPlane(*cloud, n, d);
+    const std::unique_ptr<GroundRayFill> fill = fill_holes && have_ground ? groundFill(*cloud, n, d) : nullptr;
+    std::optional<GroundSeamBridge> bridge;
+    if (bridge_seams_ && have_ground)
+      bridge.emplace(n, d, float(seam_ground_tolerance_), float(seam_max_depth_), float(seam_min_width_));
     try {
       const PointCloudView view = viewOf(*cloud);
       const cv::Mat mask_view(int(mask->height), int(mask->width), CV_8UC1,
                               const_cast<std::uint8_t*>(mask->data.data()), mask->step);
       const auto counts = splitter_.split(mask_view, view, want_obstacles ? &obstacle->data : nullptr,
-                                          want_footpath ? &footpath->data : nullptr, fill.get(), bridge.get());
+                                          want_footpath ? &footpath->data : nullptr, fill.get(),
+                                          bridge ? &*bridge : nullptr);
       if (counts.bridged > 0)
         NODELET_INFO_THROTTLE(10.0, "MaskToCloud: %zu background pixels lying on the ground between footpath taken "
                                     "for a seam in it (bridge_ground_seams)", counts.bridged);

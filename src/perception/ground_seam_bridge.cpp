@@ -23,7 +23,6 @@ std::size_t GroundSeamBridge::mark(const cv::Mat& mask, const std::vector<int>& 
                                    const std::vector<int>& row_lut, const PointCloudView& cloud,
                                    std::vector<std::uint8_t>& bridged) const {
   const int w = int(cloud.width), h = int(cloud.height);
-  bridged.assign(std::size_t(w) * h, 0);
   std::size_t count = 0, candidates_found = 0;
   // Whether background rows first..last of column u are a seam's: all with depth, on the ground,
   // spanning at most max_depth of it.
@@ -53,6 +52,7 @@ std::size_t GroundSeamBridge::mark(const cv::Mat& mask, const std::vector<int>& 
         continue;
       }
       if (run_start[u] > 0 && seamRun(u, run_start[u], v - 1)) {
+        if (candidates_found == 0) bridged.assign(std::size_t(w) * h, 0);  // filled only when needed
         for (int r = run_start[u]; r < v; ++r) bridged[std::size_t(r) * w + u] = 1;
         candidates_found += std::size_t(v - run_start[u]);
       }
@@ -64,7 +64,6 @@ std::size_t GroundSeamBridge::mark(const cv::Mat& mask, const std::vector<int>& 
   // between two arms of a bending path, seen through it) stays background.
   cv::Mat candidates(h, w, CV_8UC1, bridged.data()), labels;
   const int n = cv::connectedComponents(candidates, labels, 8, CV_32S);
-  if (n <= 1) return 0;
   // Across the view: on the ground, square to the patch's mean bearing from the camera (the cloud
   // may be in any frame, the camera at its origin).
   std::vector<Eigen::Vector3f> sum(n, Eigen::Vector3f::Zero());

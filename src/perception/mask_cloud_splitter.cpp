@@ -70,11 +70,12 @@ MaskCloudSplitter::Counts MaskCloudSplitter::split(const cv::Mat& mask, const Po
 
   for (std::uint32_t v = 0; v < cloud.height; ++v) {
     const std::uint8_t* mask_row = mask.ptr<std::uint8_t>(row_lut_[v]);
+    const std::uint8_t* bridged_row = bridged ? bridged + std::size_t(v) * cloud.width : nullptr;
     const std::uint8_t* p = cloud.point(v, 0);
     for (std::uint32_t u = 0; u < cloud.width; ++u, p += cloud.point_step) {
       float xyz[3];
       cloud.xyz(p, xyz[0], xyz[1], xyz[2]);
-      const int is_footpath = mask_row[column_lut_[u]] != 0 || (bridged && bridged[std::size_t(v) * cloud.width + u]);
+      const int is_footpath = mask_row[column_lut_[u]] != 0 || (bridged_row && bridged_row[u]);
       if (!isValidPoint(xyz[0], xyz[1], xyz[2])) {
         ++counts.invalid;
         if (is_footpath || !fill || !fill->groundPoint(int(u), int(v), xyz)) continue;

@@ -369,41 +369,28 @@ Command TrajectoryRollout::compute(const costmap::CostmapGrid& costs, const cost
   for (const auto& w : walkers)
     if (!w.turns.empty()) pacers.push_back(w);
   const bool walker_coming_near = walker_coming;
-  // The lanes of walkers walking away ahead (not pacers, whose turns are foreseen, nor walkers
-  // expected to walk back after a stand): point, unit direction, half width.
+  // Walkers walking away (not expected to walk back after a stand) may turn back unforeseen.
+  // Walking the robot's way ahead (within 45 degrees; not pacers, whose turns are foreseen): their
+  // lanes (point, unit direction, half width). Walking across it, away from the robot's line
+  // with no turn known ahead (walker_turn_back_time): held against as walking back from where
+  // they are.
   struct Lane {
     double x, y, ux, uy, half;
   };
   std::vector<Lane> lanes;
-  if (config_.walker_lane_bias > 0.0) {
-    double half_width = 0.0;
-    for (const auto& p : footprint) half_width = std::max(half_width, std::abs(p.y));
-    for (const auto& w : walkers) {
-      const double dx = w.x - pose.x, dy = w.y - pose.y, speed = std::hypot(w.vx, w.vy);
-      if (!w.turns.empty() || w.wait > 0.0 || speed < 0.3 || std::hypot(dx, dy) > config_.walker_lane_range) continue;
-      if (dx * w.vx + dy * w.vy <= 0.0 || dx * std::cos(pose.yaw) + dy * std::sin(pose.yaw) <= 0.0) continue;
-      // Walking the robot's way (within 45 degrees), not across it: a crossing walker's wake is free.
-      if ((w.vx * std::cos(pose.yaw) + w.vy * std::sin(pose.yaw)) / speed < std::cos(M_PI / 4)) continue;
-      lanes.push_back({w.x, w.y, w.vx / speed, w.vy / speed, w.radius + half_width + config_.walker_clearance});
-    }
-  }
-  // Walkers that may turn back now (walker_turn_back_time): walking away across the robot's way,
-  // no turn known ahead; held against as walking back from where they are.
   std::vector<MovingDisc> turning_back;
-  if (config_.walker_turn_back_time > 0.0) {
-    const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
-    for (const auto& w : walkers) {
-      const double dx = w.x - pose.x, dy = w.y - pose.y, speed = std::hypot(w.vx, w.vy);
-      if (w.wait > 0.0 || speed < 0.3 || std::hypot(dx, dy) > config_.walker_lane_range) continue;
-      if (std::abs(w.vx * c + w.vy * s) / speed > std::cos(M_PI / 4)) continue;  // along, not across
-      if ((-s * dx + c * dy) * (-s * w.vx + c * w.vy) <= 0.0) continue;  // coming to the robot's line
-      bool turn_ahead = false;
-      for (const auto& t : w.turns) {
-        const double tx = t.x() - w.x, ty = t.y() - w.y;
-        if (tx * w.vx + ty * w.vy > 0.0 && std::abs(tx * w.vy - ty * w.vx) / speed < costmap::kTurnGate)
-          turn_ahead = true;
-      }
-      if (turn_ahead) continue;
+  double half_width = 0.0;
+  for (const auto& p : footprint) half_width = std::max(half_width, std::abs(p.y));
+  const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
+  for (const auto& w : walkers) {
+    const double dx = w.x - pose.x, dy = w.y - pose.y, speed = std::hypot(w.vx, w.vy);
+    if (w.wait > 0.0 || speed < 0.3 || std::hypot(dx, dy) > config_.walker_lane_range) continue;
+    if ((w.vx * c + w.vy * s) / speed >= std::cos(M_PI / 4)) {  // the robot's way
+      if (config_.walker_lane_bias > 0.0 && w.turns.empty() && dx * w.vx + dy * w.vy > 0.0 && dx * c + dy * s > 0.0)
+        lanes.push_back({w.x, w.y, w.vx / speed, w.vy / speed, w.radius + half_width + config_.walker_clearance});
+    } else if (std::abs(w.vx * c + w.vy * s) / speed < std::cos(M_PI / 4) && config_.walker_turn_back_time > 0.0 &&
+               (-s * dx + c * dy) * (-s * w.vx + c * w.vy) > 0.0 &&  // leaving the robot's line
+               !costmap::WalkerMotion{{w.x, w.y}, {w.vx, w.vy}, w.turns}.turnsAhead()) {
       MovingDisc back = w;
       back.vx = -w.vx, back.vy = -w.vy;
       turning_back.push_back(back);

@@ -84,6 +84,7 @@ class MovingObstacleTracker {
   };
   bool fitVelocity(Track& t) const;
   void fit(Track& t) const;
+  static void publishTurns(Track& t);  // its turns' places into its state
 
   MovingObstacleConfig config_;
   std::vector<Track> track_state_;

@@ -31,6 +31,8 @@ struct WalkerMotion {
   // Adds the turn at the wall ahead (wallAhead, below) unless a known turn comes first within
   // `reach`: a walker not yet seen to turn is predicted to turn back at the wall it walks at.
   void addWallTurn(double radius, const CostmapGrid& walls, double reach);
+  // Whether one of `turns` lies ahead on its way (within `reach` m, passed within kTurnGate).
+  bool turnsAhead(double reach = 1e9) const;
 };
 
 // Where a walker walking on from `position` at `velocity` meets a wall: the first lethal cell of

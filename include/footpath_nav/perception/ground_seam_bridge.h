@@ -30,8 +30,9 @@ class GroundSeamBridge {
                    float min_width);
 
   // mask: CV_8UC1, nonzero = footpath; column_lut / row_lut: the mask pixel deciding each cloud
-  // column / row (MaskCloudSplitter::maskIndexFor). Sets bridged (resized to the cloud's grid,
-  // row-major) to 1 where a background pixel is a seam, else 0; returns how many are.
+  // column / row (MaskCloudSplitter::maskIndexFor). Returns how many background pixels are a
+  // seam's; when some are, bridged is the cloud's grid (row-major), 1 at those pixels, else 0
+  // (left as it was when none are).
   std::size_t mark(const cv::Mat& mask, const std::vector<int>& column_lut, const std::vector<int>& row_lut,
                    const PointCloudView& cloud, std::vector<std::uint8_t>& bridged) const;
 
