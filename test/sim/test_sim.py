@@ -224,7 +224,10 @@ def test_odometry_heading_follows_the_gyro():
     # The Jackal's filtered odometry takes its heading from the IMU's gyro: over indoor_glass's
     # 24 m straight the lateral error stays well inside the 0.5 m goal judge in every seed, where
     # the wheels' own heading (their scale error and tick noise) bends it by about that much.
+    # (The figures in sim/robot.py and docs/results.md: pytest -s -k gyro test/sim/test_sim.py.)
     gyro, wheels = _straight_lateral_errors(), _straight_lateral_errors(gyro=False)
+    print("24 m straight, 20 seeds, lateral error: wheels median %.2f max %.2f m; gyro median %.2f max %.2f m"
+          % (np.median(wheels), wheels.max(), np.median(gyro), gyro.max()))
     assert np.median(gyro) < 0.15 and gyro.max() < 0.35
     assert gyro.max() > 0.005  # it drifts all the same
     assert np.median(wheels) > 0.2
