@@ -47,3 +47,5 @@ TrajectoryPlannerROS:         # Jackal limits; rotation capped so the camera's v
   # are held this long against that too, so the robot waits clear of its wake until it could not
   # be back that soon (the whole dynamic_sim_time waited out a far-pacing walker for 30 s).
   walker_turn_back_time: 1.5  # s; 0: off
+  pacer_sim_time: 6.0         # s: samples held against pacers, stopping at their end or driving through
+  forward_point_distance: 0.325  # m: turns in place beside a walker face the path (dwa_local_planner's)

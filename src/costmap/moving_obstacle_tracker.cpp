@@ -230,6 +230,7 @@ void MovingObstacleTracker::fit(Track& t) const {
   t.turns.erase(std::remove_if(t.turns.begin(), t.turns.end(),
                                [&](const auto& e) { return now - e.first > config_.turn_memory; }),
                 t.turns.end());
+  t.state.turn_wait = t.shortest_stand > 0.0 ? std::max(0.0, t.shortest_stand - config_.history) : 0.0;
   publishTurns(t);
 }
 

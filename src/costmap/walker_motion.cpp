@@ -26,12 +26,13 @@ std::size_t turnAhead(const Eigen::Vector2d& position, const Eigen::Vector2d& al
 }  // namespace
 
 void WalkerMotion::advance(double dt) {
-  const double stand = std::min(std::max(wait, 0.0), std::max(dt, 0.0));
-  wait -= stand, dt -= stand;
-  // Leg by leg: each ends at the first turn ahead on the walker's way (not the one it has just
-  // turned at), or when dt is used up.
+  // Leg by leg: each stands out the wait, then ends at the first turn ahead on the walker's way
+  // (not the one it has just turned at), or when dt is used up.
   std::size_t last = turns.size();
   for (std::size_t legs = 0; dt > 0.0 && legs <= turns.size() + 1; ++legs) {
+    const double stand = std::min(std::max(wait, 0.0), std::max(dt, 0.0));
+    wait -= stand, dt -= stand;
+    if (!(dt > 0.0)) return;
     const double speed = velocity.norm();
     if (!(speed > 0.0)) return;
     const Eigen::Vector2d along = velocity / speed;
@@ -41,6 +42,7 @@ void WalkerMotion::advance(double dt) {
     dt -= reach / speed;
     if (at == turns.size()) return;
     velocity = -velocity;
+    wait = turn_wait;
     last = at;
   }
 }

@@ -407,6 +407,7 @@ class CostmapNodelet : public nodelet::Nodelet {
         d.radius = o.radius;
         d.turns = motion.turns;
         d.wait = motion.wait;
+        d.turn_wait = o.turn_wait;
         walkers.emplace_back(o.id, d);
       }
     }

@@ -135,6 +135,8 @@ class PlannerNodelet : public nodelet::Nodelet {
     tnh.param("walker_lane_bias", t.walker_lane_bias, t.walker_lane_bias);
     tnh.param("walker_lane_range", t.walker_lane_range, t.walker_lane_range);
     tnh.param("walker_turn_back_time", t.walker_turn_back_time, t.walker_turn_back_time);
+    tnh.param("pacer_sim_time", t.pacer_sim_time, t.pacer_sim_time);
+    tnh.param("forward_point_distance", t.forward_point_distance, t.forward_point_distance);
     t.controller_frequency = controller_frequency_;
     rollout_ = std::make_unique<TrajectoryRollout>(t);
 
@@ -323,7 +325,7 @@ class PlannerNodelet : public nodelet::Nodelet {
     if (moving_.empty() || age > 1.0 || age < -1.0) return {};
     std::vector<MovingDisc> out = moving_;
     for (auto& d : out) {
-      costmap::WalkerMotion m{{d.x, d.y}, {d.vx, d.vy}, d.turns, d.wait};
+      costmap::WalkerMotion m{{d.x, d.y}, {d.vx, d.vy}, d.turns, d.wait, d.turn_wait};
       m.advance(std::max(0.0, age));
       d.x = m.position.x(), d.y = m.position.y(), d.vx = m.velocity.x(), d.vy = m.velocity.y();
       d.wait = m.wait;

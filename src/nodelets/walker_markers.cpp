@@ -10,11 +10,25 @@ namespace {
 const char* const kArrows = "moving_obstacles";
 const char* const kTurns = "walker_turns";
 const char* const kWait = "walker_wait";
+const char* const kTurnWait = "walker_turn_wait";
 
 geometry_msgs::Point point(double x, double y, double z) {
   geometry_msgs::Point p;
   p.x = x, p.y = y, p.z = z;
   return p;
+}
+
+// A TEXT_VIEW_FACING marker `text` in `ns`, `height` m over the walker of `arrow` (same id).
+visualization_msgs::Marker textOver(const visualization_msgs::Marker& arrow, const char* ns, double height,
+                                    const char* text) {
+  visualization_msgs::Marker m = arrow;
+  m.ns = ns;
+  m.type = visualization_msgs::Marker::TEXT_VIEW_FACING;
+  m.points.clear();
+  m.pose.position = point(arrow.points[0].x, arrow.points[0].y, height);
+  m.text = text;
+  m.scale.x = m.scale.y = 0.0, m.scale.z = 0.3;
+  return m;
 }
 }  // namespace
 
@@ -40,17 +54,14 @@ visualization_msgs::MarkerArray::Ptr encodeWalkers(const std::vector<std::pair<i
     m.color.r = 1.0f, m.color.g = 0.4f, m.color.a = 0.8f;
     m.lifetime = ros::Duration(1.0);
     msg->markers.push_back(m);
+    char text[40];
     if (d.wait > 0.0) {
-      visualization_msgs::Marker wait = m;
-      wait.ns = kWait;
-      wait.type = visualization_msgs::Marker::TEXT_VIEW_FACING;
-      wait.points.clear();
-      wait.pose.position = point(d.x, d.y, 1.2);
-      char text[32];
       std::snprintf(text, sizeof(text), "waits %.2f s", d.wait);
-      wait.text = text;
-      wait.scale.x = wait.scale.y = 0.0, wait.scale.z = 0.3;
-      msg->markers.push_back(wait);
+      msg->markers.push_back(textOver(m, kWait, 1.2, text));
+    }
+    if (d.turn_wait > 0.0) {
+      std::snprintf(text, sizeof(text), "stands %.2f s at turns", d.turn_wait);
+      msg->markers.push_back(textOver(m, kTurnWait, 1.5, text));
     }
     if (!d.turns.empty()) {
       visualization_msgs::Marker turns = m;
@@ -69,7 +80,7 @@ visualization_msgs::MarkerArray::Ptr encodeWalkers(const std::vector<std::pair<i
 DecodedWalkers decodeWalkers(const visualization_msgs::MarkerArray& msg, const std::string& frame) {
   DecodedWalkers out;
   std::map<int, std::vector<Eigen::Vector2d>> turns;
-  std::map<int, double> waits;
+  std::map<int, double> waits, turn_waits;
   std::vector<int> ids;
   for (const auto& m : msg.markers) {
     if (m.action != visualization_msgs::Marker::ADD) continue;
@@ -88,6 +99,14 @@ DecodedWalkers decodeWalkers(const visualization_msgs::MarkerArray& msg, const s
         waits[m.id] = w;
       continue;
     }
+    if (m.type == visualization_msgs::Marker::TEXT_VIEW_FACING && m.ns == kTurnWait) {
+      double w = 0.0;
+      char rest[16] = {0};
+      if (std::sscanf(m.text.c_str(), "stands %lf s at %15s", &w, rest) == 2 && std::string(rest) == "turns" &&
+          std::isfinite(w) && w > 0.0)
+        turn_waits[m.id] = w;
+      continue;
+    }
     if (m.type != visualization_msgs::Marker::ARROW || m.ns != kArrows || m.points.size() != 2) continue;
     planning::MovingDisc d;
     d.x = m.points[0].x, d.y = m.points[0].y;
@@ -102,6 +121,8 @@ DecodedWalkers decodeWalkers(const visualization_msgs::MarkerArray& msg, const s
     if (it != turns.end()) out.walkers[i].turns = it->second;
     auto wt = waits.find(ids[i]);
     if (wt != waits.end()) out.walkers[i].wait = wt->second;
+    auto tw = turn_waits.find(ids[i]);
+    if (tw != turn_waits.end()) out.walkers[i].turn_wait = tw->second;
   }
   return out;
 }

@@ -116,6 +116,7 @@ TrajectoryRollout::TrajectoryRollout(const TrajectoryRolloutConfig& c) : config_
   require(c.walker_clearance >= 0.0, "walker_clearance must be >= 0");
   require(c.walker_lane_bias >= 0.0, "walker_lane_bias must be >= 0");
   require(c.walker_turn_back_time >= 0.0, "walker_turn_back_time must be >= 0 (0: off)");
+  require(c.pacer_sim_time >= 0.0, "pacer_sim_time must be >= 0");
   require(c.min_vel_x <= c.max_vel_x, "min_vel_x must be <= max_vel_x");
   require(c.max_vel_theta > 0.0, "max_vel_theta must be > 0");
   require(c.min_in_place_vel_theta >= 0.0 && c.min_in_place_vel_theta <= c.max_vel_theta,
@@ -135,6 +136,7 @@ TrajectoryRollout::TrajectoryRollout(const TrajectoryRolloutConfig& c) : config_
   require(c.yaw_goal_tolerance >= 0.0, "yaw_goal_tolerance must be >= 0");
   require(c.rotate_to_path_angle > 0.0, "rotate_to_path_angle must be > 0");
   require(c.heading_lookahead >= 0.0, "heading_lookahead must be >= 0");
+  require(c.forward_point_distance >= 0.0, "forward_point_distance must be >= 0 (0: off)");
 }
 
 bool TrajectoryRollout::goalReached(const Pose2& pose, const Pose2& goal) const {
@@ -247,7 +249,7 @@ double TrajectoryRollout::walkerClearance(const costmap::Polygon& footprint, con
   // include the camera's footpath edges, which walkers cross, so a walker stepping onto the path
   // was predicted to bounce off it.)
   std::vector<costmap::WalkerMotion> at;
-  for (const auto& w : walkers) at.push_back({{w.x, w.y}, {w.vx, w.vy}, w.turns, w.wait});
+  for (const auto& w : walkers) at.push_back({{w.x, w.y}, {w.vx, w.vy}, w.turns, w.wait, w.turn_wait});
   const double step = 0.1;  // s: at 1.5 m/s closing, 0.15 m between checks
   const int n = std::max(1, int(std::ceil((horizon > 0.0 ? horizon : config_.dynamic_sim_time) / step)));
   Pose2 p = pose;
@@ -414,6 +416,20 @@ Command TrajectoryRollout::compute(const costmap::CostmapGrid& costs, const cost
     const double goal_distance = std::hypot(end.x - global_path[local_goal].x, end.y - global_path[local_goal].y);
     return config_.path_distance_bias * path_distance + config_.goal_distance_bias * goal_distance;
   };
+  // Standing and turning in place end where the robot is: they differ only in where they leave it
+  // facing, the distance from the path of the point forward_point_distance ahead (as
+  // dwa_local_planner's alignment cost; off near the goal, where any heading will do).
+  const bool align = dynamic && config_.forward_point_distance > 0.0 &&
+                     std::hypot(goal.x - pose.x, goal.y - pose.y) > config_.forward_point_distance;
+  auto alignment = [&](const Pose2& end) {
+    if (!align) return 0.0;
+    const double fx = end.x + config_.forward_point_distance * std::cos(end.yaw),
+                 fy = end.y + config_.forward_point_distance * std::sin(end.yaw);
+    double path_distance = std::hypot(fx - global_path[nearest].x, fy - global_path[nearest].y);
+    for (std::size_t k = nearest; k < local_goal; ++k)
+      path_distance = std::min(path_distance, distanceToSegment(fx, fy, global_path[k], global_path[k + 1]));
+    return config_.path_distance_bias * path_distance;
+  };
   const double still_clearance = dynamic ? walkerClearance(footprint, pose, {0.0, 0.0}, walkers) : 0.0;
   // Standing still is scored as the zero-length trajectory it is, occupancy included: without it,
   // beside a chair's inflation (indoor_corners) standing beat every move while a walker was in
@@ -428,6 +444,8 @@ Command TrajectoryRollout::compute(const costmap::CostmapGrid& costs, const cost
     stand_score = endPoseScore(pose) + config_.occdist_scale * std::max(0.0, stand_occupancy) + laneCost(pose);
   }
   bool walker_in_the_way = false;  // some valid sample passes a walker nearer than walker_comfort
+  double best_turn_score = std::numeric_limits<double>::infinity();  // turns in place, alignment included
+  Twist2 best_turn;
   for (int i = 0; i < config_.vx_samples; ++i) {
     const double speed = sample(v, i, config_.vx_samples);
     for (double turn : turns) {
@@ -436,25 +454,33 @@ Command TrajectoryRollout::compute(const costmap::CostmapGrid& costs, const cost
       Path trajectory = simulate(pose, {speed, turn});
       const double occupancy = trajectoryCost(costs, footprint, trajectory);
       if (occupancy < 0.0) continue;
-      // Clear of pacers (walkers seen to turn back) stopping where the sample ends, too: a sample
-      // that stays clear only by driving on crept into indoor_glass's pacer's lane while it was on
-      // the far side, and it walked into the robot on every pass. (Asked of every walker, this
-      // left so few samples that the robot evaded far more often, into table legs.)
       double clearance = dynamic ? walkerClearance(footprint, pose, {speed, turn}, walkers) : 0.0;
-      if (!pacers.empty() && clearance >= config_.walker_clearance)
-        clearance = std::min(clearance, walkerClearance(footprint, pose, {speed, turn}, pacers, true));
       if (!turning_back.empty() && clearance >= config_.walker_clearance)
         clearance = std::min(clearance, walkerClearance(footprint, pose, {speed, turn}, turning_back, false,
                                                         config_.walker_turn_back_time));
+      // Clear of pacers (walkers seen to turn back) over pacer_sim_time, stopping where the sample
+      // ends or driving on through (trajectory_rollout.h); this decides whether the sample may be
+      // driven, not its comfort: costed, the pacer 6 s ahead drew the robot aside 4 m before its
+      // lane, past indoor_glass's door leaf at 0.085 m. (Asked of every walker, the stopping
+      // check left so few samples that the robot evaded far more often, into table legs.)
+      double allowed = clearance;
+      if (!pacers.empty() && clearance >= config_.walker_clearance) {
+        const double stopping = walkerClearance(footprint, pose, {speed, turn}, pacers, true, config_.pacer_sim_time);
+        allowed = std::min(allowed, config_.pacer_sim_time > 0.0
+                                        ? std::max(stopping, walkerClearance(footprint, pose, {speed, turn}, pacers,
+                                                                             false, config_.pacer_sim_time))
+                                        : stopping);
+        if (!(config_.pacer_sim_time > 0.0)) clearance = allowed;  // as before pacer_sim_time: costed too
+      }
       if (dynamic) {
-        if (clearance < config_.walker_comfort) walker_in_the_way = true;
-        if (clearance < config_.walker_clearance) {
-          if (clearance > evade_clearance) {
-            evade_clearance = clearance;
+        if (allowed < config_.walker_comfort) walker_in_the_way = true;
+        if (allowed < config_.walker_clearance) {
+          if (allowed > evade_clearance) {
+            evade_clearance = allowed;
             evade.status = Command::Status::kEvading;
             evade.velocity = {speed, turn};
             evade.trajectory = trajectory;
-            evade.score = clearance;
+            evade.score = allowed;
           }
           continue;
         }
@@ -468,6 +494,10 @@ Command TrajectoryRollout::compute(const costmap::CostmapGrid& costs, const cost
         // in front of a walker coming head-on.
         if (walker_coming_near && turn * current_velocity.angular < 0.0 && std::abs(current_velocity.angular) > 0.05)
           score += config_.walker_distance_bias * 0.5;
+      }
+      if (std::abs(speed) < 1e-9 && score + alignment(end) < best_turn_score) {
+        best_turn_score = score + alignment(end);
+        best_turn = {speed, turn};
       }
       if (score < best_score) {
         best_score = score;
@@ -485,6 +515,22 @@ Command TrajectoryRollout::compute(const costmap::CostmapGrid& costs, const cost
     result.trajectory = {pose};
     result.score = stand_score;
     return result;
+  }
+  // Nothing better than a turn in place, for a walker: it turns only as far as brings the robot to
+  // face the path (alignment), and stands rather than turn away from it where standing is clear.
+  if (align && walker_in_the_way && result.status == Command::Status::kFollowing &&
+      std::abs(result.velocity.linear) < 1e-9) {
+    if (still_clearance >= config_.walker_clearance &&
+        endPoseScore(pose) + alignment(pose) + config_.occdist_scale * std::max(0.0, trajectoryCost(costs, footprint, {pose})) +
+                laneCost(pose) <= best_turn_score) {
+      result = Command{};
+      result.status = Command::Status::kYielding;
+      result.trajectory = {pose};
+      return result;
+    }
+    result.velocity = best_turn;
+    result.trajectory = simulate(pose, best_turn);
+    result.score = best_turn_score;
   }
   if (result.status == Command::Status::kNoValidTrajectory && evade.status == Command::Status::kEvading) {
     // Standing still would be walked into: a sample keeping more clearance than that beats it.

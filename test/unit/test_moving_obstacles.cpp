@@ -194,6 +194,9 @@ TEST(MovingObstacleTracker, ExpectsAStoppedWalkerToWalkBackAfterItsUsualStand) {
         EXPECT_LE(t + now.wait, 14.5) << "never expected to stand past when it sets off";
         if (t < 12.5) EXPECT_GT(t + now.wait, 12.5) << "expected to stand most of its 5 s, t " << t;
       }
+      // And as long at each of its turns, once it has stood once (its 5 s, less the fit's 1 s).
+      if (t < 7.2) EXPECT_EQ(now.turn_wait, 0.0) << "t " << t;
+      if (first_stand > 5.0 && t > 8.0) EXPECT_NEAR(now.turn_wait, 4.0, 0.3) << "t " << t;
     }
   }
 }
@@ -254,6 +257,24 @@ TEST(WalkerMotion, StandsOutItsWaitThenWalks) {
   stander.advance(2.0);  // to its far end at -2 and 0.5 m back
   EXPECT_NEAR(stander.position.x(), -1.5, 1e-9);
   EXPECT_GT(stander.velocity.x(), 0.0);
+}
+
+// A pacer seen to stand at its ends stands at the next one too: walking 1 m to its turn, standing
+// 2 s there, walking back.
+TEST(WalkerMotion, StandsAtItsTurnsAsLongAsItStoodBefore) {
+  WalkerMotion pacer{{0, 0}, {1, 0}, {{1.0, 0.0}, {-1.0, 0.0}}, 0.0, 2.0};
+  pacer.advance(2.0);  // 1 s to the turn, 1 s of its 2 s stand
+  EXPECT_NEAR(pacer.position.x(), 1.0, 1e-9);
+  EXPECT_LT(pacer.velocity.x(), 0.0);
+  EXPECT_NEAR(pacer.wait, 1.0, 1e-9);
+  pacer.advance(1.5);  // the stand's last 1 s, then 0.5 m back
+  EXPECT_NEAR(pacer.position.x(), 0.5, 1e-9);
+  pacer.advance(2.0);  // to the other end (1.5 m), and 0.5 s of standing there
+  EXPECT_NEAR(pacer.position.x(), -1.0, 1e-9);
+  EXPECT_NEAR(pacer.wait, 1.5, 1e-9);
+  WalkerMotion brisk{{0, 0}, {1, 0}, {{1.0, 0.0}, {-1.0, 0.0}}};  // none seen: straight back
+  brisk.advance(2.0);
+  EXPECT_NEAR(brisk.position.x(), 0.0, 1e-9);
 }
 
 TEST(WalkerMotion, TurnsBackOnlyAtItsTurns) {

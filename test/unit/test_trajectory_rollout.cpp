@@ -627,16 +627,44 @@ TEST(TrajectoryRollout, DoesNotDriveIntoAPacingWalker) {
 // back in the robot's way in 2.9 s. Driving on at full speed the robot would be through by then;
 // but the next period may stop it, and stopped in the lane it is walked into. So it may only go
 // where it could also wait (without that rule it drives into the lane at 0.5 m/s).
+// With pacer_sim_time it may also go where it would be through the lane, driving on, before the
+// pacer could be back: a sample that does so stays one that does in the periods after.
 TEST(TrajectoryRollout, DoesNotCreepIntoAPacersLane) {
   CostmapGrid g(300, 120, kRes, -3.0, -3.0, cv::FREE_SPACE);
   addObstacle(g, [](double, double y) { return std::abs(y) >= 2.9; });
   const Path path = polyline({{0, 0}, {6, 0}});
-  TrajectoryRollout rollout;
   const MovingDisc pacer{3.0, 2.2, 0.0, 0.8, 0.25, {{3.0, -0.9}, {3.0, 2.5}}};
-  const Command cmd = rollout.compute(g, jackalFootprint(), {2.4, 0.0, 0.0}, {0.0, 0.0}, path, {pacer});
+  const Pose2 pose{2.4, 0.0, 0.0};
+  TrajectoryRolloutConfig stopping_only;
+  stopping_only.pacer_sim_time = 0.0;
+  const Command stops = TrajectoryRollout(stopping_only).compute(g, jackalFootprint(), pose, {0.0, 0.0}, path, {pacer});
+  ASSERT_FALSE(stops.trajectory.empty());
+  EXPECT_LT(stops.trajectory.back().x + 0.21, 3.0 - 0.25) << stops.velocity.linear << " m/s ends in the lane";
+  TrajectoryRollout rollout;
+  const Command cmd = rollout.compute(g, jackalFootprint(), pose, {0.0, 0.0}, path, {pacer});
   ASSERT_FALSE(cmd.trajectory.empty());
-  EXPECT_LT(cmd.trajectory.back().x + 0.254, 3.0 - 0.25) << cmd.velocity.linear << " m/s ends in the lane";
+  const bool short_of_the_lane = cmd.trajectory.back().x + 0.21 < 3.0 - 0.25;
+  const double through = rollout.walkerClearance(jackalFootprint(), pose, cmd.velocity, {pacer}, false, 6.0);
+  EXPECT_TRUE(short_of_the_lane || through >= rollout.config().walker_clearance)
+      << cmd.velocity.linear << " m/s ends in the lane and, driven on, comes within " << through << " m of the pacer";
+  // Creeping (the slowest move ahead) into the lane is neither.
+  const double creep = rollout.walkerClearance(jackalFootprint(), pose, {0.5 / 7, 0.0}, {pacer}, false, 6.0);
+  EXPECT_LT(creep, rollout.config().walker_clearance);
 }
+
+// indoor_glass's pacer at x = 3 m, t s into its beat: its y, its velocity (vy; while it stands,
+// the way it will set off) and the s it will stand yet (left; 0 while walking). From y = -0.9 it
+// walks 2.25 s at 0.8 m/s to 0.9, stands 5 s, walks back and stands 5 s.
+namespace {
+double glassPacerY(double t, double* vy, double* left) {
+  const double u = std::fmod(t, 14.5);
+  *left = 0.0;
+  if (u < 2.25) return *vy = 0.8, -0.9 + 0.8 * u;
+  if (u < 7.25) return *vy = -0.8, *left = 7.25 - u, 0.9;
+  if (u < 9.5) return *vy = -0.8, 0.9 - 0.8 * (u - 7.25);
+  return *vy = 0.8, *left = 14.5 - u, -0.9;
+}
+}  // namespace
 
 // indoor_glass's pacer as it is now: across the corridor at x = 3 m, 2.25 s walking and 5 s
 // standing at each end. Told how long it will stand yet (the tracker learns it from its earlier
@@ -647,16 +675,7 @@ TEST(TrajectoryRollout, CrossesAPacersWayWhileItStands) {
   addObstacle(g, [](double, double y) { return std::abs(y) >= 1.4; });
   const Path path = polyline({{0, 0}, {5, 0}});
   const std::vector<Eigen::Vector2d> ends = {{3.0, -0.9}, {3.0, 0.9}};
-  // Its truth at t s: y, velocity, and s left standing (0 while walking).
-  auto truth = [](double t, double* vy, double* left) {
-    const double u = std::fmod(t, 14.5);
-    *left = 0.0;
-    if (u < 2.25) return *vy = 0.8, -0.9 + 0.8 * u;
-    if (u < 7.25) return *vy = -0.8, *left = 7.25 - u, 0.9;
-    if (u < 9.5) return *vy = -0.8, 0.9 - 0.8 * (u - 7.25);
-    return *vy = 0.8, *left = 14.5 - u, -0.9;
-  };
-  for (bool learnt : {true, false}) {
+    for (bool learnt : {true, false}) {
     TrajectoryRollout rollout;
     Pose2 pose{0, 0, 0};
     Twist2 velocity;
@@ -664,12 +683,12 @@ TEST(TrajectoryRollout, CrossesAPacersWayWhileItStands) {
     for (int step = 0; step < 400 && !rollout.goalReached(pose, path.back()); ++step) {
       const double t = 0.1 * step;
       double vy, left;
-      const double y = truth(t, &vy, &left);
+      const double y = glassPacerY(t, &vy, &left);
       MovingDisc pacer{3.0, y, 0.0, vy, 0.25, ends};
       pacer.wait = learnt ? std::max(0.0, left - 1.0) : 0.0;
       velocity = rollout.compute(g, jackalFootprint(), pose, velocity, path, {pacer}).velocity;
       pose = drive(pose, velocity, 0.1);
-      const double y_next = truth(t + 0.1, &vy, &left);
+      const double y_next = glassPacerY(t + 0.1, &vy, &left);
       least = std::min(least, gap(jackalFootprint(), pose, 3.0, y_next, 0.25));
     }
     EXPECT_GT(least, 0.1) << (learnt ? "learnt" : "unknown") << ": the pacer came within " << least << " m";
@@ -733,14 +752,6 @@ TEST(TrajectoryRollout, WaitsClearOfAPacersLaneWheneverItArrives) {
   addObstacle(g, [](double, double y) { return std::abs(y) >= 1.4; });
   const Path path = polyline({{0, 0}, {5, 0}});
   const std::vector<Eigen::Vector2d> ends = {{3.0, -0.9}, {3.0, 0.9}};
-  auto truth = [](double t, double* vy, double* left) {  // as CrossesAPacersWayWhileItStands
-    const double u = std::fmod(t, 14.5);
-    *left = 0.0;
-    if (u < 2.25) return *vy = 0.8, -0.9 + 0.8 * u;
-    if (u < 7.25) return *vy = -0.8, *left = 7.25 - u, 0.9;
-    if (u < 9.5) return *vy = -0.8, 0.9 - 0.8 * (u - 7.25);
-    return *vy = 0.8, *left = 14.5 - u, -0.9;
-  };
   double worst = 1e9, worst_phase = 0.0;
   int crossed = 0, runs = 0;
   for (double phase = 0.0; phase < 14.5; phase += 0.5) {
@@ -751,12 +762,12 @@ TEST(TrajectoryRollout, WaitsClearOfAPacersLaneWheneverItArrives) {
     for (int step = 0; step < 500 && !rollout.goalReached(pose, path.back()); ++step) {
       const double t = phase + 0.1 * step;
       double vy, left;
-      const double y = truth(t, &vy, &left);
+      const double y = glassPacerY(t, &vy, &left);
       MovingDisc pacer{3.0, y, 0.0, vy, 0.25, ends};
       pacer.wait = std::max(0.0, left - 1.0);
       velocity = rollout.compute(g, jackalFootprint(), pose, velocity, path, {pacer}).velocity;
       pose = drive(pose, velocity, 0.1);
-      least = std::min(least, gap(jackalFootprint(), pose, 3.0, truth(t + 0.1, &vy, &left), 0.25));
+      least = std::min(least, gap(jackalFootprint(), pose, 3.0, glassPacerY(t + 0.1, &vy, &left), 0.25));
     }
     ++runs;
     if (pose.x > 4.5) ++crossed;
@@ -932,4 +943,53 @@ TEST(TrajectoryRollout, CrossesTheWakeOfAWalkerThatCannotBeBackInTime) {
   const Command wait = rollout.compute(g, jackalFootprint(), {1.8, 0.0, 0.0}, {0.5, 0.0}, path, {near});
   ASSERT_FALSE(wait.trajectory.empty());
   EXPECT_LT(wait.trajectory.back().x + 0.21, 3.0 - 0.25) << wait.velocity.linear << " m/s ends in the walker's lane";
+}
+
+// indoor_glass with the shipped planner.yaml and footprint (its padding kept from walkers too,
+// walker_clearance 0.45 m): the pacer of CrossesAPacersWayWhileItStands, as the tracker tells it:
+// for a stand's first second still walking (the fit lags), then its stand less 0.5 s, and, once
+// seen to stand, standing its shortest stand less the fit's 1 s at each turn. Arriving at any
+// phase, the robot crosses within 35 s and is never near it. Before pacer_sim_time and the stands
+// at turns (both off) it crossed from few phases: the gaps were too short to cross from where it
+// could wait.
+TEST(TrajectoryRollout, CrossesAPacersBeatWithTheShippedFootprint) {
+  CostmapGrid g(300, 120, kRes, -3.0, -3.0, cv::FREE_SPACE);
+  addObstacle(g, [](double, double y) { return std::abs(y) >= 1.4; }, 0.215);
+  const Path path = polyline({{0, 0}, {5, 0}});
+  const std::vector<Eigen::Vector2d> ends = {{3.0, -0.9}, {3.0, 0.9}};
+  const Polygon body = cv::parseFootprint("[[-0.254, -0.215], [-0.254, 0.215], [0.254, 0.215], [0.254, -0.215]]");
+  const Polygon padded = cv::padFootprint(body, 0.1);
+  auto run = [&](bool new_rules, double* worst) {
+    TrajectoryRolloutConfig c;  // planner.yaml's
+    c.walker_clearance = 0.45, c.walker_comfort = 0.95, c.xy_goal_tolerance = 0.1;
+    if (!new_rules) c.pacer_sim_time = 0.0;
+    int crossed = 0;
+    double seconds = 0.0;
+    for (double phase = 0.0; phase < 14.5; phase += 2.0) {
+      TrajectoryRollout rollout(c);
+      Pose2 pose{0, 0, 0};
+      Twist2 velocity;
+      int step = 0;
+      for (; step < 350 && !rollout.goalReached(pose, path.back()); ++step) {
+        const double t = phase + 0.1 * step;
+        double vy, left;
+        const double y = glassPacerY(t, &vy, &left);
+        MovingDisc pacer{3.0, y, 0.0, vy, 0.25, ends};
+        pacer.wait = left > 4.0 ? 0.0 : std::max(0.0, left - 0.5);
+        pacer.turn_wait = new_rules ? 4.0 : 0.0;
+        velocity = rollout.computePreferringPadding(g, padded, body, pose, velocity, path, {pacer}).velocity;
+        pose = drive(pose, velocity, 0.1);
+        *worst = std::min(*worst, gap(body, pose, 3.0, glassPacerY(t + 0.1, &vy, &left), 0.25));
+      }
+      if (pose.x > 4.5) ++crossed, seconds += 0.1 * step;
+    }
+    std::printf("%s: crossed from %d of 8 phases (%.1f s on average), least gap %.3f m\n",
+                new_rules ? "pacer_sim_time 6 s, stands at turns" : "stopping only, no stands at turns", crossed,
+                crossed ? seconds / crossed : 0.0, *worst);
+    return crossed;
+  };
+  double worst = 1e9, old_worst = 1e9;
+  EXPECT_EQ(run(true, &worst), 8) << "it crossed within 35 s from every phase";
+  EXPECT_GT(worst, 0.3) << "the pacer came within " << worst << " m";
+  EXPECT_LT(run(false, &old_worst), 8) << "before, it could not (the test can fail)";
 }

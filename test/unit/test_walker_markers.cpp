@@ -21,6 +21,7 @@ MovingDisc disc(double x, double y, double vx, double vy, double radius, double 
 TEST(WalkerMarkers, WhatTheCostmapSaysIsWhatThePlannerReads) {
   MovingDisc pacer = disc(22.0, 0.9, 0.0, -0.8, 0.22, 3.5);
   pacer.turns = {{22.0, -0.9}, {22.0, 0.9}};
+  pacer.turn_wait = 4.0;
   const MovingDisc walker = disc(-1.5, 2.0, 1.2, 0.1, 0.3);
   const ros::Time stamp(41.25);
   const auto msg = encodeWalkers({{7, pacer}, {8, walker}}, "odom", stamp);
@@ -34,6 +35,7 @@ TEST(WalkerMarkers, WhatTheCostmapSaysIsWhatThePlannerReads) {
   EXPECT_NEAR(a.vy, -0.8, 1e-9);
   EXPECT_NEAR(a.radius, 0.22, 1e-9);
   EXPECT_NEAR(a.wait, 3.5, 0.005);  // said to 10 ms
+  EXPECT_NEAR(a.turn_wait, 4.0, 0.005);
   ASSERT_EQ(a.turns.size(), 2u);
   EXPECT_NEAR(a.turns[0].y(), -0.9, 1e-9);
   // The other walker gets neither the pacer's turns nor its wait.
@@ -41,6 +43,7 @@ TEST(WalkerMarkers, WhatTheCostmapSaysIsWhatThePlannerReads) {
   EXPECT_NEAR(b.vx, 1.2, 1e-9);
   EXPECT_NEAR(b.radius, 0.3, 1e-9);
   EXPECT_EQ(b.wait, 0.0);
+  EXPECT_EQ(b.turn_wait, 0.0);
   EXPECT_TRUE(b.turns.empty());
 }
 
@@ -60,10 +63,13 @@ TEST(WalkerMarkers, MarkersInAnotherFrameAreIgnoredAndNamed) {
 }
 
 TEST(WalkerMarkers, MalformedMarkersAreNotWalkersOrWaits) {
-  auto msg = encodeWalkers({{1, disc(1, 1, 0.5, 0, 0.25, 2.0)}, {2, disc(3, 1, 0.5, 0, 0.25, 2.0)},
-                            {3, disc(5, 1, 0.5, 0, 0.25, 2.0)}},
-                           "odom", ros::Time(1));
+  std::vector<std::pair<int, MovingDisc>> three = {
+      {1, disc(1, 1, 0.5, 0, 0.25, 2.0)}, {2, disc(3, 1, 0.5, 0, 0.25, 2.0)}, {3, disc(5, 1, 0.5, 0, 0.25, 2.0)}};
+  for (auto& w : three) w.second.turn_wait = 2.0;
+  auto msg = encodeWalkers(three, "odom", ros::Time(1));
   for (auto& m : msg->markers) {
+    if (m.ns == "walker_turn_wait" && m.id == 1) m.text = "stands 2.00 s at walls";
+    if (m.ns == "walker_turn_wait" && m.id == 2) m.text = "stands -2.00 s at turns";
     if (m.ns != "walker_wait") continue;
     if (m.id == 1) m.text = "waits soon";
     if (m.id == 2) m.text = "waits -1.00 s";
@@ -80,4 +86,5 @@ TEST(WalkerMarkers, MalformedMarkersAreNotWalkersOrWaits) {
   const auto in = decodeWalkers(*msg, "odom");
   ASSERT_EQ(in.walkers.size(), 3u);
   for (const auto& w : in.walkers) EXPECT_EQ(w.wait, 0.0) << w.x;
+  for (const auto& w : in.walkers) EXPECT_EQ(w.turn_wait, w.x == 5.0 ? 2.0 : 0.0) << w.x;
 }

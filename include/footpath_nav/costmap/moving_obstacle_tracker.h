@@ -41,6 +41,9 @@ struct MovingObstacle {
   // s it stands where it is before setting off at `velocity`: a walker that stopped, seen before
   // to stand that long (walker_motion.h waits it out); 0 otherwise.
   double wait = 0.0;
+  // s it is expected to stand at each of its turns: its shortest stand so far less a fit window,
+  // as `wait`; 0 before it is seen to stand.
+  double turn_wait = 0.0;
 };
 
 class MovingObstacleTracker {

@@ -24,9 +24,13 @@ struct WalkerMotion {
   Eigen::Vector2d velocity = Eigen::Vector2d::Zero();
   std::vector<Eigen::Vector2d> turns;
   double wait = 0.0;  // s it stands before setting off (a stopped walker, moving_obstacle_tracker.h)
+  // s it stands at each turn it reaches before walking back: a pacer seen to stand at its ends
+  // (indoor_glass's stands 5 s at each wall). Taken to turn straight back, it left the robot too
+  // little time to cross behind it, and none to cross in the stand itself from where it waited.
+  double turn_wait = 0.0;
 
   // Moves on dt s (dt >= 0): stands out its wait, then walks, turning back at each turn it
-  // reaches on the way.
+  // reaches on the way (and standing turn_wait there).
   void advance(double dt);
   // Adds the turn at the wall ahead (wallAhead, below) unless a known turn comes first within
   // `reach`: a walker not yet seen to turn is predicted to turn back at the wall it walks at.

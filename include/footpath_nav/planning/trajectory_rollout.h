@@ -27,6 +27,7 @@ struct MovingDisc {
   double x = 0.0, y = 0.0, vx = 0.0, vy = 0.0, radius = 0.25;
   std::vector<Eigen::Vector2d> turns;  // where it turned back before (costmap/walker_motion.h)
   double wait = 0.0;                   // s it stands before setting off at (vx, vy)
+  double turn_wait = 0.0;              // s it stands at each of its turns (walker_motion.h)
 };
 
 // base_local_planner's parameter names. Limits after jackal_navigation's
@@ -54,6 +55,14 @@ struct TrajectoryRolloutConfig {
   double path_distance_bias = 32.0;
   double goal_distance_bias = 24.0;
   double occdist_scale = 0.02;
+  // Standing still and turns in place end where the robot stands, so the biases above scored
+  // them alike, and beside indoor_glass's pacer, with every forward sample dropped, the robot
+  // turned this way and that on ties through the stands it should have crossed in. They are
+  // also charged path_distance_bias * (m from the path of the point forward_point_distance ahead
+  // of where they leave the robot facing): dwa_local_planner's alignment cost, for them alone
+  // (for every sample it halved the room the walker biases make). Off within that distance of the
+  // goal, as in dwa_local_planner. 0 disables.
+  double forward_point_distance = 0.325;  // m (dwa_local_planner's default)
   double xy_goal_tolerance = 0.25;        // m (Jackal)
   double yaw_goal_tolerance = M_PI;       // rad; pi (the default) or more = any yaw
   double rotate_to_path_angle = M_PI / 3; // turn in place while the path's heading is this far off
@@ -87,6 +96,17 @@ struct TrajectoryRolloutConfig {
   // dynamic_sim_time, the robot waited out 30 s of outdoor_materials' pacer, whose ends lie beyond
   // the tracker's reach (so each leg looked like one that might turn back). 0 disables.
   double walker_turn_back_time = 1.5;     // s
+  // Pacers (walkers seen to turn back, whose beat the robot must cross): a sample is held against
+  // them for pacer_sim_time, and kept if either the robot stopping where it ends or it driving on
+  // through stays walker_clearance clear that long. Stopping alone, over dynamic_sim_time, let
+  // the robot only creep to a lane and start across it where it could also stop: in the middle it
+  // could do neither, and with the shipped footprint and clearance it crossed indoor_glass's
+  // corridor in 5 of 15 arrivals (the gtest CrossesAPacersBeatWithTheShippedFootprint). A sample
+  // that drives through stays one that does, so the robot, once across the lane's edge, keeps
+  // going. This decides whether a sample may be driven, not its comfort (costed, the pacer 6 s
+  // ahead drew the robot aside 4 m short of its lane, past indoor_glass's door leaf at 0.085 m).
+  // 0: stopping only, over dynamic_sim_time, costed too (the rule before).
+  double pacer_sim_time = 6.0;            // s
 };
 
 struct Command {

@@ -3,7 +3,9 @@
 // - ARROW, ns moving_obstacles, from where it is to where it will be in 1 s; scale.x its diameter;
 // - SPHERE_LIST, ns walker_turns, same id: where it turned back before (a pacer's ends) or will
 //   turn (a wall ahead on its way, costmap/walker_motion.h);
-// - TEXT_VIEW_FACING "waits T s", ns walker_wait, same id: the s it is expected to stand yet.
+// - TEXT_VIEW_FACING "waits T s", ns walker_wait, same id: the s it is expected to stand yet;
+// - TEXT_VIEW_FACING "stands T s at turns", ns walker_turn_wait, same id: the s it is expected to
+//   stand at each turn (a pacer seen to stand at its ends).
 // A DELETEALL first clears the last array's markers in rviz.
 #pragma once
 
