@@ -257,6 +257,7 @@ class CostmapTest(unittest.TestCase):
         # indoor_glass's pacer now: across 2.5 m ahead, 2 s walking (0.8 m/s) and 4 s standing at
         # each end. After its first stand, its next stands come with a walker_wait marker (same id
         # as its arrow, "waits T s") counting down the 4 s it stood before, less the fit's 1 s.
+        # Once seen to stand, it also comes with a walker_turn_wait marker ("stands T s at turns").
         # Three stands, so that a track lost once (unseen for track_timeout, 0.6 s of scans: a
         # fresh-clone CI once had no marker in the second stand) still shows it in the third.
         self.publish_without_walker(1.0)  # any earlier track times out
@@ -271,7 +272,7 @@ class CostmapTest(unittest.TestCase):
                 return 0.8 - 0.8 * (u - 6.0)
             return -0.8
         t0 = rospy.Time.now()
-        waits, arrows_seen = [], {}
+        waits, turn_waits, arrows_seen = [], [], {}
         while (rospy.Time.now() - t0).to_sec() < 18.0:  # stands 2-6, 8-12 and 14-18 s
             stamp = rospy.Time.now()
             self.cloud_pub.publish(velodyne_cloud(stamp, walker=(2.5, pacer_y(stamp))))
@@ -289,6 +290,10 @@ class CostmapTest(unittest.TestCase):
                         self.assertEqual(m.type, Marker.TEXT_VIEW_FACING)
                         self.assertIn(m.id, arrows, 'the same id as its arrow')
                         waits.append(((m.header.stamp - t0).to_sec(), float(m.text.split()[1])))
+                    if m.ns == 'walker_turn_wait':  # "stands T s at turns": it will stand at its ends too
+                        self.assertEqual(m.type, Marker.TEXT_VIEW_FACING)
+                        self.assertIn(m.id, arrows, 'the same id as its arrow')
+                        turn_waits.append(((m.header.stamp - t0).to_sec(), float(m.text.split()[1])))
         tracks = ', '.join('id %d %.1f-%.1f s' % (a, f, l) for a, (f, l) in sorted(arrows_seen.items()))
         self.assertTrue(waits, 'no walker_wait marker in its second or third stand; arrows seen: ' + tracks)
         ends = {}
@@ -299,6 +304,10 @@ class CostmapTest(unittest.TestCase):
             ends[end] = max(ends.get(end, 0.0), t + w)
         for end, latest in ends.items():
             self.assertGreater(latest, end - 2.0, 'expected to stand most of its 4 s (stand ending %.0f s)' % end)
+        self.assertTrue(turn_waits, 'no walker_turn_wait marker after its first stand; arrows seen: ' + tracks)
+        for t, w in turn_waits:
+            self.assertGreater(t, 6.0, 'none before its first stand ended')
+            self.assertLess(abs(w - 3.0), 0.6, 'its 4 s stands, less the fit 1 s, at each end (at %.1f s: %.2f s)' % (t, w))
 
 if __name__ == '__main__':
     rostest.rosrun('footpath_nav', 'costmap_' + MODE, CostmapTest)
