@@ -39,11 +39,11 @@ TrajectoryPlannerROS:         # Jackal limits; rotation capped so the camera's v
   # A walker's disc is its body: the tracker infers the far side the LiDAR does not see. Before
   # it did, the disc was centred on the near side's points, ~0.14 m short and ~0.1 m too wide,
   # which padded these two by 0.1-0.24 m; they were raised by 0.15 m to keep that margin. Both
-  # are measured from the padded footprint: when footprint_padding went 0.1 -> 0.15 they went
-  # down by 0.05 m, the same gap to the body (kept at 0.45 / 0.95, indoor_corners with its
-  # walker failed in 3 of 3 seeds, standing or wedged by the chairs; at 0.40 / 0.90, 3 of 3 pass).
-  walker_clearance: 0.40      # m, from the padded footprint (0.55 from the body's sides)
-  walker_comfort: 0.90        # m, likewise
+  # are measured from the padded footprint (footprint_padding 0.1): change them with it (with
+  # padding 0.15 and these, indoor_corners' walker was failed 3 of 3, the robot standing or
+  # wedged among the chairs; 0.40 / 0.90 there, the same gap to the body, passed 3 of 3).
+  walker_clearance: 0.45      # m, from the padded footprint (0.55 from the body's sides)
+  walker_comfort: 0.95        # m, likewise
   walker_lane_bias: 48.0      # following a walker: out of its lane (it may turn back unforeseen)
   walker_lane_range: 5.0
   # A walker walking away across the robot's way, no turn known ahead, may turn back now: samples
