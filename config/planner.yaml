@@ -40,8 +40,8 @@ TrajectoryPlannerROS:         # Jackal limits; rotation capped so the camera's v
   # it did, the disc was centred on the near side's points, ~0.14 m short and ~0.1 m too wide,
   # which padded these two by 0.1-0.24 m; they were raised by 0.15 m to keep that margin. Both
   # are measured from the padded footprint (footprint_padding 0.1): change them with it (with
-  # padding 0.15 and these, indoor_corners' walker was failed 3 of 3, the robot standing or
-  # wedged among the chairs; 0.40 / 0.90 there, the same gap to the body, passed 3 of 3).
+  # padding 0.15 and these, indoor_corners with its walker failed 3 of 3, the robot standing or
+  # wedged among the chairs; 0.40 / 0.90 there, the same gap to the body, passed 6 of 6).
   walker_clearance: 0.45      # m, from the padded footprint (0.55 from the body's sides)
   walker_comfort: 0.95        # m, likewise
   walker_lane_bias: 48.0      # following a walker: out of its lane (it may turn back unforeseen)
