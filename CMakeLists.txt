@@ -138,6 +138,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_planning test/unit/test_global_planner.cpp test/unit/test_trajectory_rollout.cpp
     test/unit/test_navigation_supervisor.cpp test/unit/test_navigation_loop.cpp)
   target_link_libraries(test_planning gtest_main footpath_nav_planning)
+  target_compile_definitions(test_planning PRIVATE ${TEST_DATA_DEFS})  # the shipped config/*.yaml
 
   catkin_add_gtest(test_ros_adapters test/unit/test_point_cloud2_view.cpp test/unit/test_observations.cpp
     test/unit/test_walker_markers.cpp)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -945,8 +946,19 @@ TEST(TrajectoryRollout, CrossesTheWakeOfAWalkerThatCannotBeBackInTime) {
   EXPECT_LT(wait.trajectory.back().x + 0.21, 3.0 - 0.25) << wait.velocity.linear << " m/s ends in the walker's lane";
 }
 
-// indoor_glass with the shipped planner.yaml and footprint.yaml (walker_clearance 0.45 m from
-// its 0.1 m padded footprint, 0.55 m from the body's sides): the pacer of CrossesAPacersWayWhileItStands, as the tracker tells it:
+// A number the shipped config/NAME.yaml gives KEY (the first "KEY: value" line), so that a test
+// of the shipped values follows them when they change.
+static double shippedValue(const std::string& name, const std::string& key) {
+  std::ifstream in(std::string(FOOTPATH_NAV_SOURCE_DIR) + "/config/" + name + ".yaml");
+  for (std::string line; std::getline(in, line);) {
+    const auto at = line.find(key + ":");
+    if (at != std::string::npos && line.find_first_not_of(' ') == at) return std::stod(line.substr(at + key.size() + 1));
+  }
+  throw std::runtime_error("config/" + name + ".yaml has no " + key);
+}
+
+// indoor_glass with the shipped planner.yaml and footprint.yaml (walker_clearance from the padded
+// footprint; read from the files): the pacer of CrossesAPacersWayWhileItStands, as the tracker tells it:
 // for a stand's first second still walking (the fit lags), then its stand less 0.5 s, and, once
 // seen to stand, standing its shortest stand less the fit's 1 s at each turn. Arriving at any
 // phase, the robot crosses within 35 s and is never near it. Before pacer_sim_time and the stands
@@ -954,14 +966,17 @@ TEST(TrajectoryRollout, CrossesTheWakeOfAWalkerThatCannotBeBackInTime) {
 // could wait.
 TEST(TrajectoryRollout, CrossesAPacersBeatWithTheShippedFootprint) {
   CostmapGrid g(300, 120, kRes, -3.0, -3.0, cv::FREE_SPACE);
-  addObstacle(g, [](double, double y) { return std::abs(y) >= 1.4; }, 0.315);
+  const Polygon body = cv::parseFootprint("[[-0.254, -0.215], [-0.254, 0.215], [0.254, 0.215], [0.254, -0.215]]");
+  const Polygon padded = cv::padFootprint(body, shippedValue("footprint", "footprint_padding"));
+  addObstacle(g, [](double, double y) { return std::abs(y) >= 1.4; }, cv::inscribedRadius(padded));
   const Path path = polyline({{0, 0}, {5, 0}});
   const std::vector<Eigen::Vector2d> ends = {{3.0, -0.9}, {3.0, 0.9}};
-  const Polygon body = cv::parseFootprint("[[-0.254, -0.215], [-0.254, 0.215], [0.254, 0.215], [0.254, -0.215]]");
-  const Polygon padded = cv::padFootprint(body, 0.1);  // footprint.yaml's footprint_padding
   auto run = [&](bool new_rules, double* worst) {
     TrajectoryRolloutConfig c;  // planner.yaml's
-    c.walker_clearance = 0.45, c.walker_comfort = 0.95, c.xy_goal_tolerance = 0.1;
+    c.walker_clearance = shippedValue("planner", "walker_clearance");
+    c.walker_comfort = shippedValue("planner", "walker_comfort");
+    c.xy_goal_tolerance = shippedValue("planner", "xy_goal_tolerance");
+    c.pacer_sim_time = shippedValue("planner", "pacer_sim_time");
     if (!new_rules) c.pacer_sim_time = 0.0;
     int crossed = 0;
     double seconds = 0.0;
