@@ -9,7 +9,7 @@ import pytest
 from script_module import load_script
 
 from conftest import ROOT
-from navigation_tools.tables import cell, least_pedestrian_gap, mean_sd, tables_markdown, write_csv
+from navigation_tools.tables import cell, least_glass_gap, least_pedestrian_gap, mean_sd, tables_markdown, write_csv
 from navigation_tools.trial import result_line
 
 
@@ -48,6 +48,19 @@ def test_tables_split_outdoor_and_indoor_rows_per_mode_and_pedestrians(tmp_path)
     write_csv(rs, str(tmp_path / "t.csv"))
     lines = (tmp_path / "t.csv").read_text().splitlines()
     assert lines[0].startswith("world,mode,pedestrians,seed,success") and len(lines) == 5
+
+
+def test_least_glass_gap_from_the_track():
+    # indoor_glass's door leaf stands at x = 18 from y = -1.35 to its free end at 0.15 (2 cm thick).
+    # The robot (0.508 x 0.430 m) at (17.5, 0.5) facing +x: the end is 0.246 m ahead of its front
+    # and 0.135 m right of its side, a gap of hypot(0.246, 0.135) - 0.01.
+    track = [[0.0, 17.5, 0.5, 0.0, False, []]]
+    assert least_glass_gap(dict(world="indoor_glass", track=track)) == pytest.approx(0.2706, abs=2e-3)
+    track.append([0.1, 17.9, 0.55, 0.0, False, []])  # beside the end: 0.55 - 0.215 - 0.15 - 0.01
+    assert least_glass_gap(dict(world="indoor_glass", track=track)) == pytest.approx(0.175, abs=2e-3)
+    track.append([0.2, 17.8, 0.0, 0.0, False, []])  # its front through the leaf
+    assert least_glass_gap(dict(world="indoor_glass", track=track)) == 0.0
+    assert least_glass_gap(dict(world="outdoor_grass", track=track)) is None
 
 
 def test_least_pedestrian_gap_from_the_track():
