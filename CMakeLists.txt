@@ -149,7 +149,7 @@ if(CATKIN_ENABLE_TESTING)
     test/rostest/test_bad_input.py test/rostest/test_costmap.py test/rostest/test_planner.py test/rostest/test_unload.py
     test/rostest/test_footpath_nav_launch.py test/rostest/test_move_base_config.py
     test/rostest/test_nav_bad_config.py test/rostest/test_sim_topics.py test/rostest/test_time_jump.py test/rostest/test_closed_loop.py
-    test/rostest/test_sim_bag_costmap.py test/rostest/test_shipped_models.py test/rostest/test_glass_door.py
+    test/rostest/test_sim_bag_costmap.py test/rostest/test_shipped_models.py test/rostest/test_glass_door.py test/rostest/test_seam_bridge.py
     test/rostest/fake_jackal.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   add_rostest(test/rostest/perception_chain.test)
   add_rostest(test/rostest/perception_nodes.test)
@@ -170,6 +170,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/rostest/shipped_models.test ARGS bag:=indoor_glass environment:=indoor)
   add_rostest(test/rostest/glass_door.test)
   add_rostest(test/rostest/glass_door.test ARGS mode:=lidar_only)
+  add_rostest(test/rostest/seam_bridge.test)
   add_rostest(test/rostest/closed_loop.test)
   add_rostest(test/rostest/closed_loop_lidar_only.test)
 endif()

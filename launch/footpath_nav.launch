@@ -37,6 +37,7 @@
   <!-- navigation -->
   <arg name="velodyne_points" default="/velodyne_points" doc="Jackal: /mid/points"/>
   <arg name="velodyne_as_scan" default="false"/>
+  <arg name="bridge_ground_seams" default="true" doc="narrow background seams on the ground between footpath are footpath"/>
   <arg name="odom" default="/odom" doc="Jackal: /jackal_velocity_controller/odom or /odometry/filtered"/>
   <arg name="cmd_vel" default="/cmd_vel"/>
 
@@ -65,6 +66,7 @@
     <arg name="image" value="$(arg image)"/>
     <arg name="points" value="$(arg points)"/>
     <arg name="camera_info" value="$(arg camera_info)"/>
+    <arg name="bridge_ground_seams" value="$(arg bridge_ground_seams)"/>
   </include>
 
   <include file="$(find footpath_nav)/launch/navigation.launch">

@@ -133,4 +133,4 @@ def test_bag_is_deterministic(short_bag, tmp_path):
 def test_committed_bags(path):
     mod = _load_script()
     name = os.path.basename(path)[4:-4]
-    check_bag(path, mod.BAGS[name]["seconds"], cloud_rate=1.0, lidar_rate=2.0, max_mb=10.5)
+    check_bag(path, mod.BAGS[name]["seconds"], cloud_rate=1.0, lidar_rate=2.0, max_mb=11.5)

@@ -3,12 +3,15 @@
 // took for background in outdoor_materials (gravel meeting asphalt), and the robot stood before
 // the band of lethal cells across the path until an operator moved it on (session 11).
 //
-// Only what cannot be an obstacle is bridged: every point of the band has depth and lies within
-// `tolerance` of the ground plane (a kerb, a step or anything standing up fails), and the band
-// spans at most `max_depth` of ground from its nearest point to its farthest (a strip of lawn
-// across the path is wider), and the patch of such pixels is at least `min_width` wide across
-// the view (a seam crosses the path; the tip of a lawn inside a bend, seen between the path's two
-// arms, is narrow). Pixels without depth are never bridged (glass, ground_ray_fill.h).
+// Only what cannot be an obstacle is bridged: every point of the band with depth lies within
+// `tolerance` of the ground plane (a kerb, a step or anything standing up fails), at most a
+// quarter of its pixels (one, in a band of up to seven rows) lack depth (the camera's dropouts;
+// a glass pane's foot, mostly without depth, fails: ground_ray_fill.h), the band spans at most
+// `max_depth` of ground from its nearest point to its farthest (a strip of lawn across the path
+// is wider), and the patch of such pixels is at least `min_width` wide across the view or
+// reaches both sides of the image (a seam crosses the path; the tip of a lawn inside a bend,
+// seen between the path's two arms, is narrow). A bridged band's pixels without depth are
+// bridged with it.
 #pragma once
 
 #include <cstdint>
