@@ -27,11 +27,11 @@ std::size_t GroundSeamBridge::mark(const cv::Mat& mask, const std::vector<int>& 
   std::size_t count = 0, candidates_found = 0;
   // Whether background rows first..last of column u are a seam's: every point with depth on the
   // ground, spanning at most max_depth of it, and at most a quarter of them (one, in a band of up
-  // to seven rows) without depth, but not all. The
-  // camera drops depth at random here and there (0.5 % of pixels in the simulator): with none
-  // allowed, outdoor_materials' seam 0.7 m ahead broke into patches narrower than min_width
-  // between the columns that had lost a pixel, and those pixels, filled onto the ground as
-  // background, marked the seam anyway. A glass pane's foot (most pixels without depth) fails.
+  // to seven rows) without depth, but not all. The camera drops depth at random (0.5 % of pixels
+  // in the simulator): with none allowed, outdoor_materials' seam 0.7-1.3 m before the camera
+  // broke into patches narrower than min_width between the columns that had lost a pixel, and
+  // those pixels, filled onto the ground as background, marked the seam anyway. A glass pane's
+  // foot (most of its pixels without depth) fails.
   auto seamRun = [&](int u, int first, int last) {
     float nearest = std::numeric_limits<float>::infinity(), farthest = 0.f;
     int holes = 0;
@@ -76,8 +76,8 @@ std::size_t GroundSeamBridge::mark(const cv::Mat& mask, const std::vector<int>& 
   cv::Mat candidates(h, w, CV_8UC1, bridged.data()), labels;
   const int n = cv::connectedComponents(candidates, labels, 8, CV_32S);
   // The model may call parts of a seam footpath, which splits its patch: pieces with nothing but
-  // footpath between them along a row are one seam (outdoor_materials' seam 0.8 m ahead came in
-  // five pieces, none 0.3 m wide). Background that is no candidate between them (the lawn beside
+  // footpath between them along a row are one seam (outdoor_materials' seam 0.6 m before the
+  // camera came in pieces, the widest 0.27 m). Background that is no candidate between them (the lawn beside
   // a lawn's tip) keeps them apart.
   std::vector<int> parent(n);
   std::iota(parent.begin(), parent.end(), 0);
