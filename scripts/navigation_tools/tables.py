@@ -25,33 +25,20 @@ def least_glass_gap(trial, step=0.01):
     """The least distance (m) between the robot's footprint and a glass pane (walls and doors of
     glass, their frames not counted) over a trial, from its ground-truth track; None in a world
     without glass. The judge counts < 0.1 m, as for pedestrians."""
-    import numpy as np
-    from sim.groundtruth import JACKAL
+    from sim.groundtruth import footprint_gap
     from sim.world import load_world
     panes = [o for o in load_world(trial["world"])["obstacles"] if o["type"] == "glass"]
     track = trial.get("track", [])
     if not panes or not track:
         return None
-    pts, half = [], []
-    for o in panes:  # each pane's centre line, sampled every `step` m
+    points = []  # each pane's centre line every `step` m, with its half thickness
+    for o in panes:
         (x0, y0), (x1, y1) = o["p0"], o["p1"]
         n = max(2, int(math.ceil(math.hypot(x1 - x0, y1 - y0) / step)) + 1)
-        f = np.linspace(0.0, 1.0, n)
-        pts.append(np.stack([x0 + f * (x1 - x0), y0 + f * (y1 - y0)], axis=1))
-        half.append(np.full(n, o["thickness"] / 2))
-    pts, half = np.concatenate(pts), np.concatenate(half)
-    best = math.inf
-    for row in track:
-        x, y, yaw = row[1], row[2], row[3]
-        near = np.abs(pts[:, 0] - x) + np.abs(pts[:, 1] - y) < 2.0
-        if not near.any():
-            continue
-        dx, dy = pts[near, 0] - x, pts[near, 1] - y
-        c, s = math.cos(yaw), math.sin(yaw)
-        lx, ly = np.abs(c * dx + s * dy) - JACKAL["length"] / 2, np.abs(-s * dx + c * dy) - JACKAL["width"] / 2
-        gap = np.hypot(np.maximum(lx, 0.0), np.maximum(ly, 0.0)) - half[near]
-        best = min(best, float(gap.min()))
-    return round(max(best, 0.0), 3) if best < math.inf else None
+        points += [(x0 + (x1 - x0) * k / (n - 1), y0 + (y1 - y0) * k / (n - 1), o["thickness"] / 2) for k in range(n)]
+    gaps = [footprint_gap(row[1], row[2], row[3], px, py) - half for row in track
+            for px, py, half in points if abs(px - row[1]) + abs(py - row[2]) < 2.0]
+    return round(max(min(gaps), 0.0), 3) if gaps else None
 
 
 def mean_sd(values):
