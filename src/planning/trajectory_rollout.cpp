@@ -345,12 +345,25 @@ Command TrajectoryRollout::compute(const costmap::CostmapGrid& costs, const cost
   // A turn in place stands in a walker's way as standing still does: not while one is coming.
   const bool walker_coming = !walkers.empty() &&
                              walkerClearance(footprint, pose, {0.0, 0.0}, walkers) < config_.walker_clearance;
+  bool turn_blocked = false;
   if (std::abs(normalizeAngle(path_heading - pose.yaw)) > config_.rotate_to_path_angle && !walker_coming) {
     Command turn = rotateTowards(*this, costs, footprint, pose, current_velocity, path_heading,
                                  Command::Status::kRotatingToPath);
     if (turn.status != Command::Status::kNoValidTrajectory) return turn;
-    // Cannot turn here: whatever else is valid beats standing still.
+    // Cannot turn here (the footprint's corners would sweep into a wall beside it, and the base
+    // does not reverse): the samples are ranked by how far they turn towards the path first, so
+    // the robot arcs away from the wall until it can turn. Ranked by their ends alone, the
+    // slowest crept on away from the path (indoor_glass: 1.3 m along the wall in 16 s, facing
+    // back, until assisted).
+    turn_blocked = true;
   }
+  // A sample's heading error at its end to the path point `ahead`, in steps of 0.05 rad, so
+  // that the cost decides between samples that turn about as far.
+  auto headingRank = [&](const Pose2& end) {
+    if (!turn_blocked) return 0.0;
+    const double bearing = std::atan2(global_path[ahead].y - end.y, global_path[ahead].x - end.x);
+    return std::round(std::abs(normalizeAngle(bearing - end.yaw)) / 0.05);
+  };
 
   const double dt = 1.0 / config_.controller_frequency;
   const Window v = window(current_velocity.linear, config_.acc_lim_x, dt, config_.min_vel_x, config_.max_vel_x);
@@ -362,6 +375,7 @@ Command TrajectoryRollout::compute(const costmap::CostmapGrid& costs, const cost
 
   result.status = Command::Status::kNoValidTrajectory;
   double best_score = std::numeric_limits<double>::infinity();
+  double best_rank = std::numeric_limits<double>::infinity();  // headingRank of the best
   // With walkers about: standing still is a candidate too (yielding), and the sample keeping the
   // most clearance is kept in case every one would be walked into (evading).
   Command evade;
@@ -499,7 +513,9 @@ Command TrajectoryRollout::compute(const costmap::CostmapGrid& costs, const cost
         best_turn_score = score + alignment(end);
         best_turn = {speed, turn};
       }
-      if (score < best_score) {
+      const double rank = headingRank(end);
+      if (rank < best_rank || (rank == best_rank && score < best_score)) {
+        best_rank = rank;
         best_score = score;
         result.status = Command::Status::kFollowing;
         result.velocity = {speed, turn};

@@ -1008,3 +1008,39 @@ TEST(TrajectoryRollout, CrossesAPacersBeatWithTheShippedFootprint) {
   EXPECT_GT(worst, 0.3) << "the pacer came within " << worst << " m";
   EXPECT_LT(run(false, &old_worst), 8) << "before, it could not (the test can fail)";
 }
+
+// indoor_glass seed 0 with pedestrians, after evading the pacer: the robot faces back along the
+// right wall (its 0.15 m thick face at y = -1.325, lethal from the cells at 1.3), the goal
+// behind it. With the shipped footprint and padding the padded corners cannot sweep a turn in
+// place there, and the base does not reverse. It arcs away from the wall and turns, facing the
+// goal within 10 s, never more than 0.5 m further from it, the body never within the judge's
+// 0.1 m of the wall. (Ranked by their ends alone, the samples crept the robot on along the wall,
+// facing back: 1.3 m in 16 s in the trial, until assisted.)
+TEST(TrajectoryRollout, TurnsAroundBesideAWallItCannotTurnAgainst) {
+  CostmapGrid g(200, 120, kRes, -4.0, -3.0, cv::FREE_SPACE);
+  const Polygon body = cv::parseFootprint("[[-0.254, -0.215], [-0.254, 0.215], [0.254, 0.215], [0.254, -0.215]]");
+  const Polygon padded = cv::padFootprint(body, shippedValue("footprint", "footprint_padding"));
+  addObstacle(g, [](double, double y) { return std::abs(y) >= 1.3; }, cv::inscribedRadius(padded));
+  TrajectoryRolloutConfig c;
+  c.xy_goal_tolerance = shippedValue("planner", "xy_goal_tolerance");
+  TrajectoryRollout rollout(c);
+  Pose2 pose{0.0, -0.9, M_PI};
+  ASSERT_LT(rollout.trajectoryCost(g, padded, rollout.simulate(pose, {0.0, c.max_vel_theta})), 0.0)
+      << "the scene must block the turn in place";
+  Twist2 velocity{0.07, 0.0};
+  double least_x = pose.x, least_gap = 1e9, facing_at = -1.0;
+  for (int step = 0; step < 100 && facing_at < 0.0; ++step) {
+    const Path path = polyline({{pose.x, pose.y}, {3.1, 0.0}});  // replanned as the planner does
+    const Command cmd = rollout.computePreferringPadding(g, padded, body, pose, velocity, path);
+    ASSERT_TRUE(cmd.moving()) << statusName(cmd.status) << " at (" << pose.x << ", " << pose.y << ")";
+    velocity = cmd.velocity;
+    pose = drive(pose, velocity, 0.1);
+    least_x = std::min(least_x, pose.x);
+    for (const auto& corner : cv::placeFootprint(body, pose.x, pose.y, pose.yaw))
+      least_gap = std::min(least_gap, 1.325 - std::abs(corner.y));
+    if (std::cos(pose.yaw - std::atan2(0.0 - pose.y, 3.1 - pose.x)) > 0.95) facing_at = 0.1 * (step + 1);
+  }
+  EXPECT_GT(facing_at, 0.0) << "still facing away after 10 s, at (" << pose.x << ", " << pose.y << ", " << pose.yaw << ")";
+  EXPECT_GT(least_x, -0.5) << "it drove away from the goal";
+  EXPECT_GT(least_gap, 0.1) << "the body came within " << least_gap << " m of the wall";
+}
