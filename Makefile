@@ -33,10 +33,12 @@ $(BAG): scripts/make_test_bag.py scripts/footpath_scene.py
 
 # Short simulator bags (deterministic by seed, ~10 MB each, regenerated rather than committed).
 SIM_BAGS := rosbags/sim_outdoor_grass.bag rosbags/sim_indoor_glass.bag rosbags/sim_outdoor_materials_seam.bag
+MAKE_SIM_BAG := MUJOCO_GL=egl .venv/bin/python scripts/make_sim_bags --out rosbags --bags
 rosbags/sim_%.bag: scripts/make_sim_bags $(wildcard sim/*.py) worlds/%.yaml
-	MUJOCO_GL=egl .venv/bin/python scripts/make_sim_bags --out rosbags --bags $*
+	$(MAKE_SIM_BAG) $*
+# A second bag of outdoor_materials (its seam, seed 1): the pattern needs worlds/NAME.yaml.
 rosbags/sim_outdoor_materials_seam.bag: scripts/make_sim_bags $(wildcard sim/*.py) worlds/outdoor_materials.yaml
-	MUJOCO_GL=egl .venv/bin/python scripts/make_sim_bags --out rosbags --bags outdoor_materials_seam
+	$(MAKE_SIM_BAG) outdoor_materials_seam
 
 testdata: setup sim-setup
 	$(MAKE) --no-print-directory $(BAG) $(SIM_BAGS)

@@ -102,6 +102,7 @@ const char* statusName(Command::Status status) {
     case Command::Status::kYielding: return "yielding: waiting for a walker to pass";
     case Command::Status::kEvading: return "evading a walker heading into the robot";
     case Command::Status::kRotatingToPath: return "turning in place towards the path";
+    case Command::Status::kArcingToPath: return "arcing towards the path: no room to turn in place";
     case Command::Status::kRotatingToGoalYaw: return "turning in place to the goal's yaw";
     case Command::Status::kGoalReached: return "at the path's end (the goal, or as near it as the plan reaches)";
     case Command::Status::kNoValidTrajectory: return "no valid trajectory: every sample collides or leaves the costmap";
@@ -556,6 +557,7 @@ Command TrajectoryRollout::compute(const costmap::CostmapGrid& costs, const cost
     return result;
   }
   if (result.status == Command::Status::kNoValidTrajectory) result.trajectory.clear();
+  if (turn_blocked && result.status == Command::Status::kFollowing) result.status = Command::Status::kArcingToPath;
   return result;
 }
 

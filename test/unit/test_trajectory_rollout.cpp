@@ -946,16 +946,23 @@ TEST(TrajectoryRollout, CrossesTheWakeOfAWalkerThatCannotBeBackInTime) {
   EXPECT_LT(wait.trajectory.back().x + 0.21, 3.0 - 0.25) << wait.velocity.linear << " m/s ends in the walker's lane";
 }
 
-// A number the shipped config/NAME.yaml gives KEY (the first "KEY: value" line), so that a test
-// of the shipped values follows them when they change.
-static double shippedValue(const std::string& name, const std::string& key) {
+// What the shipped config/NAME.yaml gives KEY (the first "KEY: value" line, less its comment), so
+// that a test of the shipped values follows them when they change. (No YAML library among the
+// C++ dependencies; the shipped files keep these values on one line.)
+static std::string shippedText(const std::string& name, const std::string& key) {
   std::ifstream in(std::string(FOOTPATH_NAV_SOURCE_DIR) + "/config/" + name + ".yaml");
   for (std::string line; std::getline(in, line);) {
     const auto at = line.find(key + ":");
-    if (at != std::string::npos && line.find_first_not_of(' ') == at) return std::stod(line.substr(at + key.size() + 1));
+    if (at != std::string::npos && line.find_first_not_of(' ') == at) {
+      const std::string value = line.substr(at + key.size() + 1);
+      return value.substr(0, value.find('#'));
+    }
   }
   throw std::runtime_error("config/" + name + ".yaml has no " + key);
 }
+static double shippedValue(const std::string& name, const std::string& key) { return std::stod(shippedText(name, key)); }
+// The robot's body as config/footprint.yaml gives it.
+static Polygon shippedBody() { return cv::parseFootprint(shippedText("footprint", "footprint")); }
 
 // indoor_glass with the shipped planner.yaml and footprint.yaml (walker_clearance from the padded
 // footprint; read from the files): the pacer of CrossesAPacersWayWhileItStands, as the tracker tells it:
@@ -966,7 +973,7 @@ static double shippedValue(const std::string& name, const std::string& key) {
 // could wait.
 TEST(TrajectoryRollout, CrossesAPacersBeatWithTheShippedFootprint) {
   CostmapGrid g(300, 120, kRes, -3.0, -3.0, cv::FREE_SPACE);
-  const Polygon body = cv::parseFootprint("[[-0.254, -0.215], [-0.254, 0.215], [0.254, 0.215], [0.254, -0.215]]");
+  const Polygon body = shippedBody();
   const Polygon padded = cv::padFootprint(body, shippedValue("footprint", "footprint_padding"));
   addObstacle(g, [](double, double y) { return std::abs(y) >= 1.4; }, cv::inscribedRadius(padded));
   const Path path = polyline({{0, 0}, {5, 0}});
@@ -1018,7 +1025,7 @@ TEST(TrajectoryRollout, CrossesAPacersBeatWithTheShippedFootprint) {
 // facing back: 1.3 m in 16 s in the trial, until assisted.)
 TEST(TrajectoryRollout, TurnsAroundBesideAWallItCannotTurnAgainst) {
   CostmapGrid g(200, 120, kRes, -4.0, -3.0, cv::FREE_SPACE);
-  const Polygon body = cv::parseFootprint("[[-0.254, -0.215], [-0.254, 0.215], [0.254, 0.215], [0.254, -0.215]]");
+  const Polygon body = shippedBody();
   const Polygon padded = cv::padFootprint(body, shippedValue("footprint", "footprint_padding"));
   addObstacle(g, [](double, double y) { return std::abs(y) >= 1.3; }, cv::inscribedRadius(padded));
   TrajectoryRolloutConfig c;
@@ -1033,6 +1040,9 @@ TEST(TrajectoryRollout, TurnsAroundBesideAWallItCannotTurnAgainst) {
     const Path path = polyline({{pose.x, pose.y}, {3.1, 0.0}});  // replanned as the planner does
     const Command cmd = rollout.computePreferringPadding(g, padded, body, pose, velocity, path);
     ASSERT_TRUE(cmd.moving()) << statusName(cmd.status) << " at (" << pose.x << ", " << pose.y << ")";
+    if (step == 0) {
+      EXPECT_EQ(cmd.status, Command::Status::kArcingToPath) << statusName(cmd.status);
+    }
     velocity = cmd.velocity;
     pose = drive(pose, velocity, 0.1);
     least_x = std::min(least_x, pose.x);

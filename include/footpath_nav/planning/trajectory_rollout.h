@@ -115,6 +115,7 @@ struct Command {
     kYielding,           // standing still while a walker crosses ahead
     kEvading,            // leaving a walker's way (every sample would meet it; this one least)
     kRotatingToPath,     // turning in place towards the path's heading
+    kArcingToPath,       // the path far aside and no room to turn in place: arcing towards it
     kRotatingToGoalYaw,  // at the goal position, turning to the goal's yaw
     kGoalReached,        // at the path's end (xy_goal_tolerance), the goal or as near it as the plan got: zero velocity
     kNoValidTrajectory,  // every sample collides or leaves the costmap: the velocity is zero
@@ -128,6 +129,7 @@ struct Command {
   bool body_only = false;  // computePreferringPadding: the padding was broken, the body's footprint drove
 
   bool moving() const { return status == Status::kFollowing || status == Status::kEvading || status == Status::kRotatingToPath ||
+                               status == Status::kArcingToPath ||
                                status == Status::kRotatingToGoalYaw; }
 };
 
