@@ -258,8 +258,11 @@ class CostmapTest(unittest.TestCase):
         # each end. After its first stand, its next stands come with a walker_wait marker (same id
         # as its arrow, "waits T s") counting down the 4 s it stood before, less the fit's 1 s.
         # Once seen to stand, it also comes with a walker_turn_wait marker ("stands T s at turns").
-        # Three stands, so that a track lost once (unseen for track_timeout, 0.6 s of scans: a
-        # fresh-clone CI once had no marker in the second stand) still shows it in the third.
+        # Four stands, so that a track lost once (unseen for track_timeout, 0.6 s of scans: a
+        # fresh-clone CI once had no marker in the second stand) still shows it later. Split where
+        # the pacer stops (another CI: a new track at 7.9 s, the old one still alive, so nothing
+        # handed over), the new track's first stand follows too short a walk to count, and it
+        # learns the stand in its second (14-18 s): the marker comes in the fourth.
         self.publish_without_walker(1.0)  # any earlier track times out
 
         def pacer_y(t):
@@ -273,7 +276,7 @@ class CostmapTest(unittest.TestCase):
             return -0.8
         t0 = rospy.Time.now()
         waits, turn_waits, arrows_seen = [], [], {}
-        while (rospy.Time.now() - t0).to_sec() < 18.0:  # stands 2-6, 8-12 and 14-18 s
+        while (rospy.Time.now() - t0).to_sec() < 24.0:  # stands 2-6, 8-12, 14-18 and 20-24 s
             stamp = rospy.Time.now()
             self.cloud_pub.publish(velodyne_cloud(stamp, walker=(2.5, pacer_y(stamp))))
             self.scan_pub.publish(footpath_scan(stamp))
@@ -295,7 +298,7 @@ class CostmapTest(unittest.TestCase):
                         self.assertIn(m.id, arrows, 'the same id as its arrow')
                         turn_waits.append(((m.header.stamp - t0).to_sec(), float(m.text.split()[1])))
         tracks = ', '.join('id %d %.1f-%.1f s' % (a, f, l) for a, (f, l) in sorted(arrows_seen.items()))
-        self.assertTrue(waits, 'no walker_wait marker in its second or third stand; arrows seen: ' + tracks)
+        self.assertTrue(waits, 'no walker_wait marker in its second, third or fourth stand; arrows seen: ' + tracks)
         ends = {}
         for t, w in waits:
             self.assertGreater(t, 8.0, 'none in its first stand (not yet seen to stand)')
