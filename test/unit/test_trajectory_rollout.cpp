@@ -1050,6 +1050,8 @@ TEST(TrajectoryRollout, TurnsAroundBesideAWallItCannotTurnAgainst) {
       least_gap = std::min(least_gap, 1.325 - std::abs(corner.y));
     if (std::cos(pose.yaw - std::atan2(0.0 - pose.y, 3.1 - pose.x)) > 0.95) facing_at = 0.1 * (step + 1);
   }
+  std::printf("beside the wall: facing the goal after %.1f s, at most %.2f m further back, body %.3f m from the wall\n",
+              facing_at, -least_x, least_gap);
   EXPECT_GT(facing_at, 0.0) << "still facing away after 10 s, at (" << pose.x << ", " << pose.y << ", " << pose.yaw << ")";
   EXPECT_GT(least_x, -0.5) << "it drove away from the goal";
   EXPECT_GT(least_gap, 0.1) << "the body came within " << least_gap << " m of the wall";
