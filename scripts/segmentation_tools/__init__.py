@@ -7,6 +7,7 @@ Modules:
   cvinfer    OpenCV DNN inference with the same pre/post-processing as the C++ Segmenter
   model      the U-Net/ResNet18 (segmentation_models_pytorch) and its checkpoints   [torch]
   onnx_tools export for OpenCV 4.6 DNN and the parity check                         [torch, onnx]
+  onnx_weights trainable weights back from an exported ONNX (--init-from M.onnx)  [torch, onnx]
 
 data, metrics and cvinfer need only numpy and cv2, so evaluation runs without torch.
 """

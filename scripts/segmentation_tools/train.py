@@ -62,7 +62,8 @@ def parse_args(argv):
     ap.add_argument("--resume", default=None, metavar="CKPT", help="checkpoint to continue from, or 'auto'")
     ap.add_argument("--init-from", default=None, metavar="CKPT",
                     help="start from this checkpoint's weights with a fresh optimizer and schedule (fine-tuning "
-                         "on other data); ignored when the run resumes")
+                         "on other data); an exported MODEL.onnx works too (its folded BatchNorm is re-split "
+                         "on training images); ignored when the run resumes")
     ap.add_argument("--ckpt-every", type=int, default=100, metavar="STEPS")
     ap.add_argument("--device", default="auto", help="auto (cuda when available), cpu, cuda, cuda:1, ...")
     ap.add_argument("--threads", type=int, default=0, help="torch CPU threads (0: torch's default)")
@@ -171,6 +172,32 @@ def validate(model, pairs, torch, device, batch_size):
     return acc.summary()
 
 
+def init_from_onnx(model, path, config, train_pairs, batch, torch, device, say):
+    """--init-from MODEL.onnx: the exported weights, BatchNorm re-split on up to 64 training images
+    (onnx_weights.py says why). -> nonzero on error (said)."""
+    from .onnx_weights import OnnxWeightsError, load_onnx_weights, opencv_parity
+    picks = train_pairs[::max(1, len(train_pairs) // 64)][:64]
+    batches = [to_tensors(picks[i:i + batch], torch, "cpu")[0] for i in range(0, len(picks), batch)]
+    try:
+        loaded, cfg = load_onnx_weights(path, batches)
+    except (OnnxWeightsError, OSError) as e:
+        say("error: --init-from %s: %s", path, e)
+        return 1
+    for key in ("decoder_channels", "input_height", "input_width", "encoder"):
+        if cfg.get(key) != config[key]:
+            say("error: %s was exported with %s=%s, this run has %s", path, key, cfg.get(key), config[key])
+            return 1
+    diff = opencv_parity(loaded, path, batches[:1], torch)
+    if diff > 1e-3:
+        say("error: the weights read from %s differ from OpenCV DNN's run of it by %.2e (limit 1e-3)", path, diff)
+        return 1
+    model.load_state_dict(loaded.state_dict())
+    model.to(device)
+    say("initialised from the weights of %s (exported at step %s; BatchNorm re-split on %d training images; "
+        "max |logit diff| to OpenCV DNN %.1e); fresh optimizer and schedule", path, cfg.get("step"), len(picks), diff)
+    return 0
+
+
 def main(argv=None):
     args = parse_args(argv)
     os.makedirs(args.output, exist_ok=True)
@@ -229,6 +256,10 @@ def main(argv=None):
         if not os.path.exists(resume):
             resume = None
     start_from = resume or args.init_from
+    if start_from and not resume and start_from.endswith(".onnx"):
+        if init_from_onnx(model, start_from, config, train_pairs, batch, torch, device, say):
+            return 2
+        start_from = None
     if start_from:
         ckpt = torch.load(start_from, map_location=device)
         for key in ("decoder_channels", "input_height", "input_width", "encoder"):

@@ -160,3 +160,43 @@ def test_soft_dice_loss():
     # footpath pixels (0,0),(1,1) get p=0, background (0,1) p=1, the ignored one is left out:
     # 1 - (2*0 + 1) / (1 + 2 + 1)
     assert float(T.soft_dice(wrong, y, torch)) == pytest.approx(0.75, abs=1e-6)
+
+
+def test_init_from_an_exported_onnx(smoke, tmp_path, capsys):
+    # A shipped model whose checkpoint is gone can be fine-tuned: the export folded BatchNorm into
+    # the convs, and --init-from MODEL.onnx re-splits it on training images. Eval mode must give
+    # the exported function back; train mode (batch statistics) must not throw it away, as loading
+    # the folded weights with an identity BatchNorm would.
+    from segmentation_tools.onnx_weights import load_onnx_weights, opencv_parity
+    data, out = smoke
+    onnx_path = tmp_path / "m.onnx"
+    assert X.main([str(out / "last.pt"), "--output", str(onnx_path), "--parity-data", data]) == 0
+    pairs, _, _ = T.load_sets([data], 96, 64, T.make_logger(str(tmp_path / "l.log")))
+    x = T.to_tensors(pairs, torch, "cpu")[0]
+    resplit, cfg = load_onnx_weights(str(onnx_path), [x])
+    identity, _ = load_onnx_weights(str(onnx_path))
+    assert cfg["input_width"] == 96 and cfg["step"] == 2
+    assert opencv_parity(resplit, str(onnx_path), [x], torch) <= 1e-4
+    assert opencv_parity(identity, str(onnx_path), [x], torch) <= 1e-4
+    with torch.no_grad():
+        resplit.eval(); want = resplit(x)       # the exported function
+        resplit.train(); got = resplit(x)       # batch statistics: on the calibration batch itself
+        identity.train(); bad = identity(x)     # they are the re-split's running statistics exactly
+    assert float((got - want).abs().max()) < 1e-3
+    assert float((bad - want).abs().max()) > 0.05
+
+    # through the CLI (re-split on the 4 training images): lr 0 keeps the loaded weights
+    run = train(data, tmp_path / "ft", "--max-steps", "1", "--lr", "0", "--init-from", str(onnx_path))
+    log = (run / "train.log").read_text()
+    assert "initialised from the weights of %s" % onnx_path in log and "BatchNorm re-split on 4" in log
+    train_x = T.to_tensors(T.load_sets([data + ";split=train"], 96, 64, T.make_logger(str(tmp_path / "l.log")))[0],
+                           torch, "cpu")[0]
+    expected = load_onnx_weights(str(onnx_path), [train_x])[0].state_dict()
+    tuned = weights(run / "last.pt")
+    params = [k for k in tuned if "running_" not in k and "num_batches" not in k]  # statistics move
+    assert all(torch.allclose(tuned[k], expected[k], atol=1e-6) for k in params)
+
+    # an ONNX of another size is refused by name
+    assert T.main(["--data", data, "--output", str(tmp_path / "y"), "--init-from", str(onnx_path),
+                   "--height", "64", "--width", "128", "--no-progress"]) == 2
+    assert "input_width=96" in (tmp_path / "y" / "train.log").read_text()
