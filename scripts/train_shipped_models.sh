@@ -2,7 +2,7 @@
 # Reproduces the shipped models/footpath_{outdoor,indoor}.onnx and every number of models/README.md:
 # the synthetic data sets, training, export (with its parity gate) and evaluation.
 #
-#   bash scripts/train_shipped_models.sh [datasets|train|finetune|export|evaluate|all] [outdoor|indoor|both]
+#   bash scripts/train_shipped_models.sh [datasets|train|finetune|stage3|export|evaluate|all] [outdoor|indoor|both]
 #
 # Work goes to $WORK (default output/shipped_models); models/ is written only by `export`.
 # Training is CPU-bound and long on 2 cores (about an hour per model): it runs at nice 10 with one
@@ -35,6 +35,8 @@ datasets() {
   mk indoor_train --kind indoor --count 800 --seed 2 --val-fraction 0.1
   # Glass leaves across the corridor (three per world, half frameless): stage 2 of the indoor model.
   mk indoor_glass_train --kind indoor --count 480 --seed 3 --glass-doors 3 --val-fraction 0.1
+  # More random outdoor worlds (seed 5, 320 worlds) for the outdoor model's stage 3.
+  mk outdoor_extra --kind outdoor --count 3200 --seed 5 --val-fraction 0.05
   mk outdoor_test --kind outdoor --count 240 --seed 101 --val-fraction 0
   mk indoor_test --kind indoor --count 240 --seed 102 --val-fraction 0
   mk outdoor_scenarios_test --kind scenarios --scenarios outdoor --count 200 --per-world 25 --seed 201 --val-fraction 0
@@ -94,6 +96,26 @@ finetune() {
   done
 }
 
+# Stage 3 of the outdoor model: stage 2 fell short on the held-out random worlds (98.30 % pixel
+# accuracy, missing far, thin path ends) and on CamVid (IoU 0.544), so it is fine-tuned again
+# with four times the synthetic worlds (outdoor_extra) and CamVid five times over. It starts from
+# stage 2's export, as it was run (session 17: stage 2's checkpoint was gone, only the shipped
+# ONNX was left; --init-from re-splits its folded BatchNorm, onnx_weights.py).
+stage3() {
+  [ "$WHICH" = indoor ] && return 0
+  local s2=$WORK/outdoor_ft.onnx
+  [ -f "$s2" ] || scripts/export_onnx "$WORK/outdoor_ft/last.pt" --output "$s2" \
+      --parity-data "$CAMVID;split=val;$CV" --parity-images 16
+  local cv=()
+  for _ in 1 2 3 4 5; do cv+=(--data "$CAMVID;split=train;$CV"); done
+  nice -n 10 scripts/train_segmentation --init-from "$s2" \
+    --data "$D/outdoor_train;split=train" --data "$D/outdoor_extra;split=train" "${cv[@]}" \
+    --val-data "$D/outdoor_train;split=val" --val-data "$D/outdoor_extra;split=val" --val-data "$CAMVID;split=val;$CV" \
+    --output "$WORK/outdoor_ft3" --height "$H" --width "$W" --decoder-channels "$DECODER" --batch-size 8 \
+    --epochs "${FT3_EPOCHS:-6}" --lr 1e-3 --warmup-steps 50 --dice-weight 1.0 --seed 2 --threads "${FT3_THREADS:-2}" \
+    --time-limit "$TIME_LIMIT" --ckpt-every 50 --no-progress --resume auto > "$WORK/outdoor_ft3.train.out" 2>&1
+}
+
 test_specs() {
   case $1 in
     outdoor) echo "$D/outdoor_test" "$D/outdoor_scenarios_test" "$CAMVID;split=val;$CV";;
@@ -106,6 +128,7 @@ export_models() {
   # runs on real camera images (CamVid val) for both models.
   for k in $(kinds); do
     ckpt=$WORK/${k}_ft/last.pt
+    [ "$k" = outdoor ] && ckpt=$WORK/outdoor_ft3/last.pt
     scripts/export_onnx "$ckpt" --output "models/footpath_$k.onnx" \
       --parity-data "$CAMVID;split=val;$CV" --parity-images 16 --report "$WORK/$k.export.json"
   done
@@ -126,8 +149,9 @@ case $STAGE in
   datasets) datasets;;
   train) train;;
   finetune) finetune;;
+  stage3) stage3;;
   export) export_models;;
   evaluate) evaluate;;
-  all) datasets; train; finetune; export_models; evaluate;;
-  *) echo "usage: $0 [datasets|train|finetune|export|evaluate|all] [outdoor|indoor|both]" >&2; exit 2;;
+  all) datasets; train; finetune; stage3; export_models; evaluate;;
+  *) echo "usage: $0 [datasets|train|finetune|stage3|export|evaluate|all] [outdoor|indoor|both]" >&2; exit 2;;
 esac
