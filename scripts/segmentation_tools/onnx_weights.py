@@ -102,14 +102,12 @@ def _resplit_batchnorm(model, pairs, folded_bias, inputs, torch):
         if bn is not None:
             hooks.append(conv.register_forward_hook(hook(k)))
     model.eval()
-    seen = 0
     with torch.no_grad():
         for x in inputs:
             model(x)
-            seen += int(x.shape[0])
     for h in hooks:
         h.remove()
-    if not seen:
+    if not counts:
         raise OnnxWeightsError("no calibration images")
     with torch.no_grad():
         for k, (conv, bn) in enumerate(pairs):
@@ -121,21 +119,4 @@ def _resplit_batchnorm(model, pairs, folded_bias, inputs, torch):
             bn.running_var.copy_(v.float())
             bn.weight.copy_(torch.sqrt(v + bn.eps).float())
             bn.bias.copy_((m + folded_bias[k].double()).float())
-
-
-def opencv_parity(model, path, inputs, torch):
-    """Max |logit difference| between the model (eval mode) and OpenCV DNN running the ONNX."""
-    import cv2
-    net = cv2.dnn.readNetFromONNX(path)
-    was_training = model.training
-    model.eval()
-    worst = 0.0
-    with torch.no_grad():
-        for x in inputs:
-            ours = model(x).numpy()
-            for i in range(x.shape[0]):
-                net.setInput(np.ascontiguousarray(x[i:i + 1].numpy()))
-                worst = max(worst, float(np.abs(net.forward() - ours[i:i + 1]).max()))
-    model.train(was_training)
-    return worst
 

@@ -172,10 +172,22 @@ def validate(model, pairs, torch, device, batch_size):
     return acc.summary()
 
 
-def init_from_onnx(model, path, config, train_pairs, batch, torch, device, say):
+ARCHITECTURE_KEYS = ("decoder_channels", "input_height", "input_width", "encoder")
+
+
+def architecture_mismatch(saved, config):
+    """The first architecture key on which a saved config differs from this run's: (key, saved value)."""
+    for key in ARCHITECTURE_KEYS:
+        if saved.get(key) != config[key]:
+            return key, saved.get(key)
+    return None
+
+
+def init_from_onnx(model, path, config, train_pairs, batch, torch, say):
     """--init-from MODEL.onnx: the exported weights, BatchNorm re-split on up to 64 training images
-    (onnx_weights.py says why). -> nonzero on error (said)."""
-    from .onnx_weights import OnnxWeightsError, load_onnx_weights, opencv_parity
+    (onnx_weights.py says why), held to the export's parity check. -> nonzero on error (said)."""
+    from .onnx_tools import parity_check
+    from .onnx_weights import OnnxWeightsError, load_onnx_weights
     picks = train_pairs[::max(1, len(train_pairs) // 64)][:64]
     batches = [to_tensors(picks[i:i + batch], torch, "cpu")[0] for i in range(0, len(picks), batch)]
     try:
@@ -183,18 +195,19 @@ def init_from_onnx(model, path, config, train_pairs, batch, torch, device, say):
     except (OnnxWeightsError, OSError) as e:
         say("error: --init-from %s: %s", path, e)
         return 1
-    for key in ("decoder_channels", "input_height", "input_width", "encoder"):
-        if cfg.get(key) != config[key]:
-            say("error: %s was exported with %s=%s, this run has %s", path, key, cfg.get(key), config[key])
-            return 1
-    diff = opencv_parity(loaded, path, batches[:1], torch)
-    if diff > 1e-3:
-        say("error: the weights read from %s differ from OpenCV DNN's run of it by %.2e (limit 1e-3)", path, diff)
+    wrong = architecture_mismatch(cfg, config)
+    if wrong:
+        say("error: %s was exported with %s=%s, this run has %s", path, wrong[0], wrong[1], config[wrong[0]])
+        return 1
+    parity = parity_check(loaded, path, [rgb for rgb, _ in picks[:batch]], config["input_width"], config["input_height"])
+    if not parity["passed"]:
+        say("error: the weights read from %s do not match OpenCV DNN's run of it: max |logit diff| %.2e, "
+            "mask agreement %.5f", path, parity["max_abs_logit_diff"], parity["mask_agreement"])
         return 1
     model.load_state_dict(loaded.state_dict())
-    model.to(device)
     say("initialised from the weights of %s (exported at step %s; BatchNorm re-split on %d training images; "
-        "max |logit diff| to OpenCV DNN %.1e); fresh optimizer and schedule", path, cfg.get("step"), len(picks), diff)
+        "max |logit diff| to OpenCV DNN %.1e); fresh optimizer and schedule", path, cfg.get("step"), len(picks),
+        parity["max_abs_logit_diff"])
     return 0
 
 
@@ -257,16 +270,15 @@ def main(argv=None):
             resume = None
     start_from = resume or args.init_from
     if start_from and not resume and start_from.endswith(".onnx"):
-        if init_from_onnx(model, start_from, config, train_pairs, batch, torch, device, say):
+        if init_from_onnx(model, start_from, config, train_pairs, batch, torch, say):
             return 2
         start_from = None
     if start_from:
         ckpt = torch.load(start_from, map_location=device)
-        for key in ("decoder_channels", "input_height", "input_width", "encoder"):
-            if ckpt["config"].get(key) != config[key]:
-                say("error: %s was trained with %s=%s, this run has %s", start_from, key,
-                    ckpt["config"].get(key), config[key])
-                return 2
+        wrong = architecture_mismatch(ckpt["config"], config)
+        if wrong:
+            say("error: %s was trained with %s=%s, this run has %s", start_from, wrong[0], wrong[1], config[wrong[0]])
+            return 2
         model.load_state_dict(ckpt["model"])
         if not resume:
             say("initialised from the weights of %s (step %d there); fresh optimizer and schedule",

@@ -167,7 +167,8 @@ def test_init_from_an_exported_onnx(smoke, tmp_path, capsys):
     # the convs, and --init-from MODEL.onnx re-splits it on training images. Eval mode must give
     # the exported function back; train mode (batch statistics) must not throw it away, as loading
     # the folded weights with an identity BatchNorm would.
-    from segmentation_tools.onnx_weights import load_onnx_weights, opencv_parity
+    from segmentation_tools.onnx_tools import parity_check
+    from segmentation_tools.onnx_weights import load_onnx_weights
     data, out = smoke
     onnx_path = tmp_path / "m.onnx"
     assert X.main([str(out / "last.pt"), "--output", str(onnx_path), "--parity-data", data]) == 0
@@ -176,8 +177,9 @@ def test_init_from_an_exported_onnx(smoke, tmp_path, capsys):
     resplit, cfg = load_onnx_weights(str(onnx_path), [x])
     identity, _ = load_onnx_weights(str(onnx_path))
     assert cfg["input_width"] == 96 and cfg["step"] == 2
-    assert opencv_parity(resplit, str(onnx_path), [x], torch) <= 1e-4
-    assert opencv_parity(identity, str(onnx_path), [x], torch) <= 1e-4
+    images = [rgb for rgb, _ in pairs]
+    assert parity_check(resplit, str(onnx_path), images, 96, 64)["max_abs_logit_diff"] <= 1e-4
+    assert parity_check(identity, str(onnx_path), images, 96, 64)["max_abs_logit_diff"] <= 1e-4
     with torch.no_grad():
         resplit.eval(); want = resplit(x)       # the exported function
         resplit.train(); got = resplit(x)       # batch statistics: on the calibration batch itself
