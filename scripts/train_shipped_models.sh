@@ -2,7 +2,7 @@
 # Reproduces the shipped models/footpath_{outdoor,indoor}.onnx and every number of models/README.md:
 # the synthetic data sets, training, export (with its parity gate) and evaluation.
 #
-#   bash scripts/train_shipped_models.sh [datasets|train|finetune|stage3|export|evaluate|all] [outdoor|indoor|both]
+#   bash scripts/train_shipped_models.sh [datasets|train|finetune|stage3|export|evaluate|sizes|all] [outdoor|indoor|both]
 #
 # Work goes to $WORK (default output/shipped_models); models/ is written only by `export`.
 # Training is CPU-bound and long on 2 cores (about an hour per model): it runs at nice 10 with one
@@ -98,7 +98,7 @@ finetune() {
 
 # Stage 3 of the outdoor model: stage 2 fell short on the held-out random worlds (98.30 % pixel
 # accuracy, missing far, thin path ends) and on CamVid (IoU 0.544), so it is fine-tuned again
-# with four times the synthetic worlds (outdoor_extra) and CamVid five times over. It starts from
+# with 320 more random worlds (outdoor_extra, four times outdoor_train) and CamVid five times over. It starts from
 # stage 2's export, as it was run (session 17: stage 2's checkpoint was gone, only the shipped
 # ONNX was left; --init-from re-splits its folded BatchNorm, onnx_weights.py).
 stage3() {
@@ -116,6 +116,14 @@ stage3() {
     --time-limit "$TIME_LIMIT" --ckpt-every 50 --no-progress --resume auto > "$WORK/outdoor_ft3.train.out" 2>&1
 }
 
+# The last stage of each model: what export_models ships.
+shipped_checkpoint() {
+  case $1 in
+    outdoor) echo "$WORK/outdoor_ft3/last.pt";;
+    indoor) echo "$WORK/indoor_ft/last.pt";;
+  esac
+}
+
 test_specs() {
   case $1 in
     outdoor) echo "$D/outdoor_test" "$D/outdoor_scenarios_test" "$CAMVID;split=val;$CV";;
@@ -127,9 +135,7 @@ export_models() {
   # The last checkpoint, not the best on val (val does not select the model). The parity check
   # runs on real camera images (CamVid val) for both models.
   for k in $(kinds); do
-    ckpt=$WORK/${k}_ft/last.pt
-    [ "$k" = outdoor ] && ckpt=$WORK/outdoor_ft3/last.pt
-    scripts/export_onnx "$ckpt" --output "models/footpath_$k.onnx" \
+    scripts/export_onnx "$(shipped_checkpoint "$k")" --output "models/footpath_$k.onnx" \
       --parity-data "$CAMVID;split=val;$CV" --parity-images 16 --report "$WORK/$k.export.json"
   done
 }
@@ -144,6 +150,19 @@ evaluate() {
   done
 }
 
+# The model card's accuracy-against-input-size table: the shipped outdoor weights exported at
+# other sizes (the U-Net is fully convolutional), on the held-out worlds and CamVid val.
+sizes() {
+  for hw in 256x320 192x256 160x224 128x160; do
+    local m=$WORK/outdoor_${hw}.onnx
+    scripts/export_onnx "$(shipped_checkpoint outdoor)" --output "$m" --height "${hw%x*}" --width "${hw#*x}" \
+      --parity-data "$CAMVID;split=val;$CV" --parity-images 4
+    for spec in "$D/outdoor_test" "$CAMVID;split=val;$CV"; do
+      echo "$hw $(basename "${spec%%;*}"): $(scripts/evaluate_segmentation --model "$m" --data "$spec" --quiet | grep '^overall')"
+    done
+  done | tee "$WORK/sizes.txt"
+}
+
 mkdir -p "$WORK"
 case $STAGE in
   datasets) datasets;;
@@ -152,6 +171,7 @@ case $STAGE in
   stage3) stage3;;
   export) export_models;;
   evaluate) evaluate;;
+  sizes) sizes;;
   all) datasets; train; finetune; stage3; export_models; evaluate;;
-  *) echo "usage: $0 [datasets|train|finetune|stage3|export|evaluate|all] [outdoor|indoor|both]" >&2; exit 2;;
+  *) echo "usage: $0 [datasets|train|finetune|stage3|export|evaluate|sizes|all] [outdoor|indoor|both]" >&2; exit 2;;
 esac
