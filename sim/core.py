@@ -158,7 +158,7 @@ class Simulator:
         self.touching = touching
         r = self.robot
         assist = self.metrics.update(self.t, self.dt, r.x, r.y, r.yaw, touching, self._assist_clear,
-                                     self._assist_free)
+                                     self.pose_free)
         if assist is not None:
             self.odom.carry((r.x, r.y, r.yaw), assist)  # a joystick assist: the wheels see it
             r.set_pose(*assist)
@@ -179,7 +179,7 @@ class Simulator:
                     return False
         return True
 
-    def _assist_free(self, pose):
+    def pose_free(self, pose):
         """The robot set down at `pose` would be clear (by near_margin) of everything static, and
         not under a table (among its legs, where no operator would put it)."""
         for o in self.world["obstacles"]:

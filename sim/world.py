@@ -446,11 +446,80 @@ def _add_glass_doors(w, pts, width, count, rng):
                                    height=2.2, thickness=0.02, material="glass", frame=rng.random() < 0.5))
 
 
-def random_world(kind, seed, glass_doors=0):
+def _add_furniture(w, pts, width, count, rng):
+    """count pieces on the corridor's floor: tables (1.5 chairs about each on average), chairs,
+    boxes, plants and pillars, plus a rug of another floor material. indoor_corners' room has
+    tables and chairs on thin legs and a carpet; random corridors had walls and glass only, and
+    the model lost those legs and their shadows."""
+    floors = [m for m in ("floor", "carpet", "tiles") if m != w["ground"]]
+    i = rng.randrange(len(pts) - 1)
+    (x0, y0), (x1, y1) = pts[i], pts[i + 1]
+    L, heading = math.dist(pts[i], pts[i + 1]), math.atan2(y1 - y0, x1 - x0)
+    a = rng.uniform(0.0, max(0.0, L - 4.0))
+    rug = [(a, -width / 2 * rng.uniform(0.4, 1.0)), (a + rng.uniform(2.0, 4.0), width / 2 * rng.uniform(0.4, 1.0))]
+    c, s = math.cos(heading), math.sin(heading)
+    corners = [(u, v) for u in (rug[0][0], rug[1][0]) for v in (rug[0][1], rug[1][1])]
+    corners = [corners[0], corners[1], corners[3], corners[2]]
+    w["surfaces"].append(dict(material=rng.choice(floors), footpath=True, path=None, name="rug",
+                              polygons=[[(x0 + u * c - v * s, y0 + u * s + v * c) for u, v in corners]]))
+
+    def place(t, pos, yaw, size, material):
+        w["obstacles"].append(dict(type=t, pos=pos, yaw=yaw, size=size, material=material, line=0))
+
+    for _ in range(count):
+        i = rng.randrange(len(pts) - 1)
+        (x0, y0), (x1, y1) = pts[i], pts[i + 1]
+        d = math.dist(pts[i], pts[i + 1])
+        t = rng.uniform(0.1, 0.9)
+        nx, ny = -(y1 - y0) / d, (x1 - x0) / d
+        off = rng.uniform(-1, 1) * max(0.0, width / 2 - 0.5)
+        px, py = x0 + t * (x1 - x0) + off * nx, y0 + t * (y1 - y0) + off * ny
+        kind = rng.choice(["table", "table", "chair", "chair", "box", "plant", "pillar"])
+        yaw = rng.uniform(-math.pi, math.pi)
+        mat = rng.choice(["wood", "wood", "metal"])
+        if kind == "table":
+            size = (rng.uniform(0.7, 1.6), rng.uniform(0.6, 1.0), rng.uniform(0.70, 0.78))
+            place("table", (px, py), yaw, size, mat)
+            for _ in range(rng.choice([0, 1, 2, 3])):  # chairs at the table's sides, facing it
+                side = rng.randrange(4)
+                along = size[0] / 2 + 0.3 if side < 2 else size[1] / 2 + 0.3
+                ang = yaw + (0.0, math.pi, math.pi / 2, -math.pi / 2)[side]
+                place("chair", (px + along * math.cos(ang), py + along * math.sin(ang)), ang + math.pi,
+                      (0.45, 0.45, rng.uniform(0.8, 0.95)), mat)
+        elif kind == "chair":
+            place("chair", (px, py), yaw, (0.45, 0.45, rng.uniform(0.8, 0.95)), mat)
+        elif kind == "box":
+            place("box", (px, py), yaw, (rng.uniform(0.3, 0.8), rng.uniform(0.3, 0.8), rng.uniform(0.3, 1.0)),
+                  rng.choice(["wood", "metal"]))
+        elif kind == "plant":
+            place("plant", (px, py), 0.0, (rng.uniform(0.2, 0.4), 0.0, rng.uniform(0.4, 1.2)), "plant")
+        else:
+            place("pillar", (px, py), 0.0, (rng.uniform(0.1, 0.3), 0.0, 2.5), "wall")
+
+
+def _add_walkers(w, pts, width, count, rng):
+    """count pedestrians walking the route there and back, off its centre line (indoor_corners and
+    indoor_corridors have walkers in half of their test images; random corridors had none)."""
+    for _ in range(count):
+        off = rng.uniform(-1, 1) * max(0.0, width / 2 - 0.4)
+        way = []
+        for k, p in enumerate(pts):
+            a, b = pts[max(0, k - 1)], pts[min(len(pts) - 1, k + 1)]
+            d = math.dist(a, b)
+            way.append((p[0] - off * (b[1] - a[1]) / d, p[1] + off * (b[0] - a[0]) / d))
+        if rng.random() < 0.5:
+            way.reverse()
+        w["pedestrians"].append(dict(waypoints=way + way[-2::-1], speed=rng.uniform(0.8, 1.5), loop=True,
+                                     delay=0.0, pause=0.0, radius=0.25))
+
+
+def random_world(kind, seed, glass_doors=0, furniture=0, walkers=0):
     """A wholly random world (layout, widths, materials) for training data. glass_doors (indoor):
     that many glass leaves standing part-way across the corridor, half of them frameless (what
     indoor_glass's door is like; side walls alone never teach that a pane across the floor is
-    not floor). They draw from their own generator, so worlds without them are unchanged."""
+    not floor). furniture (indoor): that many pieces on a corridor 2.5-6 m wide (a room),
+    walkers: that many pedestrians. Each extra draws from its own generator, so worlds without
+    them are unchanged."""
     rng = random.Random(seed)
     w = dict(file=f"<random {kind} {seed}>", name=f"random_{kind}_{seed}", description="random",
              kind=kind, size=60.0, start=(0.0, 0.0, 0.0), goal_tolerance=0.5, pedestrians=[],
@@ -463,6 +532,9 @@ def random_world(kind, seed, glass_doors=0):
         x, y = pts[-1]
         pts.append((x + L * math.cos(heading), y + L * math.sin(heading)))
     width = rng.uniform(1.0, 3.0) if kind == "outdoor" else rng.uniform(1.4, 3.5)
+    frng = random.Random(seed * 31 + 11)
+    if kind == "indoor" and furniture > 0:
+        width = max(width, frng.uniform(2.5, 6.0))
     if kind == "outdoor":
         w["ground"] = rng.choice(["lawn", "lawn", "mulch", "soil"])
         w["ground_footpath"] = False
@@ -511,6 +583,10 @@ def random_world(kind, seed, glass_doors=0):
         o["line"] = 0
     if kind == "indoor" and glass_doors > 0:
         _add_glass_doors(w, pts, width, glass_doors, random.Random(seed * 31 + 7))
+    if kind == "indoor" and furniture > 0:
+        _add_furniture(w, pts[1:], width, furniture, frng)
+    if walkers > 0:
+        _add_walkers(w, pts[1:], width, walkers, random.Random(seed * 31 + 13))
     w["route"] = pts[1:]
     w["goal"] = pts[-1]
     w["goal_relative"] = (math.dist(pts[1], pts[-1]), 0.0)

@@ -40,12 +40,31 @@ def parse_args(argv):
     ap.add_argument("--per-image", default=None, metavar="CSV", help="write per-image metrics here")
     ap.add_argument("--json", default=None, help="write the summary (and per-image metrics) as JSON here")
     ap.add_argument("--save-masks", default=None, metavar="DIR", help="write the predicted masks here")
+    ap.add_argument("--by-source", action="store_true",
+                    help="also pool the metrics per source world, from each dataset's sources.txt "
+                         "(NAME WORLD per line, written by make_dataset): per scenario of a scenarios set")
     ap.add_argument("--quiet", action="store_true", help="no per-image lines")
     return ap.parse_args(argv)
 
 
 def fmt(v):
     return "n/a" if v is None else "%.4f" % v
+
+
+def read_sources(root):
+    """{image stem: source world} from ROOT/sources.txt, or a DatasetError saying how to get one."""
+    path = os.path.join(root, "sources.txt")
+    if not os.path.exists(path):
+        raise D.DatasetError("%s has no sources.txt (NAME WORLD per line) for --by-source: make_dataset "
+                             "writes one; regenerate the set, or leave --by-source out" % root)
+    out = {}
+    with open(path) as f:
+        for n, line in enumerate(f, 1):
+            parts = line.split()
+            if len(parts) != 2:
+                raise D.DatasetError("%s:%d: expected 'NAME WORLD', got %r" % (path, n, line.rstrip()))
+            out[parts[0]] = parts[1]
+    return out
 
 
 def main(argv=None):
@@ -59,7 +78,15 @@ def main(argv=None):
         sets = []
         for spec in args.data:
             root, split, lmap = D.parse_spec(spec)
-            sets.append((spec, lmap, D.scan(root, split, lmap, check=True)))
+            samples = D.scan(root, split, lmap, check=True)
+            sources = {}
+            if args.by_source:
+                sources = read_sources(root)
+                missing = [s.stem for s in samples if s.stem not in sources]
+                if missing:
+                    raise D.DatasetError("%s/sources.txt does not name the world of %d images (%s%s)" % (
+                        root, len(missing), ", ".join(missing[:5]), ", ..." if len(missing) > 5 else ""))
+            sets.append((spec, lmap, samples, sources))
     except (D.DatasetError, ValueError) as e:
         return fail(str(e))
 
@@ -91,10 +118,11 @@ def main(argv=None):
         os.makedirs(args.save_masks, exist_ok=True)
 
     overall = Accumulator()
+    per_source = {}
     per_set = {}
     rows = []
     times = []
-    for spec, lmap, samples in sets:
+    for spec, lmap, samples, sources in sets:
         acc = Accumulator()
         for s in samples:
             target = D.read_target(s.mask, lmap)
@@ -116,6 +144,8 @@ def main(argv=None):
                 cv2.imwrite(os.path.join(args.save_masks, s.stem + ".png"), pred.astype(np.uint8) * 255)
             sc = acc.add(s.stem, pred, target)
             overall.add(s.stem, pred, target)
+            if args.by_source:
+                per_source.setdefault(sources[s.stem], Accumulator()).add(s.stem, pred, target)
             rows.append(dict({"dataset": spec, "image": s.stem}, **sc))
             if not args.quiet:
                 print("%s %s: " % (spec, s.stem) + " ".join("%s %s" % (k, fmt(sc[k])) for k in NAMES))
@@ -124,6 +154,11 @@ def main(argv=None):
     summary = overall.summary()
     for spec, sm in per_set.items():
         print("dataset %s (%d images): pooled " % (spec, sm["images"]) +
+              " ".join("%s %s" % (k, fmt(sm["pooled"][k])) for k in NAMES) + "; mean per image " +
+              " ".join("%s %s" % (k, fmt(sm["mean_per_image"][k])) for k in NAMES))
+    per_source = {k: a.summary() for k, a in sorted(per_source.items())}
+    for name, sm in per_source.items():
+        print("source %s (%d images): pooled " % (name, sm["images"]) +
               " ".join("%s %s" % (k, fmt(sm["pooled"][k])) for k in NAMES) + "; mean per image " +
               " ".join("%s %s" % (k, fmt(sm["mean_per_image"][k])) for k in NAMES))
     print("overall (%d images): pooled " % summary["images"] +
@@ -140,5 +175,6 @@ def main(argv=None):
                 w.writerow({k: ("" if v is None else v) for k, v in r.items()})
     if args.json:
         with open(args.json, "w") as f:
-            json.dump({"info": info, "overall": summary, "datasets": per_set, "per_image": rows}, f, indent=1)
+            json.dump({"info": info, "overall": summary, "datasets": per_set, "sources": per_source,
+                       "per_image": rows}, f, indent=1)
     return 0

@@ -103,3 +103,35 @@ def test_trajectory_plot_colours_the_off_footpath_part_red(tmp_path):
     assert near(ON).sum() > 50 and near(OFF).sum() > 50
     # The red part lies to the right (larger x) of the green part.
     assert np.nonzero(near(OFF))[1].mean() > np.nonzero(near(ON))[1].mean()
+
+
+def test_evaluate_navigation_runs_a_candidate_model_and_does_not_mix_results(tmp_path, monkeypatch):
+    """--model: every trial segments with the given ONNX at its fixed input size; a kept result
+    of the shipped model (or of another model) is run again, not counted for this one."""
+    ev = load_script("evaluate_navigation")
+    calls = []
+
+    def fake_run_trial(world, mode, out, pedestrians=False, seed=0, time_limit=150.0, model=None):
+        calls.append(model)
+        os.makedirs(out, exist_ok=True)
+        with open(os.path.join(out, "trial.json"), "w") as f:
+            f.write('{"world": "%s", "track": []}' % world)
+        return dict(world=world, mode=mode, pedestrians=pedestrians, seed=seed, error="fake",
+                    model=model[0] if model else "shipped")
+
+    monkeypatch.setattr(ev, "run_trial", fake_run_trial)
+    candidate = os.path.join(ROOT, "models", "test", "grey_vs_green.onnx")
+    base = ["evaluate_navigation", "--out", str(tmp_path), "--worlds", "indoor_glass", "--modes", "fused",
+            "--pedestrians", "no", "--trials", "1", "--no-plots"]
+    monkeypatch.setattr("sys.argv", base)
+    assert ev.main() == 0 and calls == [None]
+    monkeypatch.setattr("sys.argv", base + ["--model", candidate])
+    assert ev.main() == 0
+    from segmentation_tools.cvinfer import onnx_input_size
+    assert calls[1] == (os.path.abspath(candidate),) + tuple(onnx_input_size(candidate))
+    assert ev.main() == 0 and len(calls) == 2  # its own result is kept
+    monkeypatch.setattr("sys.argv", base)
+    assert ev.main() == 0 and calls[2] is None  # the shipped model's run again
+    monkeypatch.setattr("sys.argv", base + ["--model", str(tmp_path / "missing.onnx")])
+    with pytest.raises(SystemExit):
+        ev.main()

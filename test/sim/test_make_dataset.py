@@ -1,5 +1,6 @@
 """scripts/make_dataset: image/mask pairs in the training tools' folder format, the mask the
 segmentation pass's footpath, deterministic by seed, and the scenario filter of the test sets."""
+import math
 import os
 import subprocess
 import sys
@@ -39,6 +40,9 @@ def test_pairs_masks_splits_and_determinism(tmp_path):
     assert len(names) == 4 and names == sorted(os.listdir(tmp_path / "a" / "masks"))
     lines = (tmp_path / "a" / "splits.txt").read_text().split("\n")[:-1]
     assert sorted(l.split()[1] + ".png" for l in lines) == names and all(l.split()[0] in ("train", "val") for l in lines)
+    sources = (tmp_path / "a" / "sources.txt").read_text().split("\n")[:-1]
+    assert sorted(l.split()[0] + ".png" for l in sources) == names
+    assert {l.split()[1] for l in sources} == {"outdoor_grass"}
     for n in names:
         img = cv2.imread(str(tmp_path / "a" / "images" / n))
         mask = cv2.imread(str(tmp_path / "a" / "masks" / n), cv2.IMREAD_UNCHANGED)
@@ -46,3 +50,42 @@ def test_pairs_masks_splits_and_determinism(tmp_path):
         assert set(np.unique(mask)) <= {0, 255} and (mask == 255).any()  # the robot stands on the path
         assert (cv2.imread(str(tmp_path / "b" / "images" / n)) == img).all()
         assert (cv2.imread(str(tmp_path / "b" / "masks" / n), cv2.IMREAD_UNCHANGED) == mask).all()
+
+
+def test_near_obstacle_views_of_furniture_and_panes(tmp_path):
+    """--furniture/--walkers/--near-obstacles: views set close to a piece or a pane across the
+    corridor look at it (more of the picture is background than in views from along the route, in
+    the same worlds); targets are the furniture and the panes across, not the glass side walls;
+    the same seed gives the same files; a fraction outside [0, 1] is refused."""
+    args = ("--kind", "indoor", "--count", "6", "--per-world", "3", "--seed", "4", "--glass-doors", "2",
+            "--furniture", "8", "--walkers", "1")
+    run(tmp_path / "a", *args, "--near-obstacles", "1")
+    run(tmp_path / "b", *args, "--near-obstacles", "1")
+    run(tmp_path / "route", *args)
+
+    def background(d):
+        return [(cv2.imread(str(d / "masks" / n), cv2.IMREAD_UNCHANGED) == 0).mean()
+                for n in sorted(os.listdir(d / "masks"))]
+    near, along = background(tmp_path / "a"), background(tmp_path / "route")
+    assert len(near) == len(along) == 6
+    assert np.mean(near) > np.mean(along) + 0.1
+    for n in sorted(os.listdir(tmp_path / "a" / "masks")):
+        for sub in ("images", "masks"):
+            assert (cv2.imread(str(tmp_path / "a" / sub / n)) == cv2.imread(str(tmp_path / "b" / sub / n))).all()
+    md = load()
+    from sim.world import random_world
+    from sim.groundtruth import Route
+    w = random_world("indoor", 7, glass_doors=2, furniture=4)
+    route = Route(w["route"])
+    targets = md.obstacle_targets(w, route)
+    assert sum(k == "pane" for k, _ in targets) == 2  # the leaves across, not the glass side walls
+    assert sum(k == "solid" for k, _ in targets) >= 4
+    import random
+    rng = random.Random(0)
+    for t in targets:
+        x, y, yaw = md.near_pose(rng, t, route)
+        tx, ty = t[1]["pos"] if t[0] == "solid" else np.add(t[1]["p0"], t[1]["p1"]) / 2
+        assert math.hypot(tx - x, ty - y) < 2.5 + (math.dist(t[1]["p0"], t[1]["p1"]) / 2 if t[0] == "pane" else 0)
+    r = subprocess.run([sys.executable, SCRIPT, "--out", str(tmp_path / "c"), "--near-obstacles", "1.5"],
+                       capture_output=True, text=True)
+    assert r.returncode != 0 and "--near-obstacles must be a fraction in [0, 1]" in r.stderr

@@ -375,6 +375,48 @@ def test_randomisation_is_deterministic():
     assert a["materials"] != c["materials"]
 
 
+def test_random_indoor_furniture_stands_on_a_wider_floor_with_a_rug():
+    """make_dataset --furniture / --walkers: tables with chairs, boxes, plants, pillars inside the
+    corridor (now a room 2.5-6 m wide) and a rug of another floor; pedestrians walking the route.
+    A table's legs are background in the label and the floor between them footpath (what
+    indoor_corners tests); without the options the world is the one old data sets were made from."""
+    from sim.world import random_world
+    seen_tables = 0
+    for seed in range(4):
+        plain = random_world("indoor", seed)
+        assert random_world("indoor", seed, furniture=0, walkers=0) == plain
+        w = random_world("indoor", seed, furniture=6, walkers=2)
+        pieces = [o for o in w["obstacles"] if o["type"] in ("table", "chair", "box", "plant", "pillar")]
+        assert len(pieces) >= 6 and len(w["pedestrians"]) == 2
+        seen_tables += sum(o["type"] == "table" for o in pieces)
+        rug = [s for s in w["surfaces"] if s["name"] == "rug"]
+        assert len(rug) == 1 and rug[0]["footpath"] and rug[0]["material"] != w["ground"]
+        wall = w["obstacles"][0]  # the first corridor's side wall, along the route's first point
+        half = abs(np.cross(np.subtract(wall["p1"], wall["p0"]), np.subtract(w["route"][0], wall["p0"])))
+        assert half / math.dist(wall["p0"], wall["p1"]) > 2.5 / 2  # the floor is 2.5-6 m wide
+        route = w["route"]
+        for o in pieces:  # on the floor between the walls (chairs may stand a little out)
+            d = min(np.linalg.norm(np.cross(np.subtract(b, a), np.subtract(a, o["pos"]))) / math.dist(a, b)
+                    for a, b in zip(route[:-1], route[1:]))
+            assert d < 3.0 + 1.3
+    assert seen_tables >= 2
+    w = random_world("indoor", 1, furniture=6)
+    table = next(o for o in w["obstacles"] if o["type"] == "table")
+    w["obstacles"] = [o for o in w["obstacles"] if o is table or o["type"] in ("wall", "glass")]
+    sim = Simulator(w, noise=False)
+    x, y = table["pos"]
+    for look in np.linspace(0, 2 * math.pi, 8, endpoint=False):  # a view of it clear of the walls
+        if sim.pose_free((x - 2.0 * math.cos(look), y - 2.0 * math.sin(look), look)):
+            break
+    sim.set_robot_pose(x - 2.0 * math.cos(look), y - 2.0 * math.sin(look), look)
+    f = sim.camera_frame()
+    table_px = np.isin(f["geom"], [i for i, n in enumerate(sim.geom_names) if n and n.rstrip("0123456789") in ("table", "leg")])
+    assert table_px.mean() > 0.01
+    assert np.all(f["label"][table_px] != LABEL_FOOTPATH)
+    assert (f["label"] == LABEL_FOOTPATH).mean() > 0.2
+    sim.close()
+
+
 def test_random_indoor_glass_doors_stand_across_the_corridor():
     """make_dataset --glass-doors: leaves part-way across the corridor that the camera sees and
     labels background; without them the world is the same as before (old data sets reproduce)."""

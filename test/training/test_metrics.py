@@ -92,6 +92,23 @@ def test_evaluate_cli_on_prediction_folder(tmp_path, capsys):
     assert res["overall"]["mean_per_image"]["iou_images"] == 1
     assert "a," in csv_path.read_text()
     assert "overall (2 images)" in capsys.readouterr().out
+    # --by-source pools per world (make_dataset's sources.txt); without the file it says how to get one.
+    assert E.main(["--predictions", str(pred_dir), "--data", "%s;labels=4:1,11:ignore,*:0" % root,
+                   "--by-source", "--quiet"]) == 2
+    assert "sources.txt" in capsys.readouterr().err
+    (root / "sources.txt").write_text("a garden\nb hall\n")
+    rc = E.main(["--predictions", str(pred_dir), "--data", "%s;labels=4:1,11:ignore,*:0" % root,
+                 "--by-source", "--quiet", "--json", str(out)])
+    assert rc == 0
+    res = json.loads(out.read_text())
+    assert res["sources"]["garden"]["pooled"]["iou"] == pytest.approx(0.5)
+    assert res["sources"]["garden"]["pooled"]["pixel_accuracy"] == pytest.approx(11 / 14)
+    assert res["sources"]["hall"]["pooled"]["pixel_accuracy"] == 1.0
+    assert "source garden (1 images)" in capsys.readouterr().out
+    (root / "sources.txt").write_text("a garden\n")
+    assert E.main(["--predictions", str(pred_dir), "--data", "%s;labels=4:1,11:ignore,*:0" % root,
+                   "--by-source", "--quiet"]) == 2
+    assert "does not name the world of 1 images (b)" in capsys.readouterr().err
 
 
 def test_evaluate_cli_names_missing_prediction(tmp_path, capsys, tiny_dataset):
