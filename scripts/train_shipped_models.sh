@@ -35,6 +35,10 @@ datasets() {
   mk indoor_train --kind indoor --count 800 --seed 2 --val-fraction 0.1
   # Glass leaves across the corridor (three per world, half frameless): stage 2 of the indoor model.
   mk indoor_glass_train --kind indoor --count 480 --seed 3 --glass-doors 3 --val-fraction 0.1
+  # Rooms with tables, chairs, boxes, plants, pillars, a rug, a walker, glass leaves, 40 % of the
+  # views close to a piece or a pane (seed 4, 240 worlds): the indoor model's stage 3.
+  mk indoor_furniture_train --kind indoor --count 2400 --seed 4 --glass-doors 2 --furniture 8 --walkers 1 \
+     --near-obstacles 0.4 --val-fraction 0.05
   # More random outdoor worlds (seed 5, 320 worlds) for the outdoor model's stage 3.
   mk outdoor_extra --kind outdoor --count 3200 --seed 5 --val-fraction 0.05
   mk outdoor_test --kind outdoor --count 240 --seed 101 --val-fraction 0
@@ -102,7 +106,11 @@ finetune() {
 # stage 2's export, as it was run (session 17: stage 2's checkpoint was gone, only the shipped
 # ONNX was left; --init-from re-splits its folded BatchNorm, onnx_weights.py).
 stage3() {
-  [ "$WHICH" = indoor ] && return 0
+  [ "$WHICH" = indoor ] || outdoor_stage3
+  [ "$WHICH" = outdoor ] || indoor_stage3
+}
+
+outdoor_stage3() {
   local s2=$WORK/outdoor_ft.onnx
   [ -f "$s2" ] || scripts/export_onnx "$WORK/outdoor_ft/last.pt" --output "$s2" \
       --parity-data "$CAMVID;split=val;$CV" --parity-images 16
@@ -114,6 +122,34 @@ stage3() {
     --output "$WORK/outdoor_ft3" --height "$H" --width "$W" --decoder-channels "$DECODER" --batch-size 8 \
     --epochs "${FT3_EPOCHS:-6}" --lr 1e-3 --warmup-steps 50 --dice-weight 1.0 --seed 2 --threads "${FT3_THREADS:-2}" \
     --time-limit "$TIME_LIMIT" --ckpt-every 50 --no-progress --resume auto > "$WORK/outdoor_ft3.train.out" 2>&1
+}
+
+# Stage 3 of the indoor model: stage 2 lost the table and chair legs of indoor_corners (96.7 %)
+# and indoor_glass's leaf at close range; random corridors had no furniture at all. Fine-tuned
+# from stage 2's export (as run, session 18: models/footpath_indoor.onnx, the same weights) with
+# indoor_furniture_train added. NOT SHIPPED: models/footpath_indoor.onnx has been committed twice,
+# issue 5's limit, so this stage is exported to $WORK/indoor_ft3.onnx and evaluated there.
+indoor_stage3() {
+  local s2=$WORK/indoor_ft.onnx
+  if [ ! -f "$s2" ] && [ -f "$WORK/indoor_ft/last.pt" ]; then
+    scripts/export_onnx "$WORK/indoor_ft/last.pt" --output "$s2" --parity-data "$CAMVID;split=val;$CV" --parity-images 16
+  fi
+  # Without stage 2's run here: the shipped indoor model, which is stage 2 while stage 3 is not shipped.
+  [ -f "$s2" ] || s2=models/footpath_indoor.onnx
+  nice -n 10 scripts/train_segmentation --init-from "$s2" \
+    --data "$D/indoor_train;split=train" --data "$D/indoor_glass_train;split=train" \
+    --data "$D/indoor_furniture_train;split=train" \
+    --val-data "$D/indoor_train;split=val" --val-data "$D/indoor_glass_train;split=val" \
+    --val-data "$D/indoor_furniture_train;split=val" \
+    --output "$WORK/indoor_ft3" --height "$H" --width "$W" --decoder-channels "$DECODER" --batch-size 8 \
+    --epochs "${FT3_EPOCHS:-6}" --lr 1e-3 --warmup-steps 50 --dice-weight 1.0 --seed 2 --threads "${FT3_THREADS:-2}" \
+    --time-limit "$TIME_LIMIT" --ckpt-every 50 --no-progress --resume auto > "$WORK/indoor_ft3.train.out" 2>&1
+  scripts/export_onnx "$WORK/indoor_ft3/last.pt" --output "$WORK/indoor_ft3.onnx" \
+    --parity-data "$CAMVID;split=val;$CV" --parity-images 16 --report "$WORK/indoor_ft3.export.json"
+  for spec in $(test_specs indoor); do
+    scripts/evaluate_segmentation --model "$WORK/indoor_ft3.onnx" --data "$spec" --by-source --quiet \
+      --json "$WORK/eval_indoor_ft3_on_$(basename "$spec").json" | tee "$WORK/eval_indoor_ft3_on_$(basename "$spec").txt"
+  done
 }
 
 # The last stage of each model: what export_models ships.
@@ -144,7 +180,8 @@ evaluate() {
   for k in $(kinds); do
     for spec in $(test_specs "$k"); do
       name=$(basename "${spec%%;*}"); [ "$name" = camvid ] && name=camvid_val
-      scripts/evaluate_segmentation --model "models/footpath_$k.onnx" --data "$spec" --quiet \
+      by=(); [ -f "${spec%%;*}/sources.txt" ] && by=(--by-source)  # per scenario (make_dataset's sources.txt)
+      scripts/evaluate_segmentation --model "models/footpath_$k.onnx" --data "$spec" "${by[@]}" --quiet \
         --json "$WORK/eval_${k}_on_$name.json" | tee "$WORK/eval_${k}_on_$name.txt"
     done
   done
