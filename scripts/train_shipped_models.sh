@@ -116,12 +116,20 @@ outdoor_stage3() {
       --parity-data "$CAMVID;split=val;$CV" --parity-images 16
   local cv=()
   for _ in 1 2 3 4 5; do cv+=(--data "$CAMVID;split=train;$CV"); done
-  nice -n 10 scripts/train_segmentation --init-from "$s2" \
+  train_stage3 outdoor "$s2" \
     --data "$D/outdoor_train;split=train" --data "$D/outdoor_extra;split=train" "${cv[@]}" \
-    --val-data "$D/outdoor_train;split=val" --val-data "$D/outdoor_extra;split=val" --val-data "$CAMVID;split=val;$CV" \
-    --output "$WORK/outdoor_ft3" --height "$H" --width "$W" --decoder-channels "$DECODER" --batch-size 8 \
+    --val-data "$D/outdoor_train;split=val" --val-data "$D/outdoor_extra;split=val" --val-data "$CAMVID;split=val;$CV"
+}
+
+# train_stage3 KIND INIT_ONNX DATA_ARGS...: the third stage's settings, shared by both models,
+# into $WORK/KIND_ft3.
+train_stage3() {
+  local kind=$1 init=$2
+  shift 2
+  nice -n 10 scripts/train_segmentation --init-from "$init" "$@" \
+    --output "$WORK/${kind}_ft3" --height "$H" --width "$W" --decoder-channels "$DECODER" --batch-size 8 \
     --epochs "${FT3_EPOCHS:-6}" --lr 1e-3 --warmup-steps 50 --dice-weight 1.0 --seed 2 --threads "${FT3_THREADS:-2}" \
-    --time-limit "$TIME_LIMIT" --ckpt-every 50 --no-progress --resume auto > "$WORK/outdoor_ft3.train.out" 2>&1
+    --time-limit "$TIME_LIMIT" --ckpt-every 50 --no-progress --resume auto > "$WORK/${kind}_ft3.train.out" 2>&1
 }
 
 # Stage 3 of the indoor model: stage 2 lost the table and chair legs of indoor_corners (96.7 %)
@@ -136,14 +144,11 @@ indoor_stage3() {
   fi
   # Without stage 2's run here: the shipped indoor model, which is stage 2 while stage 3 is not shipped.
   [ -f "$s2" ] || s2=models/footpath_indoor.onnx
-  nice -n 10 scripts/train_segmentation --init-from "$s2" \
+  train_stage3 indoor "$s2" \
     --data "$D/indoor_train;split=train" --data "$D/indoor_glass_train;split=train" \
     --data "$D/indoor_furniture_train;split=train" \
     --val-data "$D/indoor_train;split=val" --val-data "$D/indoor_glass_train;split=val" \
-    --val-data "$D/indoor_furniture_train;split=val" \
-    --output "$WORK/indoor_ft3" --height "$H" --width "$W" --decoder-channels "$DECODER" --batch-size 8 \
-    --epochs "${FT3_EPOCHS:-6}" --lr 1e-3 --warmup-steps 50 --dice-weight 1.0 --seed 2 --threads "${FT3_THREADS:-2}" \
-    --time-limit "$TIME_LIMIT" --ckpt-every 50 --no-progress --resume auto > "$WORK/indoor_ft3.train.out" 2>&1
+    --val-data "$D/indoor_furniture_train;split=val"
   scripts/export_onnx "$WORK/indoor_ft3/last.pt" --output "$WORK/indoor_ft3.onnx" \
     --parity-data "$CAMVID;split=val;$CV" --parity-images 16 --report "$WORK/indoor_ft3.export.json"
   for spec in $(test_specs indoor); do

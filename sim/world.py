@@ -456,10 +456,10 @@ def _add_furniture(w, pts, width, count, rng):
     (x0, y0), (x1, y1) = pts[i], pts[i + 1]
     L, heading = math.dist(pts[i], pts[i + 1]), math.atan2(y1 - y0, x1 - x0)
     a = rng.uniform(0.0, max(0.0, L - 4.0))
-    rug = [(a, -width / 2 * rng.uniform(0.4, 1.0)), (a + rng.uniform(2.0, 4.0), width / 2 * rng.uniform(0.4, 1.0))]
+    u0, v0 = a, -width / 2 * rng.uniform(0.4, 1.0)  # the rug's corners along / across the segment
+    u1, v1 = a + rng.uniform(2.0, 4.0), width / 2 * rng.uniform(0.4, 1.0)
     c, s = math.cos(heading), math.sin(heading)
-    corners = [(u, v) for u in (rug[0][0], rug[1][0]) for v in (rug[0][1], rug[1][1])]
-    corners = [corners[0], corners[1], corners[3], corners[2]]
+    corners = [(u0, v0), (u0, v1), (u1, v1), (u1, v0)]
     w["surfaces"].append(dict(material=rng.choice(floors), footpath=True, path=None, name="rug",
                               polygons=[[(x0 + u * c - v * s, y0 + u * s + v * c) for u, v in corners]]))
 

@@ -12,7 +12,7 @@ import numpy as np
 
 from . import FOOTPATH_CLASS, MEAN, STD
 from . import data as D
-from .metrics import NAMES, Accumulator
+from .metrics import NAMES, Accumulator, counts
 
 DESCRIPTION = """Pixel accuracy, footpath IoU, precision and recall, per image and overall, of
   --model M.onnx   run through OpenCV DNN with the C++ Segmenter's pre/post-processing (resize
@@ -49,6 +49,12 @@ def parse_args(argv):
 
 def fmt(v):
     return "n/a" if v is None else "%.4f" % v
+
+
+def summary_line(label, sm):
+    return ("%s (%d images): pooled " % (label, sm["images"]) +
+            " ".join("%s %s" % (k, fmt(sm["pooled"][k])) for k in NAMES) + "; mean per image " +
+            " ".join("%s %s" % (k, fmt(sm["mean_per_image"][k])) for k in NAMES))
 
 
 def read_sources(root):
@@ -142,10 +148,11 @@ def main(argv=None):
                 pred = p > 0
             if args.save_masks:
                 cv2.imwrite(os.path.join(args.save_masks, s.stem + ".png"), pred.astype(np.uint8) * 255)
-            sc = acc.add(s.stem, pred, target)
-            overall.add(s.stem, pred, target)
+            c = counts(pred, target)
+            sc = acc.add_counts(s.stem, c)
+            overall.add_counts(s.stem, c)
             if args.by_source:
-                per_source.setdefault(sources[s.stem], Accumulator()).add(s.stem, pred, target)
+                per_source.setdefault(sources[s.stem], Accumulator()).add_counts(s.stem, c)
             rows.append(dict({"dataset": spec, "image": s.stem}, **sc))
             if not args.quiet:
                 print("%s %s: " % (spec, s.stem) + " ".join("%s %s" % (k, fmt(sc[k])) for k in NAMES))
@@ -153,14 +160,10 @@ def main(argv=None):
 
     summary = overall.summary()
     for spec, sm in per_set.items():
-        print("dataset %s (%d images): pooled " % (spec, sm["images"]) +
-              " ".join("%s %s" % (k, fmt(sm["pooled"][k])) for k in NAMES) + "; mean per image " +
-              " ".join("%s %s" % (k, fmt(sm["mean_per_image"][k])) for k in NAMES))
-    per_source = {k: a.summary() for k, a in sorted(per_source.items())}
-    for name, sm in per_source.items():
-        print("source %s (%d images): pooled " % (name, sm["images"]) +
-              " ".join("%s %s" % (k, fmt(sm["pooled"][k])) for k in NAMES) + "; mean per image " +
-              " ".join("%s %s" % (k, fmt(sm["mean_per_image"][k])) for k in NAMES))
+        print(summary_line("dataset " + spec, sm))
+    source_summaries = {k: a.summary() for k, a in sorted(per_source.items())}
+    for name, sm in source_summaries.items():
+        print(summary_line("source " + name, sm))
     print("overall (%d images): pooled " % summary["images"] +
           " ".join("%s %s" % (k, fmt(summary["pooled"][k])) for k in NAMES))
     if times:
@@ -175,6 +178,6 @@ def main(argv=None):
                 w.writerow({k: ("" if v is None else v) for k, v in r.items()})
     if args.json:
         with open(args.json, "w") as f:
-            json.dump({"info": info, "overall": summary, "datasets": per_set, "sources": per_source,
+            json.dump({"info": info, "overall": summary, "datasets": per_set, "sources": source_summaries,
                        "per_image": rows}, f, indent=1)
     return 0

@@ -51,7 +51,10 @@ class Accumulator:
         self.total = {"tp": 0, "fp": 0, "fn": 0, "tn": 0, "ignored": 0}
 
     def add(self, name, pred, target):
-        c = counts(pred, target)
+        return self.add_counts(name, counts(pred, target))
+
+    def add_counts(self, name, c):
+        """One image's counts (metrics.counts), for adding one image to several accumulators."""
         s = scores(c)
         self.per_image.append((name, c, s))
         for k in self.total:
