@@ -39,6 +39,7 @@
 #include "footpath_nav/costmap/costmap_grid.h"
 #include "footpath_nav/costmap/footprint.h"
 #include "footpath_nav/costmap/inflation_layer.h"
+#include "footpath_nav/costmap/moving_obstacle_tracker.h"
 #include "footpath_nav/costmap/obstacle_layer.h"
 
 using namespace footpath_nav::costmap;
@@ -526,6 +527,13 @@ int main(int argc, char** argv) {
   std::vector<double> t_gather, t_roll, t_update, t_decay, t_inflate, t_ours;
   std::vector<double> b_roll, b_update, b_inflate, b_total, b_inflate_cached;
   std::vector<double> n_points, n_band, n_mark, n_scan_pts, n_scan_clear, n_vrays, n_vends, n_srays, n_sends, n_frays, n_fends;
+  // The walker tracker on the Velodyne's band (the nodelet's trackMotion), with and without
+  // joining occluded parts: not part of the update timed above, nor of costmap_2d.
+  MovingObstacleTracker tracker;
+  MovingObstacleConfig no_join_config;
+  no_join_config.join_occluded = false;
+  MovingObstacleTracker tracker_no_join(no_join_config);
+  std::vector<double> t_track, t_track_no_join, n_track_points, n_clusters;
   int rolls = 0;
   std::size_t lethal = 0, inscribed = 0, inflated = 0, free_cells = 0, unknown = 0;
 
@@ -579,6 +587,24 @@ int main(int argc, char** argv) {
     if (k >= warmup && (layer.grid().originX() != old_x || layer.grid().originY() != old_y)) {
       ++rolls;
       t_roll_moved.push_back(t_roll.back()), b_roll_moved.push_back(b_roll.back());
+    }
+
+    {
+      std::vector<Eigen::Vector2f> band;
+      for (const auto& p : readings[0].points)
+        if (inBand(p, velodyne)) band.push_back(p.head<2>());
+      const Eigen::Vector2f eye = readings[0].origin.head<2>();
+      auto track = [&](MovingObstacleTracker& t, std::vector<double>& times) {
+        const auto t0 = Clock::now();
+        t.update(band, now, eye, velodyne.obstacle_range);
+        if (k >= warmup) times.push_back(ms(t0, Clock::now()));
+      };
+      if (k % 2 == 0) track(tracker, t_track), track(tracker_no_join, t_track_no_join);
+      else track(tracker_no_join, t_track_no_join), track(tracker, t_track);
+      if (k >= warmup) {
+        n_track_points.push_back(double(band.size()));
+        n_clusters.push_back(double(tracker.cluster(band, eye, velodyne.obstacle_range).size()));
+      }
     }
 
     // Same grids, same place, every update.
@@ -663,6 +689,10 @@ int main(int argc, char** argv) {
   row("  update (a ray per point + marking)", b_update, 0);
   row("  inflation (brute force, cost per visit)", b_inflate, 0);
   row("  [inflation, brute force, cached kernel]", b_inflate_cached, base_inflate / median(b_inflate_cached));
+  std::printf("\nwalker tracker, not in the totals (%.0f band points, %.0f clusters per update, medians):\n",
+              median(n_track_points), median(n_clusters));
+  row("tracker update", t_track, 0);
+  row("  without joining occluded parts", t_track_no_join, 0);
   std::printf("\n(base/ours = baseline median / ours median; the cached-kernel row is an extra, not in the baseline "
               "total: its ratio is brute force / cached)\n");
   std::printf("speedup, full update: %.1fx (median %.3f vs %.3f ms)\n", baseline.median / ours.median, baseline.median,

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <stdexcept>
 #include <tuple>
 #include <unordered_map>
@@ -30,6 +31,80 @@ void MovingObstacleTracker::clear() {
   last_stamp_ = -1e18;
 }
 
+namespace {
+float wrapAngle(float a) { return std::atan2(std::sin(a), std::cos(a)); }
+}  // namespace
+
+std::vector<int> MovingObstacleTracker::joinOccludedParts(const std::vector<Eigen::Vector2f>& points,
+                                                          const std::vector<std::pair<long long, int>>& kept,
+                                                          const std::vector<std::vector<int>>& parts,
+                                                          const Eigen::Vector2f& origin) const {
+  std::vector<int> group(parts.size());
+  std::iota(group.begin(), group.end(), 0);
+  if (!config_.join_occluded) return group;
+  auto root = [&](int i) {
+    while (group[i] != i) i = group[i] = group[group[i]];
+    return i;
+  };
+  // Only parts that fit in a walker's box can be pieces of one.
+  const float size = float(2.0 * config_.max_radius);
+  std::vector<Eigen::Vector2f> lo(parts.size()), hi(parts.size());
+  std::vector<int> small;
+  for (int id = 0; id < int(parts.size()); ++id) {
+    lo[id] = hi[id] = points[parts[id].front()];
+    for (int i : parts[id]) lo[id] = lo[id].cwiseMin(points[i]), hi[id] = hi[id].cwiseMax(points[i]);
+    if ((hi[id] - lo[id]).norm() <= size) small.push_back(id);
+  }
+  if (small.size() < 2) return group;
+  struct Span {
+    float a0 = 1e30f, a1 = -1e30f, r0 = 0.f, r1 = 0.f;  // bearings about a reference, ranges at them
+  };
+  auto span = [&](int id, float ref) {
+    Span sp;
+    for (int i : parts[id]) {
+      const Eigen::Vector2f d = points[i] - origin;
+      const float a = wrapAngle(std::atan2(d.y(), d.x()) - ref);
+      if (a < sp.a0) sp.a0 = a, sp.r0 = d.norm();
+      if (a > sp.a1) sp.a1 = a, sp.r1 = d.norm();
+    }
+    return sp;
+  };
+  // Whether the rays strictly between the directions e0 and e1 (counter-clockwise, less than pi
+  // apart) all end nearer than `limit`, and there is one at least.
+  auto shadowed = [&](const Eigen::Vector2f& e0, const Eigen::Vector2f& e1, float limit) {
+    constexpr float eps2 = 1e-10f;  // sin^2 of the margin that keeps the parts' own edge rays out
+    int n = 0;
+    for (const auto& e : kept) {
+      const Eigen::Vector2f d = points[e.second] - origin;
+      const float c0 = e0.x() * d.y() - e0.y() * d.x(), c1 = d.x() * e1.y() - d.y() * e1.x(), d2 = d.squaredNorm();
+      if (c0 <= 0.f || c1 <= 0.f || c0 * c0 <= eps2 * d2 || c1 * c1 <= eps2 * d2) continue;
+      if (d2 >= limit * limit) return false;
+      ++n;
+    }
+    return n > 0;
+  };
+  for (std::size_t x = 0; x < small.size(); ++x)
+    for (std::size_t y = x + 1; y < small.size(); ++y) {
+      const int a = small[x], b = small[y];
+      if (root(a) == root(b)) continue;
+      const Eigen::Vector2f box_lo = lo[a].cwiseMin(lo[b]), box_hi = hi[a].cwiseMax(hi[b]);
+      if ((box_hi - box_lo).norm() > size) continue;
+      const Eigen::Vector2f mid = 0.5f * (box_lo + box_hi) - origin;
+      if (mid.norm() <= size) continue;  // the sensor among them: bearings tell nothing
+      const float ref = std::atan2(mid.y(), mid.x());
+      Span right = span(a, ref), left = span(b, ref);
+      if (right.a0 > left.a0) std::swap(right, left);
+      if (right.a1 >= left.a0) continue;  // one behind the other, not side by side
+      if (std::abs(right.r1 - left.r0) > config_.max_radius) continue;  // not facing it at one range
+      const float a0 = ref + right.a1, a1 = ref + left.a0;
+      if (shadowed({std::cos(a0), std::sin(a0)}, {std::cos(a1), std::sin(a1)},
+                   std::min(right.r1, left.r0) - float(config_.cluster_cell)))
+        group[root(a)] = root(b);
+    }
+  for (int id = 0; id < int(parts.size()); ++id) group[id] = root(id);
+  return group;
+}
+
 std::vector<MovingObstacleTracker::Cluster> MovingObstacleTracker::cluster(
     const std::vector<Eigen::Vector2f>& points, const Eigen::Vector2f& origin, double range) const {
   // Cells keyed by (ix, iy) with their point counts; flood fill labels each with its cluster.
@@ -49,42 +124,63 @@ std::vector<MovingObstacleTracker::Cluster> MovingObstacleTracker::cluster(
     if (count[key(ix, iy)]++ == 0) cells.emplace_back(ix, iy);
     kept.emplace_back(key(ix, iy), i);
   }
-  std::unordered_map<long long, int> label;  // cell -> cluster index, -1: none (too few points, cut)
-  std::vector<Eigen::Vector2f> middles;      // of each cluster's cells
-  std::vector<std::pair<long long, long long>> stack, members;
+  // Components of 8-connected cells, each with its points.
+  std::unordered_map<long long, int> label;  // cell -> component
+  std::vector<std::vector<std::pair<long long, long long>>> component_cells;
+  std::vector<std::pair<long long, long long>> stack;
   for (const auto& c0 : cells) {
     if (label.count(key(c0.first, c0.second))) continue;
-    // Flood fill over 8-neighbours.
-    members.clear();
+    const int id = int(component_cells.size());
+    component_cells.emplace_back();
     stack.assign(1, c0);
-    label[key(c0.first, c0.second)] = -1;
-    int n = 0;
+    label[key(c0.first, c0.second)] = id;
     while (!stack.empty()) {
       const auto c = stack.back();
       stack.pop_back();
-      members.push_back(c);
-      n += count[key(c.first, c.second)];
+      component_cells[id].push_back(c);
       for (int dx = -1; dx <= 1; ++dx)
         for (int dy = -1; dy <= 1; ++dy) {
           const long long k = key(c.first + dx, c.second + dy);
-          auto it = count.find(k);
-          if (it == count.end() || it->second == 0 || label.count(k)) continue;
-          label[k] = -1;
+          if (!count.count(k) || label.count(k)) continue;
+          label[k] = id;
           stack.emplace_back(c.first + dx, c.second + dy);
         }
     }
-    if (n < config_.min_points) continue;
-    const float edge = float(range - 2.0 * s);
-    if (std::any_of(members.begin(), members.end(), [&](const auto& m) { return (cellCentre(m) - origin).norm() > edge; }))
-      continue;  // cut by the range: its visible part moves with the sensor
-    Eigen::Vector2f middle = Eigen::Vector2f::Zero();
-    for (const auto& m : members) middle += cellCentre(m);
-    for (const auto& m : members) label[key(m.first, m.second)] = int(middles.size());
-    middles.push_back(middle / float(members.size()));
   }
-  std::vector<std::vector<int>> members_of(middles.size());
-  for (const auto& [k, i] : kept)
-    if (label[k] >= 0) members_of[label[k]].push_back(i);
+  std::vector<std::vector<int>> component_points(component_cells.size());
+  for (const auto& [k, i] : kept) component_points[label[k]].push_back(i);
+
+  // Parts of one thing seen past a nearer one join (a walker behind a pole, cut in two: each
+  // part tracked alone splits its track, and the part that lives on may not be the one that
+  // remembers the walker's turns and stands).
+  const std::vector<int> group = joinOccludedParts(points, kept, component_points, origin);
+
+  std::vector<std::vector<int>> members_of;
+  std::vector<Eigen::Vector2f> middles;  // of each cluster's cells
+  std::unordered_map<int, int> cluster_of_group;
+  const float edge = float(range - 2.0 * s);
+  std::vector<char> cut(component_cells.size(), 0);
+  for (int id = 0; id < int(component_cells.size()); ++id)
+    for (const auto& m : component_cells[id])
+      if ((cellCentre(m) - origin).norm() > edge) cut[id] = 1;  // its visible part moves with the sensor
+  std::vector<int> group_points(component_cells.size(), 0);
+  std::vector<char> group_cut(component_cells.size(), 0);
+  for (int id = 0; id < int(component_cells.size()); ++id) {
+    group_points[group[id]] += int(component_points[id].size());
+    group_cut[group[id]] |= cut[id];
+  }
+  std::vector<int> group_cells(component_cells.size(), 0);
+  for (int id = 0; id < int(component_cells.size()); ++id) {
+    const int g = group[id];
+    if (group_points[g] < config_.min_points || group_cut[g]) continue;
+    auto [it, added] = cluster_of_group.emplace(g, int(members_of.size()));
+    if (added) members_of.emplace_back(), middles.emplace_back(Eigen::Vector2f::Zero());
+    for (const auto& m : component_cells[id]) middles[it->second] += cellCentre(m);
+    group_cells[g] += int(component_cells[id].size());
+    members_of[it->second].insert(members_of[it->second].end(), component_points[id].begin(),
+                                  component_points[id].end());
+  }
+  for (const auto& [g, ci] : cluster_of_group) middles[ci] /= float(group_cells[g]);
 
   // A sensor sees the near side of a walker only: the middle of those points lies ~0.4 radii
   // short of its centre. Its width across the line of sight is its diameter, so the centre lies
@@ -234,6 +330,34 @@ void MovingObstacleTracker::fit(Track& t) const {
   publishTurns(t);
 }
 
+bool MovingObstacleTracker::canBeSameWalker(const Track& gone, const Eigen::Vector2f& at, double stamp) const {
+  // No farther from where it was last seen than it walks in the time (at its leg's speed +
+  // 0.3 m/s) and on its beat's line (within 1 m of the line from its last turn through where it
+  // was seen): a turn inherited by another walker would foresee a turn it never makes.
+  const Eigen::Vector2f from = gone.state.position;
+  const float d = (at - from).norm();
+  if (d > float(0.3 + (gone.speed + 0.3) * (stamp - gone.state.last_seen))) return false;
+  if (gone.turns.empty()) return true;
+  const Eigen::Vector2f line = from - gone.turns.back().second;
+  return line.norm() <= 0.3f || std::abs(line.x() * (at - from).y() - line.y() * (at - from).x()) / line.norm() <= 1.0f;
+}
+
+void MovingObstacleTracker::inherit(Track& heir, const Track& gone) const {
+  // Its own turns are newer; the two ends of a pacer are kept, the same end once.
+  for (const auto& e : gone.turns) {
+    const bool known = std::any_of(heir.turns.begin(), heir.turns.end(),
+                                   [&](const auto& h) { return (h.second - e.second).norm() < 1.0f; });
+    if (!known) heir.turns.push_back(e);
+  }
+  std::sort(heir.turns.begin(), heir.turns.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  if (heir.turns.size() > 2) heir.turns.erase(heir.turns.begin(), heir.turns.end() - 2);
+  heir.stand = std::max(heir.stand, gone.stand);
+  if (gone.shortest_stand >= 0.0)
+    heir.shortest_stand = heir.shortest_stand < 0.0 ? gone.shortest_stand : std::min(heir.shortest_stand, gone.shortest_stand);
+  heir.state.turn_wait = heir.shortest_stand > 0.0 ? std::max(0.0, heir.shortest_stand - config_.history) : 0.0;
+  publishTurns(heir);
+}
+
 bool MovingObstacleTracker::update(const std::vector<Eigen::Vector2f>& points, double stamp,
                                    const Eigen::Vector2f& origin, double range) {
   if (stamp <= last_stamp_) return false;
@@ -266,15 +390,26 @@ bool MovingObstacleTracker::update(const std::vector<Eigen::Vector2f>& points, d
     while (t.history.size() > 2 && stamp - t.history.front().first > config_.history) t.history.erase(t.history.begin());
     fit(t);
   }
-  // Tracks unseen too long go (those that turned or stood are kept a while as lost); new
-  // clusters start tracks, taking a lost track's turns and stands when it could have walked
-  // there since it was last seen.
+  // Tracks unseen too long go. One that turned or stood hands what it learnt to a younger live
+  // track that can be the same walker (one it split into while it lived: a walker passing a
+  // pole, or seen again before it timed out), else it is kept a while as lost, and a new
+  // cluster that can be the same walker takes it over.
   for (auto it = track_state_.begin(); it != track_state_.end();) {
     if (stamp - it->state.last_seen <= config_.track_timeout) {
       ++it;
       continue;
     }
-    if (!it->turns.empty() || it->stand > 0.0) lost_.push_back(std::move(*it));
+    if (!it->turns.empty() || it->stand > 0.0) {
+      Track* heir = nullptr;
+      float best = std::numeric_limits<float>::infinity();
+      for (auto& t : track_state_) {
+        if (t.state.id <= it->state.id || t.state.last_seen != stamp) continue;
+        const float d = (t.state.position - it->state.position).norm();
+        if (d < best && canBeSameWalker(*it, t.state.position, stamp)) best = d, heir = &t;
+      }
+      if (heir) inherit(*heir, *it);
+      else lost_.push_back(std::move(*it));
+    }
     it = track_state_.erase(it);
   }
   lost_.erase(std::remove_if(lost_.begin(), lost_.end(),
@@ -288,26 +423,14 @@ bool MovingObstacleTracker::update(const std::vector<Eigen::Vector2f>& points, d
     t.state.radius = clusters[ci].radius;
     t.state.last_seen = stamp;
     t.history.emplace_back(stamp, clusters[ci].centre);
-    // The same walker: no farther from where it was lost than it walks in the time (at its leg's
-    // speed + 0.3 m/s) and on its beat's line (within 1 m of the line from its last turn through
-    // where it was lost): a turn inherited by another walker would foresee a turn it never makes.
     auto found = lost_.end();
     float best = std::numeric_limits<float>::infinity();
     for (auto it = lost_.begin(); it != lost_.end(); ++it) {
-      const Eigen::Vector2f from = it->state.position, to = t.state.position;
-      const float d = (to - from).norm();
-      if (d > float(0.3 + (it->speed + 0.3) * (stamp - it->state.last_seen)) || d >= best) continue;
-      if (!it->turns.empty()) {
-        const Eigen::Vector2f line = from - it->turns.back().second;
-        if (line.norm() > 0.3f && std::abs(line.x() * (to - from).y() - line.y() * (to - from).x()) / line.norm() > 1.0f)
-          continue;
-      }
-      best = d, found = it;
+      const float d = (t.state.position - it->state.position).norm();
+      if (d < best && canBeSameWalker(*it, t.state.position, stamp)) best = d, found = it;
     }
     if (found != lost_.end()) {
-      t.turns = found->turns;
-      t.stand = found->stand, t.shortest_stand = found->shortest_stand;
-      publishTurns(t);
+      inherit(t, *found);
       lost_.erase(found);
     }
     track_state_.push_back(std::move(t));

@@ -201,6 +201,7 @@ class CostmapNodelet : public nodelet::Nodelet {
       mnh.param("turn_memory", tc.turn_memory, tc.turn_memory);
       mnh.param("first_stand", tc.first_stand, tc.first_stand);
       mnh.param("turn_window", tc.turn_window, tc.turn_window);
+      mnh.param("join_occluded", tc.join_occluded, tc.join_occluded);
       mnh.param("prediction_time", prediction_.prediction_time, prediction_.prediction_time);
       mnh.param("prediction_step", prediction_.time_step, prediction_.time_step);
       mnh.param("padding", prediction_.padding, prediction_.padding);

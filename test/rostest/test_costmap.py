@@ -259,10 +259,12 @@ class CostmapTest(unittest.TestCase):
         # as its arrow, "waits T s") counting down the 4 s it stood before, less the fit's 1 s.
         # Once seen to stand, it also comes with a walker_turn_wait marker ("stands T s at turns").
         # Four stands, so that a track lost once (unseen for track_timeout, 0.6 s of scans: a
-        # fresh-clone CI once had no marker in the second stand) still shows it later. Split where
-        # the pacer stops (another CI: a new track at 7.9 s, the old one still alive, so nothing
-        # handed over), the new track's first stand follows too short a walk to count, and it
-        # learns the stand in its second (14-18 s): the marker comes in the fourth.
+        # fresh-clone CI once had no marker in the second stand) still shows it later. In the
+        # Velodyne flattened to a scan, the pole cut the walker in two at some places (CIs: a new
+        # track at 7.9 s, the old one still alive, so nothing handed over); now the parts are
+        # joined and a track that times out hands its stands to a younger one
+        # (MovingObstacleTracker.AWalkerBehindAPoleIsOneClusterNotTwo and
+        # ATrackThatSplitHandsItsTurnsAndStandsToThePartThatLivesOn).
         self.publish_without_walker(1.0)  # any earlier track times out
 
         def pacer_y(t):
