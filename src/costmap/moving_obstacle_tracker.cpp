@@ -391,9 +391,9 @@ bool MovingObstacleTracker::update(const std::vector<Eigen::Vector2f>& points, d
     fit(t);
   }
   // Tracks unseen too long go. One that turned or stood hands what it learnt to a younger live
-  // track that can be the same walker (one it split into while it lived: a walker passing a
-  // pole, or seen again before it timed out), else it is kept a while as lost, and a new
-  // cluster that can be the same walker takes it over.
+  // walker that can be the same one (one it split into while it lived: a walker passing a pole,
+  // or seen again before it timed out), else it is kept a while as lost, and a new cluster that
+  // can be the same walker takes it over.
   for (auto it = track_state_.begin(); it != track_state_.end();) {
     if (stamp - it->state.last_seen <= config_.track_timeout) {
       ++it;
@@ -403,7 +403,9 @@ bool MovingObstacleTracker::update(const std::vector<Eigen::Vector2f>& points, d
       Track* heir = nullptr;
       float best = std::numeric_limits<float>::infinity();
       for (auto& t : track_state_) {
-        if (t.state.id <= it->state.id || t.state.last_seen != stamp) continue;
+        // A walking one: a static young track (a wall's end the walker was lost against) would
+        // keep the memory from the walker when it is found again.
+        if (t.state.id <= it->state.id || t.state.last_seen != stamp || !t.state.moving) continue;
         const float d = (t.state.position - it->state.position).norm();
         if (d < best && canBeSameWalker(*it, t.state.position, stamp)) best = d, heir = &t;
       }

@@ -336,6 +336,41 @@ TEST(MovingObstacleTracker, ATrackThatSplitHandsItsTurnsAndStandsToThePartThatLi
   EXPECT_NEAR(heir.turn_wait, 3.0, 0.5) << "its 4 s stands, less the fit's 1 s";
 }
 
+// The hand-over goes to a walker only: the same pacer unseen 13.0-14.6 s (behind something, or
+// against a wall), a post 0.6 m from where it was lost seen from 12.9 s on (a younger track,
+// static). Handed to the post, the pacer's turns would be gone when it is found again, and the
+// robot would take it for a walker that may turn anywhere (indoor_corners with pedestrians:
+// the robot stood 6 s and was walked into, in the first run of the hand-over).
+TEST(MovingObstacleTracker, ATimedOutTrackHandsItsMemoryToAWalkerNotToAStaticThing) {
+  MovingObstacleTracker tracker;
+  std::mt19937 rng(13);
+  auto pacerY = [](double t) {
+    const double u = std::fmod(t, 12.0);
+    return u < 2.0 ? -0.8 + 0.8 * u : (u < 6.0 ? 0.8 : (u < 8.0 ? 0.8 - 0.8 * (u - 6.0) : -0.8));
+  };
+  const Vector2f post(3.0f, 0.3f);
+  for (int k = 0; k <= 150; ++k) {
+    const double t = 0.1 * k;
+    std::vector<Vector2f> pts;
+    if (t < 12.95 || t > 14.55) pts = visibleArc({2.5f, float(pacerY(t))}, 0.25f, {0, 0}, &rng);
+    if (t > 12.85)
+      for (const auto& p : visibleArc(post, 0.1f, {0, 0}, &rng, 10)) pts.push_back(p);
+    ASSERT_TRUE(tracker.update(pts, 10.0 + t));
+    if (k == 125) ASSERT_EQ(tracker.tracks()[0].turns.size(), 2u);
+  }
+  bool walker = false;
+  for (const auto& track : tracker.tracks()) {
+    if ((track.position - post).norm() < 0.2f) {
+      EXPECT_TRUE(track.turns.empty()) << "the post";
+    } else {
+      walker = true;
+      EXPECT_EQ(track.turns.size(), 2u) << "the pacer found again at " << track.position.transpose();
+      EXPECT_NEAR(track.turn_wait, 3.0, 0.5);
+    }
+  }
+  EXPECT_TRUE(walker);
+}
+
 TEST(WalkerMotion, StandsOutItsWaitThenWalks) {
   WalkerMotion stander{{0, 0}, {-1, 0}, {{0.0, 0.0}, {-2.0, 0.0}}, 1.5};
   stander.advance(1.0);
