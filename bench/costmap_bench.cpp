@@ -529,10 +529,9 @@ int main(int argc, char** argv) {
   std::vector<double> n_points, n_band, n_mark, n_scan_pts, n_scan_clear, n_vrays, n_vends, n_srays, n_sends, n_frays, n_fends;
   // The walker tracker on the Velodyne's band (the nodelet's trackMotion), with and without
   // joining occluded parts: not part of the update timed above, nor of costmap_2d.
-  MovingObstacleTracker tracker;
-  MovingObstacleConfig no_join_config;
-  no_join_config.join_occluded = false;
-  MovingObstacleTracker tracker_no_join(no_join_config);
+  MovingObstacleConfig join_config, no_join_config;
+  join_config.join_occluded = true, no_join_config.join_occluded = false;
+  MovingObstacleTracker tracker(join_config), tracker_no_join(no_join_config);
   std::vector<double> t_track, t_track_no_join, n_track_points, n_clusters;
   int rolls = 0;
   std::size_t lethal = 0, inscribed = 0, inflated = 0, free_cells = 0, unknown = 0;
@@ -691,8 +690,8 @@ int main(int argc, char** argv) {
   row("  [inflation, brute force, cached kernel]", b_inflate_cached, base_inflate / median(b_inflate_cached));
   std::printf("\nwalker tracker, not in the totals (%.0f band points, %.0f clusters per update, medians):\n",
               median(n_track_points), median(n_clusters));
-  row("tracker update", t_track, 0);
-  row("  without joining occluded parts", t_track_no_join, 0);
+  row("tracker update, join_occluded on", t_track, 0);
+  row("tracker update, join_occluded off (default)", t_track_no_join, 0);
   std::printf("\n(base/ours = baseline median / ours median; the cached-kernel row is an extra, not in the baseline "
               "total: its ratio is brute force / cached)\n");
   std::printf("speedup, full update: %.1fx (median %.3f vs %.3f ms)\n", baseline.median / ours.median, baseline.median,

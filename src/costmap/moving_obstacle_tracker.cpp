@@ -342,20 +342,10 @@ bool MovingObstacleTracker::canBeSameWalker(const Track& gone, const Eigen::Vect
   return line.norm() <= 0.3f || std::abs(line.x() * (at - from).y() - line.y() * (at - from).x()) / line.norm() <= 1.0f;
 }
 
-void MovingObstacleTracker::inherit(Track& heir, const Track& gone) const {
-  // Its own turns are newer; the two ends of a pacer are kept, the same end once.
-  for (const auto& e : gone.turns) {
-    const bool known = std::any_of(heir.turns.begin(), heir.turns.end(),
-                                   [&](const auto& h) { return (h.second - e.second).norm() < 1.0f; });
-    if (!known) heir.turns.push_back(e);
-  }
-  std::sort(heir.turns.begin(), heir.turns.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
-  if (heir.turns.size() > 2) heir.turns.erase(heir.turns.begin(), heir.turns.end() - 2);
-  heir.stand = std::max(heir.stand, gone.stand);
-  if (gone.shortest_stand >= 0.0)
-    heir.shortest_stand = heir.shortest_stand < 0.0 ? gone.shortest_stand : std::min(heir.shortest_stand, gone.shortest_stand);
-  heir.state.turn_wait = heir.shortest_stand > 0.0 ? std::max(0.0, heir.shortest_stand - config_.history) : 0.0;
-  publishTurns(heir);
+void MovingObstacleTracker::inherit(Track& fresh, const Track& gone) {
+  fresh.turns = gone.turns;
+  fresh.stand = gone.stand, fresh.shortest_stand = gone.shortest_stand;
+  publishTurns(fresh);
 }
 
 bool MovingObstacleTracker::update(const std::vector<Eigen::Vector2f>& points, double stamp,
@@ -390,28 +380,18 @@ bool MovingObstacleTracker::update(const std::vector<Eigen::Vector2f>& points, d
     while (t.history.size() > 2 && stamp - t.history.front().first > config_.history) t.history.erase(t.history.begin());
     fit(t);
   }
-  // Tracks unseen too long go. One that turned or stood hands what it learnt to a younger live
-  // walker that can be the same one (one it split into while it lived: a walker passing a pole,
-  // or seen again before it timed out), else it is kept a while as lost, and a new cluster that
-  // can be the same walker takes it over.
+  // Tracks unseen too long go (those that turned or stood are kept a while as lost); new
+  // clusters start tracks, taking a lost track's turns and stands when it can be the same walker.
+  // Not handed to a live track at the timeout: wall pieces sliding with the robot read as young
+  // walkers (33 arrow ids away from any pedestrian in a recorded indoor_corners trial) and could
+  // take a pacer's memory, leaving the pacer, found again, knowing nothing; tried in session 19,
+  // not shown to help (docs/results.md).
   for (auto it = track_state_.begin(); it != track_state_.end();) {
     if (stamp - it->state.last_seen <= config_.track_timeout) {
       ++it;
       continue;
     }
-    if (!it->turns.empty() || it->stand > 0.0) {
-      Track* heir = nullptr;
-      float best = std::numeric_limits<float>::infinity();
-      for (auto& t : track_state_) {
-        // A walking one: a static young track (a wall's end the walker was lost against) would
-        // keep the memory from the walker when it is found again.
-        if (t.state.id <= it->state.id || t.state.last_seen != stamp || !t.state.moving) continue;
-        const float d = (t.state.position - it->state.position).norm();
-        if (d < best && canBeSameWalker(*it, t.state.position, stamp)) best = d, heir = &t;
-      }
-      if (heir) inherit(*heir, *it);
-      else lost_.push_back(std::move(*it));
-    }
+    if (!it->turns.empty() || it->stand > 0.0) lost_.push_back(std::move(*it));
     it = track_state_.erase(it);
   }
   lost_.erase(std::remove_if(lost_.begin(), lost_.end(),

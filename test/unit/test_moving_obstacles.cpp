@@ -55,6 +55,13 @@ std::vector<Vector2f> asScan(const std::vector<Vector2f>& points, Vector2f eye, 
   return out;
 }
 
+// costmap_velodyne_scan's pacer (indoor_glass's now): y from -0.8 to 0.8 m in 2 s (0.8 m/s), 4 s
+// standing, back in 2 s, 4 s standing; period 12 s.
+double standingPacerY(double t) {
+  const double u = std::fmod(t, 12.0);
+  return u < 2.0 ? -0.8 + 0.8 * u : (u < 6.0 ? 0.8 : (u < 8.0 ? 0.8 - 0.8 * (u - 6.0) : -0.8));
+}
+
 }  // namespace
 
 TEST(MovingObstacleTracker, ClustersPeopleAndSkipsWalls) {
@@ -272,7 +279,9 @@ TEST(MovingObstacleTracker, AWalkerTurningBackIsNeverStaticOverItsTurn) {
 // learnt to do stayed with one part. One cluster wherever it walks, centred on it. Two walkers
 // side by side with nothing between them, or a wall seen between them, stay two.
 TEST(MovingObstacleTracker, AWalkerBehindAPoleIsOneClusterNotTwo) {
-  MovingObstacleTracker tracker;
+  MovingObstacleConfig config;
+  config.join_occluded = true;  // off by default: see README
+  MovingObstacleTracker tracker(config);
   const Vector2f eye(0, 0);
   std::vector<Vector2f> pole;
   for (float dx : {-0.02f, 0.02f})
@@ -299,60 +308,19 @@ TEST(MovingObstacleTracker, AWalkerBehindAPoleIsOneClusterNotTwo) {
   EXPECT_EQ(near, 2);
 }
 
-// A walker's track that split while it lived (costmap_velodyne_scan, a CI run: a new track while
-// the old one still lived, nothing handed over, and the walker's learnt stand came only in its
-// fourth stand): when the old one times out, the part that lives on gets its turns and stands.
-// A pacer between y = -0.8 and 0.8 at 0.8 m/s, standing 4 s at each end; 13.0-13.5 s it is seen
-// as two parts (the near one ending there), then as the far part alone.
-TEST(MovingObstacleTracker, ATrackThatSplitHandsItsTurnsAndStandsToThePartThatLivesOn) {
-  MovingObstacleTracker tracker;
-  std::mt19937 rng(9);
-  auto pacerY = [](double t) {
-    const double u = std::fmod(t, 12.0);
-    return u < 2.0 ? -0.8 + 0.8 * u : (u < 6.0 ? 0.8 : (u < 8.0 ? 0.8 - 0.8 * (u - 6.0) : -0.8));
-  };
-  int first = -1;
-  for (int k = 0; k <= 145; ++k) {
-    const double t = 0.1 * k;
-    const float y = float(pacerY(t));
-    std::vector<Vector2f> pts;
-    if (t < 13.45) pts = visibleArc({2.5f, y}, 0.25f, {0, 0}, &rng);
-    if (t > 12.95)
-      for (const auto& p : visibleArc({2.95f, y}, 0.25f, {0, 0}, &rng)) pts.push_back(p);
-    ASSERT_TRUE(tracker.update(pts, 10.0 + t));
-    if (k == 125) {
-      ASSERT_EQ(tracker.tracks().size(), 1u);
-      first = tracker.tracks()[0].id;
-      ASSERT_EQ(tracker.tracks()[0].turns.size(), 2u) << "both ends before the split";
-      EXPECT_NEAR(tracker.tracks()[0].turn_wait, 3.0, 0.5);
-    }
-  }
-  ASSERT_EQ(tracker.tracks().size(), 1u) << "the near part's track timed out";
-  const auto& heir = tracker.tracks()[0];
-  EXPECT_NE(heir.id, first);
-  ASSERT_EQ(heir.turns.size(), 2u) << "the turns handed over";
-  EXPECT_NEAR(std::min(heir.turns[0].y(), heir.turns[1].y()), -0.8, 0.2);
-  EXPECT_NEAR(std::max(heir.turns[0].y(), heir.turns[1].y()), 0.8, 0.2);
-  EXPECT_NEAR(heir.turn_wait, 3.0, 0.5) << "its 4 s stands, less the fit's 1 s";
-}
-
-// The hand-over goes to a walker only: the same pacer unseen 13.0-14.6 s (behind something, or
-// against a wall), a post 0.6 m from where it was lost seen from 12.9 s on (a younger track,
-// static). Handed to the post, the pacer's turns would be gone when it is found again, and the
-// robot would take it for a walker that may turn anywhere (indoor_corners with pedestrians:
-// the robot stood 6 s and was walked into, in the first run of the hand-over).
-TEST(MovingObstacleTracker, ATimedOutTrackHandsItsMemoryToAWalkerNotToAStaticThing) {
+// A lost pacer's memory waits for the pacer: unseen 13.0-14.6 s (behind something, or against a
+// wall), with a post 0.6 m from where it was lost seen from 12.9 s on (a younger track). Handed
+// to a live track at the timeout (tried in session 19), the post took the pacer's turns, and the
+// robot took the pacer found again for a walker that may turn anywhere (indoor_corners with
+// pedestrians: 6 s standing, and walked into once).
+TEST(MovingObstacleTracker, ALostPacersMemoryGoesToThePacerFoundAgainNotToAnotherTrack) {
   MovingObstacleTracker tracker;
   std::mt19937 rng(13);
-  auto pacerY = [](double t) {
-    const double u = std::fmod(t, 12.0);
-    return u < 2.0 ? -0.8 + 0.8 * u : (u < 6.0 ? 0.8 : (u < 8.0 ? 0.8 - 0.8 * (u - 6.0) : -0.8));
-  };
   const Vector2f post(3.0f, 0.3f);
   for (int k = 0; k <= 150; ++k) {
     const double t = 0.1 * k;
     std::vector<Vector2f> pts;
-    if (t < 12.95 || t > 14.55) pts = visibleArc({2.5f, float(pacerY(t))}, 0.25f, {0, 0}, &rng);
+    if (t < 12.95 || t > 14.55) pts = visibleArc({2.5f, float(standingPacerY(t))}, 0.25f, {0, 0}, &rng);
     if (t > 12.85)
       for (const auto& p : visibleArc(post, 0.1f, {0, 0}, &rng, 10)) pts.push_back(p);
     ASSERT_TRUE(tracker.update(pts, 10.0 + t));

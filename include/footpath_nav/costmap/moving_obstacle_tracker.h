@@ -28,7 +28,7 @@ struct MovingObstacleConfig {
   // s of the latest centres that show a turn back before the fit over `history` does; 0: off.
   double turn_window = 0.35;
   // Join the parts of a thing cut in two by a nearer one (joinOccludedParts); off: for comparison.
-  bool join_occluded = true;
+  bool join_occluded = false;
 };
 
 struct MovingObstacle {
@@ -97,8 +97,8 @@ class MovingObstacleTracker {
                                      const std::vector<std::vector<int>>& parts, const Eigen::Vector2f& origin) const;
   // Whether a walker seen at `at` at `stamp` can be the track `gone`, last seen before.
   bool canBeSameWalker(const Track& gone, const Eigen::Vector2f& at, double stamp) const;
-  // What `gone` learnt (turns, stands) goes to `heir`, the same walker's newer track.
-  void inherit(Track& heir, const Track& gone) const;
+  // What `gone` learnt (turns, stands) goes to `fresh`, a new track of the same walker.
+  static void inherit(Track& fresh, const Track& gone);
   bool fitVelocity(Track& t) const;
   void fit(Track& t) const;
   static void publishTurns(Track& t);  // its turns' places into its state
