@@ -155,32 +155,27 @@ std::vector<MovingObstacleTracker::Cluster> MovingObstacleTracker::cluster(
   // remembers the walker's turns and stands).
   const std::vector<int> group = joinOccludedParts(points, kept, component_points, origin);
 
+  // A joined part's cells and points go to its group's (a no-op with the join off).
+  for (int id = 0; id < int(group.size()); ++id) {
+    const int g = group[id];
+    if (g == id) continue;
+    component_cells[g].insert(component_cells[g].end(), component_cells[id].begin(), component_cells[id].end());
+    component_points[g].insert(component_points[g].end(), component_points[id].begin(), component_points[id].end());
+    component_cells[id].clear(), component_points[id].clear();
+  }
   std::vector<std::vector<int>> members_of;
   std::vector<Eigen::Vector2f> middles;  // of each cluster's cells
-  std::unordered_map<int, int> cluster_of_group;
   const float edge = float(range - 2.0 * s);
-  std::vector<char> cut(component_cells.size(), 0);
-  for (int id = 0; id < int(component_cells.size()); ++id)
-    for (const auto& m : component_cells[id])
-      if ((cellCentre(m) - origin).norm() > edge) cut[id] = 1;  // its visible part moves with the sensor
-  std::vector<int> group_points(component_cells.size(), 0);
-  std::vector<char> group_cut(component_cells.size(), 0);
   for (int id = 0; id < int(component_cells.size()); ++id) {
-    group_points[group[id]] += int(component_points[id].size());
-    group_cut[group[id]] |= cut[id];
+    const auto& cells_of = component_cells[id];
+    if (int(component_points[id].size()) < config_.min_points) continue;
+    if (std::any_of(cells_of.begin(), cells_of.end(), [&](const auto& m) { return (cellCentre(m) - origin).norm() > edge; }))
+      continue;  // cut by the range: its visible part moves with the sensor
+    Eigen::Vector2f middle = Eigen::Vector2f::Zero();
+    for (const auto& m : cells_of) middle += cellCentre(m);
+    middles.push_back(middle / float(cells_of.size()));
+    members_of.push_back(std::move(component_points[id]));
   }
-  std::vector<int> group_cells(component_cells.size(), 0);
-  for (int id = 0; id < int(component_cells.size()); ++id) {
-    const int g = group[id];
-    if (group_points[g] < config_.min_points || group_cut[g]) continue;
-    auto [it, added] = cluster_of_group.emplace(g, int(members_of.size()));
-    if (added) members_of.emplace_back(), middles.emplace_back(Eigen::Vector2f::Zero());
-    for (const auto& m : component_cells[id]) middles[it->second] += cellCentre(m);
-    group_cells[g] += int(component_cells[id].size());
-    members_of[it->second].insert(members_of[it->second].end(), component_points[id].begin(),
-                                  component_points[id].end());
-  }
-  for (const auto& [g, ci] : cluster_of_group) middles[ci] /= float(group_cells[g]);
 
   // A sensor sees the near side of a walker only: the middle of those points lies ~0.4 radii
   // short of its centre. Its width across the line of sight is its diameter, so the centre lies
@@ -330,24 +325,6 @@ void MovingObstacleTracker::fit(Track& t) const {
   publishTurns(t);
 }
 
-bool MovingObstacleTracker::canBeSameWalker(const Track& gone, const Eigen::Vector2f& at, double stamp) const {
-  // No farther from where it was last seen than it walks in the time (at its leg's speed +
-  // 0.3 m/s) and on its beat's line (within 1 m of the line from its last turn through where it
-  // was seen): a turn inherited by another walker would foresee a turn it never makes.
-  const Eigen::Vector2f from = gone.state.position;
-  const float d = (at - from).norm();
-  if (d > float(0.3 + (gone.speed + 0.3) * (stamp - gone.state.last_seen))) return false;
-  if (gone.turns.empty()) return true;
-  const Eigen::Vector2f line = from - gone.turns.back().second;
-  return line.norm() <= 0.3f || std::abs(line.x() * (at - from).y() - line.y() * (at - from).x()) / line.norm() <= 1.0f;
-}
-
-void MovingObstacleTracker::inherit(Track& fresh, const Track& gone) {
-  fresh.turns = gone.turns;
-  fresh.stand = gone.stand, fresh.shortest_stand = gone.shortest_stand;
-  publishTurns(fresh);
-}
-
 bool MovingObstacleTracker::update(const std::vector<Eigen::Vector2f>& points, double stamp,
                                    const Eigen::Vector2f& origin, double range) {
   if (stamp <= last_stamp_) return false;
@@ -381,8 +358,8 @@ bool MovingObstacleTracker::update(const std::vector<Eigen::Vector2f>& points, d
     fit(t);
   }
   // Tracks unseen too long go (those that turned or stood are kept a while as lost); new
-  // clusters start tracks, taking a lost track's turns and stands when it can be the same walker.
-  // Not handed to a live track at the timeout: wall pieces sliding with the robot read as young
+  // clusters start tracks, taking a lost track's turns and stands when it could have walked
+  // there since it was last seen. Not handed to a live track at the timeout: wall pieces sliding with the robot read as young
   // walkers (33 arrow ids away from any pedestrian in a recorded indoor_corners trial) and could
   // take a pacer's memory, leaving the pacer, found again, knowing nothing; tried in session 19,
   // not shown to help (docs/results.md).
@@ -405,14 +382,26 @@ bool MovingObstacleTracker::update(const std::vector<Eigen::Vector2f>& points, d
     t.state.radius = clusters[ci].radius;
     t.state.last_seen = stamp;
     t.history.emplace_back(stamp, clusters[ci].centre);
+    // The same walker: no farther from where it was lost than it walks in the time (at its leg's
+    // speed + 0.3 m/s) and on its beat's line (within 1 m of the line from its last turn through
+    // where it was lost): a turn inherited by another walker would foresee a turn it never makes.
     auto found = lost_.end();
     float best = std::numeric_limits<float>::infinity();
     for (auto it = lost_.begin(); it != lost_.end(); ++it) {
-      const float d = (t.state.position - it->state.position).norm();
-      if (d < best && canBeSameWalker(*it, t.state.position, stamp)) best = d, found = it;
+      const Eigen::Vector2f from = it->state.position, to = t.state.position;
+      const float d = (to - from).norm();
+      if (d > float(0.3 + (it->speed + 0.3) * (stamp - it->state.last_seen)) || d >= best) continue;
+      if (!it->turns.empty()) {
+        const Eigen::Vector2f line = from - it->turns.back().second;
+        if (line.norm() > 0.3f && std::abs(line.x() * (to - from).y() - line.y() * (to - from).x()) / line.norm() > 1.0f)
+          continue;
+      }
+      best = d, found = it;
     }
     if (found != lost_.end()) {
-      inherit(t, *found);
+      t.turns = found->turns;
+      t.stand = found->stand, t.shortest_stand = found->shortest_stand;
+      publishTurns(t);
       lost_.erase(found);
     }
     track_state_.push_back(std::move(t));

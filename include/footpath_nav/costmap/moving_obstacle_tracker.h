@@ -95,10 +95,6 @@ class MovingObstacleTracker {
   std::vector<int> joinOccludedParts(const std::vector<Eigen::Vector2f>& points,
                                      const std::vector<std::pair<long long, int>>& kept,
                                      const std::vector<std::vector<int>>& parts, const Eigen::Vector2f& origin) const;
-  // Whether a walker seen at `at` at `stamp` can be the track `gone`, last seen before.
-  bool canBeSameWalker(const Track& gone, const Eigen::Vector2f& at, double stamp) const;
-  // What `gone` learnt (turns, stands) goes to `fresh`, a new track of the same walker.
-  static void inherit(Track& fresh, const Track& gone);
   bool fitVelocity(Track& t) const;
   void fit(Track& t) const;
   static void publishTurns(Track& t);  // its turns' places into its state
