@@ -89,6 +89,7 @@ install(DIRECTORY launch config models DESTINATION ${CATKIN_PACKAGE_SHARE_DESTIN
 # The simulator (Python, sim/ and worlds/ in the source tree, run in the .venv that
 # scripts/setup_python.sh makes there): the installed sim_node finds the tree through this file.
 catkin_install_python(PROGRAMS scripts/sim_node scripts/make_dataset scripts/sim_screenshots.py scripts/trial_runner
+  scripts/replay_monitor
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/sim_source_dir "${PROJECT_SOURCE_DIR}")
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/sim_source_dir DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
@@ -127,6 +128,9 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_ground_ray_fill test/unit/test_ground_ray_fill.cpp test/unit/test_ground_seam_bridge.cpp)
   target_link_libraries(test_ground_ray_fill gtest_main footpath_nav_perception)
 
+  catkin_add_gtest(test_stamp_pairer test/unit/test_stamp_pairer.cpp)
+  target_link_libraries(test_stamp_pairer gtest_main ${catkin_LIBRARIES})
+
   catkin_add_gtest(test_scan_flattener test/unit/test_scan_flattener.cpp)
   target_link_libraries(test_scan_flattener gtest_main footpath_nav_perception)
 
@@ -150,7 +154,7 @@ if(CATKIN_ENABLE_TESTING)
     test/rostest/test_footpath_nav_launch.py test/rostest/test_move_base_config.py
     test/rostest/test_nav_bad_config.py test/rostest/test_sim_topics.py test/rostest/test_time_jump.py test/rostest/test_closed_loop.py
     test/rostest/test_sim_bag_costmap.py test/rostest/test_shipped_models.py test/rostest/test_glass_door.py test/rostest/test_seam_bridge.py
-    test/rostest/fake_jackal.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+    test/rostest/test_replay.py test/rostest/fake_jackal.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   add_rostest(test/rostest/perception_chain.test)
   add_rostest(test/rostest/perception_nodes.test)
   add_rostest(test/rostest/lazy_subscription.test)
@@ -164,6 +168,9 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/rostest/nav_bad_config.test)
   add_rostest(test/rostest/sim.test)
   add_rostest(test/rostest/time_jump.test)
+  add_rostest(test/rostest/replay.test)
+  add_rostest(test/rostest/replay.test ARGS rate:=4 group_seconds:=5)
+  add_rostest(test/rostest/replay.test ARGS tf_static:=false)
   add_rostest(test/rostest/costmap_velodyne_scan.test)
   add_rostest(test/rostest/sim_bag_costmap.test)
   add_rostest(test/rostest/shipped_models.test)

@@ -4,6 +4,7 @@
 // needs camera_info (the intrinsics) and tf from ground_frame to the cloud's frame.
 // With bridge_ground_seams, narrow background seams on the ground between footpath are footpath
 // (ground_seam_bridge.h), which needs that tf too.
+#include <algorithm>
 #include <atomic>
 #include <memory>
 #include <mutex>
@@ -13,7 +14,6 @@
 
 #include <message_filters/subscriber.h>
 #include <message_filters/sync_policies/approximate_time.h>
-#include <message_filters/sync_policies/exact_time.h>
 #include <message_filters/synchronizer.h>
 #include <nodelet/nodelet.h>
 #include <ros/ros.h>
@@ -27,6 +27,7 @@
 #include <tf2_ros/transform_listener.h>
 
 #include "footpath_nav/perception/mask_cloud_splitter.h"
+#include "footpath_nav/perception/stamp_pairer.h"
 #include "footpath_nav/ros/config_error_reminder.h"
 #include "footpath_nav/ros/point_cloud2_view.h"
 
@@ -38,7 +39,6 @@ using sensor_msgs::PointCloud2;
 
 class MaskToCloudNodelet : public nodelet::Nodelet {
  private:
-  using ExactPolicy = message_filters::sync_policies::ExactTime<Image, PointCloud2>;
   using ApproximatePolicy = message_filters::sync_policies::ApproximateTime<Image, PointCloud2>;
 
   void onInit() override {
@@ -79,24 +79,54 @@ class MaskToCloudNodelet : public nodelet::Nodelet {
       tf_listener_ = std::make_shared<tf2_ros::TransformListener>(*tf_buffer_);
     }
 
-    if (approximate_) {
-      approximate_sync_ = std::make_unique<message_filters::Synchronizer<ApproximatePolicy>>(
-          ApproximatePolicy(queue_size_), mask_sub_, points_sub_);
-      approximate_sync_->registerCallback(&MaskToCloudNodelet::syncedCb, this);
-    } else {
-      exact_sync_ = std::make_unique<message_filters::Synchronizer<ExactPolicy>>(ExactPolicy(queue_size_), mask_sub_,
-                                                                                 points_sub_);
-      exact_sync_->registerCallback(&MaskToCloudNodelet::syncedCb, this);
-    }
-    // Seen-but-unpaired inputs are how a stamp mismatch shows up; count them to say so.
-    mask_sub_.registerCallback([this](const Image::ConstPtr& m) { last_mask_ = m->header.stamp; ++masks_; });
-    points_sub_.registerCallback([this](const PointCloud2::ConstPtr& c) { last_points_ = c->header.stamp; ++clouds_; });
+    // Exact pairs come from a StampPairer (it survives time going back, ExactTime does not);
+    // approximate ones from message_filters, started afresh when time goes back.
+    if (approximate_) resetApproximateSync();
+    else exact_pairer_ = std::make_unique<StampPairer<Image::ConstPtr, PointCloud2::ConstPtr>>(std::size_t(std::max(1, queue_size_)));
+    mask_sub_.registerCallback(&MaskToCloudNodelet::maskCb, this);
+    points_sub_.registerCallback(&MaskToCloudNodelet::cloudCb, this);
     watchdog_ = nh.createWallTimer(ros::WallDuration(1.0), &MaskToCloudNodelet::checkPairing, this);
 
     std::lock_guard<std::mutex> lock(connect_mutex_);
     auto connect = [this](const ros::SingleSubscriberPublisher&) { connectCb(); };
     obstacle_pub_ = nh.advertise<PointCloud2>("obstacle_points", 1, connect, connect);
     footpath_pub_ = nh.advertise<PointCloud2>("footpath_points", 1, connect, connect);
+  }
+
+  void resetApproximateSync() {
+    approximate_sync_ = std::make_unique<message_filters::Synchronizer<ApproximatePolicy>>(
+        ApproximatePolicy(queue_size_));
+    approximate_sync_->registerCallback(&MaskToCloudNodelet::syncedCb, this);
+  }
+
+  // A looping bag or a restarted simulator: what waits for a partner belongs to the old timeline.
+  void checkTimeJump() {
+    const ros::Time now = ros::Time::now();
+    if (now < last_now_) {
+      NODELET_INFO("MaskToCloud: time moved backwards (%.3f -> %.3f s); unpaired masks and clouds dropped",
+                   last_now_.toSec(), now.toSec());
+      if (approximate_) resetApproximateSync();
+      else exact_pairer_->clear();
+    }
+    last_now_ = now;
+  }
+
+  void maskCb(const Image::ConstPtr& mask) {
+    last_mask_ = mask->header.stamp;
+    ++masks_;
+    std::lock_guard<std::mutex> lock(pair_mutex_);
+    checkTimeJump();
+    if (approximate_) return approximate_sync_->add<0>(mask);
+    if (auto cloud = exact_pairer_->addFirst(std::int64_t(mask->header.stamp.toNSec()), mask)) syncedCb(mask, *cloud);
+  }
+
+  void cloudCb(const PointCloud2::ConstPtr& cloud) {
+    last_points_ = cloud->header.stamp;
+    ++clouds_;
+    std::lock_guard<std::mutex> lock(pair_mutex_);
+    checkTimeJump();
+    if (approximate_) return approximate_sync_->add<1>(cloud);
+    if (auto mask = exact_pairer_->addSecond(std::int64_t(cloud->header.stamp.toNSec()), cloud)) syncedCb(*mask, cloud);
   }
 
   void connectCb() {
@@ -244,7 +274,9 @@ class MaskToCloudNodelet : public nodelet::Nodelet {
 
   message_filters::Subscriber<Image> mask_sub_;
   message_filters::Subscriber<PointCloud2> points_sub_;
-  std::unique_ptr<message_filters::Synchronizer<ExactPolicy>> exact_sync_;
+  std::mutex pair_mutex_;
+  std::unique_ptr<StampPairer<Image::ConstPtr, PointCloud2::ConstPtr>> exact_pairer_;
+  ros::Time last_now_;
   std::unique_ptr<message_filters::Synchronizer<ApproximatePolicy>> approximate_sync_;
   ros::Publisher obstacle_pub_, footpath_pub_;
   std::mutex connect_mutex_;

@@ -133,4 +133,7 @@ def test_bag_is_deterministic(short_bag, tmp_path):
 def test_committed_bags(path):
     mod = _load_script()
     name = os.path.basename(path)[4:-4]
-    check_bag(path, mod.BAGS[name]["seconds"], cloud_rate=1.0, lidar_rate=2.0, max_mb=11.5)
+    cloud_rate = mod.BAGS[name].get("cloud_rate", 1.0)
+    # lz4 chunks: ~1.2 MB a registered cloud, ~15 MB the rest
+    check_bag(path, mod.BAGS[name]["seconds"], cloud_rate=cloud_rate, lidar_rate=2.0,
+              max_mb=15.0 + 1.4 * mod.BAGS[name]["seconds"] * cloud_rate)

@@ -1,0 +1,67 @@
+// Pairs two streams by equal stamp (a footpath mask with the cloud registered to its image), as
+// message_filters' ExactTime does, but forgets by arrival order instead of by stamp. When time goes
+// back (a looping bag, a restarted simulator) ExactTime keeps what was stamped after the new time
+// and drops every newer arrival instead, so once queue_size such entries wait it pairs nothing
+// again; here an unpaired entry is gone after queue_size newer arrivals on its side, whatever
+// the clock did.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <deque>
+#include <optional>
+#include <stdexcept>
+#include <utility>
+
+namespace footpath_nav {
+
+template <class First, class Second>
+class StampPairer {
+ public:
+  explicit StampPairer(std::size_t queue_size) : queue_size_(queue_size) {
+    if (queue_size == 0) throw std::invalid_argument("StampPairer: queue_size must be >= 1");
+  }
+
+  // The waiting Second of this stamp (then it stops waiting), or none (then `first` waits).
+  std::optional<Second> addFirst(std::int64_t stamp, First first) {
+    return add(stamp, std::move(first), firsts_, seconds_);
+  }
+  std::optional<First> addSecond(std::int64_t stamp, Second second) {
+    return add(stamp, std::move(second), seconds_, firsts_);
+  }
+
+  void clear() { firsts_.clear(), seconds_.clear(); }
+  std::size_t waitingFirsts() const { return firsts_.size(); }
+  std::size_t waitingSeconds() const { return seconds_.size(); }
+  // Entries forgotten unpaired (their partner never came within queue_size arrivals).
+  std::size_t dropped() const { return dropped_; }
+
+ private:
+  template <class T, class Partner>
+  std::optional<Partner> add(std::int64_t stamp, T value, std::deque<std::pair<std::int64_t, T>>& mine,
+                             std::deque<std::pair<std::int64_t, Partner>>& theirs) {
+    for (auto it = theirs.begin(); it != theirs.end(); ++it) {
+      if (it->first != stamp) continue;
+      std::optional<Partner> partner(std::move(it->second));
+      theirs.erase(it);
+      return partner;
+    }
+    // A repeated stamp (the same frame again, or a loop's copy of it) replaces the older one.
+    for (auto it = mine.begin(); it != mine.end(); ++it)
+      if (it->first == stamp) {
+        mine.erase(it);
+        ++dropped_;
+        break;
+      }
+    mine.emplace_back(stamp, std::move(value));
+    while (mine.size() > queue_size_) mine.pop_front(), ++dropped_;
+    return std::nullopt;
+  }
+
+  std::size_t queue_size_;
+  std::deque<std::pair<std::int64_t, First>> firsts_;
+  std::deque<std::pair<std::int64_t, Second>> seconds_;
+  std::size_t dropped_ = 0;
+};
+
+}  // namespace footpath_nav

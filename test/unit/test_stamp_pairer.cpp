@@ -1,0 +1,104 @@
+// StampPairer: masks and clouds paired by stamp, through time going back as a looping bag makes it.
+#include <gtest/gtest.h>
+
+#include <message_filters/sync_policies/exact_time.h>
+#include <message_filters/synchronizer.h>
+#include <sensor_msgs/Image.h>
+#include <sensor_msgs/PointCloud2.h>
+
+#include "footpath_nav/perception/stamp_pairer.h"
+
+using footpath_nav::StampPairer;
+
+namespace {
+
+constexpr std::int64_t ms(int t) { return std::int64_t(t) * 1000000; }
+
+// One loop of a bag like rosbags/sim_outdoor_grass.bag: images every 100 ms from 4.0 to 6.5 s,
+// a cloud with every tenth; the mask of an image comes after the cloud of the same stamp.
+// Returns the pairs made.
+template <class Add>
+int playLoop(Add add) {
+  int pairs = 0;
+  for (int t = 4000; t <= 6500; t += 100) {
+    if (t % 1000 == 0) pairs += add(false, t);
+    pairs += add(true, t);
+  }
+  return pairs;
+}
+
+}  // namespace
+
+TEST(StampPairer, PairsEqualStampsInEitherOrder) {
+  StampPairer<int, char> p(5);
+  EXPECT_FALSE(p.addFirst(ms(100), 1));
+  EXPECT_EQ(p.addSecond(ms(100), 'a'), 1);
+  EXPECT_FALSE(p.addSecond(ms(200), 'b'));
+  EXPECT_FALSE(p.addFirst(ms(150), 2));  // no partner of that stamp
+  EXPECT_EQ(p.addFirst(ms(200), 3), 'b');
+  EXPECT_EQ(p.waitingFirsts(), 1u);
+  EXPECT_EQ(p.waitingSeconds(), 0u);
+}
+
+TEST(StampPairer, ForgetsTheOldestArrivalNotTheOldestStamp) {
+  StampPairer<int, char> p(2);
+  p.addFirst(ms(900), 1);  // from before a jump back
+  p.addFirst(ms(100), 2);
+  p.addFirst(ms(200), 3);  // pushes out 900, which arrived first
+  EXPECT_EQ(p.dropped(), 1u);
+  EXPECT_FALSE(p.addSecond(ms(900), 'x'));
+  EXPECT_TRUE(p.addSecond(ms(100), 'y'));
+}
+
+TEST(StampPairer, ARepeatedStampReplacesTheWaitingOne) {
+  StampPairer<int, char> p(5);
+  p.addFirst(ms(100), 1);
+  p.addFirst(ms(100), 2);  // the same frame stamp in the next loop of a bag
+  EXPECT_EQ(p.waitingFirsts(), 1u);
+  EXPECT_EQ(p.addSecond(ms(100), 'a'), 2);
+  EXPECT_EQ(p.waitingFirsts(), 0u);
+}
+
+TEST(StampPairer, EveryLoopOfABagPairsItsClouds) {
+  StampPairer<int, int> p(5);
+  for (int loop = 0; loop < 10; ++loop) {
+    const int pairs = playLoop([&](bool mask, int t) {
+      return int(mask ? bool(p.addFirst(ms(t), t)) : bool(p.addSecond(ms(t), t)));
+    });
+    EXPECT_EQ(pairs, 3) << "loop " << loop;
+  }
+}
+
+// Why: message_filters' ExactTime, fed the same loops, pairs the first loop only. The masks of
+// 6.1-6.5 s have no cloud; they wait with stamps after the next loop's, and ExactTime drops the
+// oldest stamp first, which is then always the newest arrival.
+TEST(StampPairer, ExactTimeStallsWhereThePairerDoesNot) {
+  ros::Time::init();
+  using Policy = message_filters::sync_policies::ExactTime<sensor_msgs::Image, sensor_msgs::PointCloud2>;
+  message_filters::Synchronizer<Policy> sync{Policy(5)};
+  struct Counter {
+    int signals = 0;
+    void cb(const sensor_msgs::Image::ConstPtr&, const sensor_msgs::PointCloud2::ConstPtr&) { ++signals; }
+  } counter;
+  sync.registerCallback(&Counter::cb, &counter);
+  const int& signals = counter.signals;
+  std::vector<int> per_loop;
+  for (int loop = 0; loop < 3; ++loop) {
+    const int before = signals;
+    playLoop([&](bool mask, int t) {
+      const ros::Time stamp(t / 1000, (t % 1000) * 1000000);
+      if (mask) {
+        auto m = boost::make_shared<sensor_msgs::Image>();
+        m->header.stamp = stamp;
+        sync.add<0>(m);
+      } else {
+        auto c = boost::make_shared<sensor_msgs::PointCloud2>();
+        c->header.stamp = stamp;
+        sync.add<1>(c);
+      }
+      return 0;
+    });
+    per_loop.push_back(signals - before);
+  }
+  EXPECT_EQ(per_loop, (std::vector<int>{3, 0, 0}));
+}
