@@ -33,6 +33,7 @@
   <arg name="backend" default="default" doc="OpenCV DNN backend: default, opencv, cuda"/>
   <arg name="target" default="cpu" doc="OpenCV DNN target: cpu, opencl, cuda, cuda_fp16"/>
   <arg name="threads" default="2"/>
+  <arg name="sync_queue_size" default="5" doc="clouds waiting for their mask (perception.launch)"/>
 
   <!-- navigation -->
   <arg name="velodyne_points" default="/velodyne_points" doc="Jackal: /mid/points"/>
@@ -67,6 +68,7 @@
     <arg name="points" value="$(arg points)"/>
     <arg name="camera_info" value="$(arg camera_info)"/>
     <arg name="bridge_ground_seams" value="$(arg bridge_ground_seams)"/>
+    <arg name="sync_queue_size" value="$(arg sync_queue_size)"/>
   </include>
 
   <include file="$(find footpath_nav)/launch/navigation.launch">

@@ -20,6 +20,8 @@
   <arg name="fill_holes_on_ground" default="true"/>
   <arg name="bridge_ground_seams" default="true" doc="narrow background seams on the ground between footpath are footpath"/>
   <arg name="approximate_sync" default="false"/>
+  <arg name="sync_queue_size" default="5"
+       doc="clouds (and masks) MaskToCloud keeps waiting for their partner: at least the cloud rate times the segmentation's latency"/>
   <arg name="scan_frame" default="base_link"/>
   <arg name="min_height" default="-0.2" doc="height band of the scan in scan_frame, metres"/>
   <arg name="max_height" default="1.0"/>
@@ -58,7 +60,7 @@
       <param name="fill_holes_on_ground" value="$(arg fill_holes_on_ground)"/>
       <param name="bridge_ground_seams" value="$(arg bridge_ground_seams)"/>
       <param name="ground_frame" value="$(arg scan_frame)"/>
-      <param name="queue_size" value="5"/>
+      <param name="queue_size" value="$(arg sync_queue_size)"/>
     </node>
 
     <node pkg="$(eval 'footpath_nav' if arg('standalone') else 'nodelet')" name="cloud_to_scan"

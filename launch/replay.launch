@@ -21,6 +21,11 @@
   <arg name="topics" default="/clock /tf /tf_static /odom /camera/color/image_raw /camera/color/camera_info /camera/depth_registered/points /velodyne_points"
        doc="the bag's topics that are played"/>
   <arg name="manager" default="footpath_nav_manager"/>
+  <!-- Played at R times its speed, a camera sends R times as many clouds a second, and each waits
+       for its mask through the segmentation's latency (0.3-0.4 s seen at 4x on 2 cores): the
+       robot's 5 at 1x, 20 at 4x. -->
+  <arg name="sync_queue_size" default="$(eval max(5, int(round(5 * float(arg('rate'))))))"
+       doc="clouds MaskToCloud keeps waiting for their mask"/>
 
   <arg name="loop_flag" value="$(eval '--loop' if arg('loop') else '')"/>
 
@@ -30,6 +35,7 @@
     <arg name="mode" value="$(arg mode)"/>
     <arg name="environment" value="$(arg environment)"/>
     <arg name="model" value="$(arg model)"/>
+    <arg name="sync_queue_size" value="$(arg sync_queue_size)"/>
   </include>
 
   <node pkg="rosbag" type="play" name="replay" required="$(eval not arg('loop') and arg('duration') == 0)"

@@ -11,11 +11,11 @@
 #include <tf2_eigen/tf2_eigen.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/message_filter.h>
-#include <tf2_ros/transform_listener.h>
 
 #include "footpath_nav/perception/scan_flattener.h"
 #include "footpath_nav/ros/config_error_reminder.h"
 #include "footpath_nav/ros/point_cloud2_view.h"
+#include "footpath_nav/ros/tf_listener.h"
 
 namespace footpath_nav {
 
@@ -56,7 +56,7 @@ class CloudToScanNodelet : public nodelet::Nodelet {
 
     if (!target_frame_.empty()) {
       tf_buffer_ = std::make_shared<tf2_ros::Buffer>();
-      tf_listener_ = std::make_shared<tf2_ros::TransformListener>(*tf_buffer_);
+      tf_listener_ = std::make_shared<TfListener>(*tf_buffer_, getName());
       tf_filter_ = std::make_unique<tf2_ros::MessageFilter<PointCloud2>>(cloud_sub_, *tf_buffer_, target_frame_,
                                                                           queue_size_, nh_);
       tf_filter_->setTolerance(ros::Duration(tolerance_));
@@ -138,7 +138,7 @@ class CloudToScanNodelet : public nodelet::Nodelet {
   int queue_size_ = 1;
   message_filters::Subscriber<PointCloud2> cloud_sub_;
   std::shared_ptr<tf2_ros::Buffer> tf_buffer_;
-  std::shared_ptr<tf2_ros::TransformListener> tf_listener_;
+  std::shared_ptr<TfListener> tf_listener_;
   std::unique_ptr<tf2_ros::MessageFilter<PointCloud2>> tf_filter_;
   ros::Publisher scan_pub_;
   std::mutex connect_mutex_;

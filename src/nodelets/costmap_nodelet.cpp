@@ -18,7 +18,6 @@
 #include <tf2_eigen/tf2_eigen.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/message_filter.h>
-#include <tf2_ros/transform_listener.h>
 #include <visualization_msgs/MarkerArray.h>
 
 #include "footpath_nav/costmap/cost_values.h"
@@ -32,6 +31,7 @@
 #include "footpath_nav/ros/config_error_reminder.h"
 #include "footpath_nav/ros/footprint_param.h"
 #include "footpath_nav/ros/observations.h"
+#include "footpath_nav/ros/tf_listener.h"
 #include "footpath_nav/ros/walker_markers.h"
 
 namespace footpath_nav {
@@ -82,7 +82,7 @@ class CostmapNodelet : public nodelet::Nodelet {
       return;
     }
     tf_ = std::make_shared<tf2_ros::Buffer>();
-    listener_ = std::make_shared<tf2_ros::TransformListener>(*tf_);
+    listener_ = std::make_shared<TfListener>(*tf_, getName());
     for (auto& s : sources_) subscribe(nh, *s);
 
     costmap_pub_ = pnh.advertise<nav_msgs::OccupancyGrid>("costmap", 1, true);
@@ -304,15 +304,21 @@ class CostmapNodelet : public nodelet::Nodelet {
   // Simulated time went backwards (rosbag play -l --clock, a restarted simulator): what was seen
   // and every stamp kept belong to a future that will not come; start again from now.
   void timeJumpedBack(const ros::Time& now) {
-    NODELET_WARN("Costmap: time moved backwards (%.3f -> %.3f s: a looping bag or a restarted simulator); "
-                 "clearing the obstacles, the sources' readings and the tf buffer",
-                 last_update_.toSec(), now.toSec());
+    const ros::WallTime wall = ros::WallTime::now();  // a fast looping bag jumps every second
+    if (last_jump_log_.isZero() || (wall - last_jump_log_).toSec() >= 10.0) {
+      last_jump_log_ = wall;
+      NODELET_WARN("Costmap: time moved backwards (%.3f -> %.3f s: a looping bag or a restarted simulator); "
+                   "clearing the obstacles and the sources' readings (said once per 10 s)",
+                   last_update_.toSec(), now.toSec());
+    }
     std::lock_guard<std::mutex> lock(mutex_);
     layer_->clear();
     if (tracker_) tracker_->clear();
-    for (auto& s : sources_) s->readings.clear(), s->last_received = ros::Time(0), s->tracked_stamp = -1.0;
+    // Readings still waiting for tf are from the old timeline too. The tf buffer is the
+    // listener's to clear (TfListener): clearing it here as well threw away the new loop's first
+    // transforms, and with them every reading stamped before this update.
+    for (auto& s : sources_) s->readings.clear(), s->filter->clear(), s->last_received = ros::Time(0), s->tracked_stamp = -1.0;
     last_publish_ = ros::Time(0);
-    tf_->clear();
   }
 
   void update(const ros::TimerEvent&) {
@@ -503,7 +509,8 @@ class CostmapNodelet : public nodelet::Nodelet {
   PredictedMotionConfig prediction_;
   CostmapGrid master_;
   std::shared_ptr<tf2_ros::Buffer> tf_;
-  std::shared_ptr<tf2_ros::TransformListener> listener_;
+  std::shared_ptr<TfListener> listener_;
+  ros::WallTime last_jump_log_;
   ros::Publisher costmap_pub_, footprint_pub_, status_pub_, moving_pub_;
   ros::ServiceServer clear_srv_, reset_srv_;
   ros::Timer update_timer_;

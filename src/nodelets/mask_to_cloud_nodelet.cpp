@@ -24,12 +24,12 @@
 #include <sensor_msgs/image_encodings.h>
 #include <tf2_eigen/tf2_eigen.h>
 #include <tf2_ros/buffer.h>
-#include <tf2_ros/transform_listener.h>
 
 #include "footpath_nav/perception/mask_cloud_splitter.h"
 #include "footpath_nav/perception/stamp_pairer.h"
 #include "footpath_nav/ros/config_error_reminder.h"
 #include "footpath_nav/ros/point_cloud2_view.h"
+#include "footpath_nav/ros/tf_listener.h"
 
 namespace footpath_nav {
 
@@ -76,7 +76,7 @@ class MaskToCloudNodelet : public nodelet::Nodelet {
     }
     if (fill_holes_ || bridge_seams_) {
       tf_buffer_ = std::make_shared<tf2_ros::Buffer>();
-      tf_listener_ = std::make_shared<tf2_ros::TransformListener>(*tf_buffer_);
+      tf_listener_ = std::make_shared<TfListener>(*tf_buffer_, getName());
     }
 
     // Exact pairs come from a StampPairer (it survives time going back, ExactTime does not);
@@ -138,8 +138,9 @@ class MaskToCloudNodelet : public nodelet::Nodelet {
       subscribed_ = false;
     } else if (!subscribed_) {
       ros::NodeHandle& nh = getNodeHandle();
-      mask_sub_.subscribe(nh, "mask", queue_size_);
-      points_sub_.subscribe(nh, "points", queue_size_);
+      // The pairer holds what waits for a partner; the subscriber queues only bridge a busy callback.
+      mask_sub_.subscribe(nh, "mask", std::min(queue_size_, 5));
+      points_sub_.subscribe(nh, "points", std::min(queue_size_, 5));
       if (fill_holes_) info_sub_ = nh.subscribe("camera_info", 1, &MaskToCloudNodelet::infoCb, this);
       subscribed_ = true;
       last_pair_wall_ = ros::WallTime::now();
@@ -295,7 +296,7 @@ class MaskToCloudNodelet : public nodelet::Nodelet {
   std::mutex info_mutex_;
   CameraInfo::ConstPtr info_;
   std::shared_ptr<tf2_ros::Buffer> tf_buffer_;
-  std::shared_ptr<tf2_ros::TransformListener> tf_listener_;
+  std::shared_ptr<TfListener> tf_listener_;
 
   ros::WallTimer watchdog_;
   ConfigErrorReminder config_error_;

@@ -19,7 +19,6 @@
 #include <std_srvs/Empty.h>
 #include <tf2_geometry_msgs/tf2_geometry_msgs.h>
 #include <tf2_ros/buffer.h>
-#include <tf2_ros/transform_listener.h>
 #include <visualization_msgs/MarkerArray.h>
 
 #include "footpath_nav/costmap/cost_values.h"
@@ -28,6 +27,7 @@
 #include "footpath_nav/planning/trajectory_rollout.h"
 #include "footpath_nav/ros/config_error_reminder.h"
 #include "footpath_nav/ros/footprint_param.h"
+#include "footpath_nav/ros/tf_listener.h"
 #include "footpath_nav/ros/walker_markers.h"
 
 namespace footpath_nav {
@@ -68,7 +68,7 @@ class PlannerNodelet : public nodelet::Nodelet {
       return;
     }
     tf_ = std::make_shared<tf2_ros::Buffer>();
-    listener_ = std::make_shared<tf2_ros::TransformListener>(*tf_);
+    listener_ = std::make_shared<TfListener>(*tf_, getName());
     cmd_pub_ = nh.advertise<geometry_msgs::Twist>("cmd_vel", 1);
     plan_pub_ = pnh.advertise<nav_msgs::Path>("plan", 1, true);
     local_plan_pub_ = pnh.advertise<nav_msgs::Path>("local_plan", 1);
@@ -268,9 +268,13 @@ class PlannerNodelet : public nodelet::Nodelet {
     if (now < last_control_) {
       // A looping bag or a restarted simulator: stamps kept are in the future. Wait for a fresh
       // costmap and pose, replan, and restart the patience clocks (the goal stays).
-      NODELET_WARN("Planner: time moved backwards (%.3f -> %.3f s); replanning from fresh data",
-                   last_control_.toSec(), now.toSec());
-      tf_->clear();
+      // (The tf buffer is cleared by TfListener, before the new timeline's first transform.)
+      const ros::WallTime wall = ros::WallTime::now();  // a fast looping bag jumps every second
+      if (last_jump_log_.isZero() || (wall - last_jump_log_).toSec() >= 10.0) {
+        last_jump_log_ = wall;
+        NODELET_WARN("Planner: time moved backwards (%.3f -> %.3f s); replanning from fresh data (said once per "
+                     "10 s)", last_control_.toSec(), now.toSec());
+      }
       costmap_stamp_ = last_plan_ = ros::Time(0);
       path_.clear();
       supervisor_->start(now.toSec(), Pose2{});
@@ -470,7 +474,8 @@ class PlannerNodelet : public nodelet::Nodelet {
   std::unique_ptr<NavigationSupervisor> supervisor_;
   std::unique_ptr<Server> server_;
   std::shared_ptr<tf2_ros::Buffer> tf_;
-  std::shared_ptr<tf2_ros::TransformListener> listener_;
+  std::shared_ptr<TfListener> listener_;
+  ros::WallTime last_jump_log_;
   ros::Publisher cmd_pub_, plan_pub_, local_plan_pub_;
   ros::Subscriber costmap_sub_, status_sub_, odom_sub_, simple_goal_sub_, moving_sub_;
   ros::ServiceClient reset_client_, clear_client_;

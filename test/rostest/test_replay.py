@@ -14,7 +14,7 @@ import numpy as np
 import rospy
 import rostest
 from nav_msgs.msg import OccupancyGrid
-from rosgraph_msgs.msg import Clock
+from rosgraph_msgs.msg import Clock, Log
 from sensor_msgs.msg import LaserScan, PointCloud2
 
 sys.path.insert(0, os.path.join(sys.argv[sys.argv.index('--source-dir') + 1], 'test', 'rostest'))
@@ -62,6 +62,7 @@ class Replay(unittest.TestCase):
                 starts.append(time.time())
             last[0] = msg.clock
         rospy.Subscriber('/clock', Clock, clock_cb, queue_size=200)
+        rosout = tools.RosoutWatcher()
         obstacles = Arrivals('/footpath/obstacle_points', PointCloud2)
         scans = Arrivals('/footpath/scan', LaserScan)
         grids = Arrivals('/costmap/costmap', OccupancyGrid, keep=True)
@@ -88,6 +89,13 @@ class Replay(unittest.TestCase):
             self.assertIsNotNone(best, 'no costmap in loop group %d' % k)
             self.assertGreaterEqual(min(best), 0.5, 'loop group %d: lawn edges (y = +-0.8 m) lethal at only %s of '
                                                     'the x checked' % (k, best))
+        # Each jump is said, but throttled: a bag looping every 2.5 s must not fill the log (the
+        # Costmap and, while it has a goal, the Planner: at most one warning each per 10 s).
+        span = starts[-1] - starts[0]
+        warned = rosout.matching('moved backwards', Log.WARN) + rosout.matching('jump back in time', Log.WARN)
+        print('%d warnings about time going back in %.0f s of %d loops' % (len(warned), span, len(starts) - 1),
+              flush=True)
+        self.assertLessEqual(len(warned), 2 * (span // 10 + 1), [m.msg for m in warned])
 
 
 if __name__ == '__main__':

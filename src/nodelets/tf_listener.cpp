@@ -1,0 +1,72 @@
+#include "footpath_nav/ros/tf_listener.h"
+
+#include <tf2/exceptions.h>
+
+namespace footpath_nav {
+
+TfListener::TfListener(tf2_ros::Buffer& buffer, const std::string& logger, double jump_tolerance)
+    : buffer_(buffer), logger_(logger), jump_tolerance_(jump_tolerance) {
+  nh_.setCallbackQueue(&queue_);
+  const auto hints = ros::TransportHints().tcpNoDelay();
+  tf_sub_ = nh_.subscribe<tf2_msgs::TFMessage>(
+      "/tf", 100, [this](const ros::MessageEvent<tf2_msgs::TFMessage const>& e) { received(e, false); },
+      ros::VoidConstPtr(), hints);
+  static_sub_ = nh_.subscribe<tf2_msgs::TFMessage>(
+      "/tf_static", 100, [this](const ros::MessageEvent<tf2_msgs::TFMessage const>& e) { received(e, true); },
+      ros::VoidConstPtr(), hints);
+  spinner_ = std::thread([this] {
+    while (running_ && nh_.ok()) queue_.callAvailable(ros::WallDuration(0.05));
+  });
+}
+
+TfListener::~TfListener() {
+  running_ = false;
+  tf_sub_.shutdown();
+  static_sub_.shutdown();
+  if (spinner_.joinable()) spinner_.join();
+}
+
+unsigned TfListener::jumps() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return jumps_;
+}
+
+void TfListener::received(const ros::MessageEvent<tf2_msgs::TFMessage const>& event, bool is_static) {
+  const tf2_msgs::TFMessage& msg = *event.getConstMessage();
+  const std::string authority = event.getPublisherName();
+  std::lock_guard<std::mutex> lock(mutex_);
+  const ros::Time now = ros::Time::now();
+  bool jumped = now < last_clock_;
+  last_clock_ = now;
+  if (!is_static)
+    for (const auto& t : msg.transforms) {
+      const auto it = newest_.find(t.child_frame_id);
+      if (it != newest_.end() && t.header.stamp.toSec() + jump_tolerance_ < it->second.toSec()) jumped = true;
+    }
+  if (jumped) {
+    buffer_.clear();
+    newest_.clear();
+    ++jumps_;
+    const ros::WallTime wall = ros::WallTime::now();  // a bag may loop every second: one line per 10 s
+    if (last_log_.isZero() || (wall - last_log_).toSec() >= 10.0) {
+      last_log_ = wall;
+      ROS_INFO_NAMED(logger_, "tf: time moved backwards (a looping bag or a restarted simulator, %u time(s) so "
+                              "far); cleared the buffer's moving transforms, kept the static ones", jumps_);
+    }
+  }
+  for (const auto& t : msg.transforms) {
+    try {
+      buffer_.setTransform(t, authority, is_static);
+    } catch (const tf2::TransformException& e) {
+      ROS_ERROR_THROTTLE_NAMED(10.0, logger_, "tf: bad transform from %s ('%s' -> '%s'): %s", authority.c_str(),
+                               t.header.frame_id.c_str(), t.child_frame_id.c_str(), e.what());
+      continue;
+    }
+    if (!is_static) {
+      ros::Time& newest = newest_[t.child_frame_id];
+      if (t.header.stamp > newest) newest = t.header.stamp;
+    }
+  }
+}
+
+}  // namespace footpath_nav
