@@ -33,6 +33,7 @@
 #include "footpath_nav/ros/observations.h"
 #include "footpath_nav/ros/tf_listener.h"
 #include "footpath_nav/ros/walker_markers.h"
+#include "footpath_nav/ros/wall_throttle.h"
 
 namespace footpath_nav {
 
@@ -304,9 +305,7 @@ class CostmapNodelet : public nodelet::Nodelet {
   // Simulated time went backwards (rosbag play -l --clock, a restarted simulator): what was seen
   // and every stamp kept belong to a future that will not come; start again from now.
   void timeJumpedBack(const ros::Time& now) {
-    const ros::WallTime wall = ros::WallTime::now();  // a fast looping bag jumps every second
-    if (last_jump_log_.isZero() || (wall - last_jump_log_).toSec() >= 10.0) {
-      last_jump_log_ = wall;
+    if (jump_log_.ready()) {  // a fast looping bag jumps every second
       NODELET_WARN("Costmap: time moved backwards (%.3f -> %.3f s: a looping bag or a restarted simulator); "
                    "clearing the obstacles and the sources' readings (said once per 10 s)",
                    last_update_.toSec(), now.toSec());
@@ -510,7 +509,7 @@ class CostmapNodelet : public nodelet::Nodelet {
   CostmapGrid master_;
   std::shared_ptr<tf2_ros::Buffer> tf_;
   std::shared_ptr<TfListener> listener_;
-  ros::WallTime last_jump_log_;
+  WallThrottle jump_log_;
   ros::Publisher costmap_pub_, footprint_pub_, status_pub_, moving_pub_;
   ros::ServiceServer clear_srv_, reset_srv_;
   ros::Timer update_timer_;

@@ -30,6 +30,7 @@
 #include "footpath_nav/ros/config_error_reminder.h"
 #include "footpath_nav/ros/point_cloud2_view.h"
 #include "footpath_nav/ros/tf_listener.h"
+#include "footpath_nav/ros/wall_throttle.h"
 
 namespace footpath_nav {
 
@@ -103,8 +104,9 @@ class MaskToCloudNodelet : public nodelet::Nodelet {
   void checkTimeJump() {
     const ros::Time now = ros::Time::now();
     if (now < last_now_) {
-      NODELET_INFO("MaskToCloud: time moved backwards (%.3f -> %.3f s); unpaired masks and clouds dropped",
-                   last_now_.toSec(), now.toSec());
+      if (jump_log_.ready())  // a fast looping bag jumps every second
+        NODELET_INFO("MaskToCloud: time moved backwards (%.3f -> %.3f s); unpaired masks and clouds dropped "
+                     "(said once per 10 s)", last_now_.toSec(), now.toSec());
       if (approximate_) resetApproximateSync();
       else exact_pairer_->clear();
     }
@@ -278,6 +280,7 @@ class MaskToCloudNodelet : public nodelet::Nodelet {
   std::mutex pair_mutex_;
   std::unique_ptr<StampPairer<Image::ConstPtr, PointCloud2::ConstPtr>> exact_pairer_;
   ros::Time last_now_;
+  WallThrottle jump_log_;
   std::unique_ptr<message_filters::Synchronizer<ApproximatePolicy>> approximate_sync_;
   ros::Publisher obstacle_pub_, footpath_pub_;
   std::mutex connect_mutex_;

@@ -29,6 +29,7 @@
 #include "footpath_nav/ros/footprint_param.h"
 #include "footpath_nav/ros/tf_listener.h"
 #include "footpath_nav/ros/walker_markers.h"
+#include "footpath_nav/ros/wall_throttle.h"
 
 namespace footpath_nav {
 
@@ -269,9 +270,7 @@ class PlannerNodelet : public nodelet::Nodelet {
       // A looping bag or a restarted simulator: stamps kept are in the future. Wait for a fresh
       // costmap and pose, replan, and restart the patience clocks (the goal stays).
       // (The tf buffer is cleared by TfListener, before the new timeline's first transform.)
-      const ros::WallTime wall = ros::WallTime::now();  // a fast looping bag jumps every second
-      if (last_jump_log_.isZero() || (wall - last_jump_log_).toSec() >= 10.0) {
-        last_jump_log_ = wall;
+      if (jump_log_.ready()) {  // a fast looping bag jumps every second
         NODELET_WARN("Planner: time moved backwards (%.3f -> %.3f s); replanning from fresh data (said once per "
                      "10 s)", last_control_.toSec(), now.toSec());
       }
@@ -475,7 +474,7 @@ class PlannerNodelet : public nodelet::Nodelet {
   std::unique_ptr<Server> server_;
   std::shared_ptr<tf2_ros::Buffer> tf_;
   std::shared_ptr<TfListener> listener_;
-  ros::WallTime last_jump_log_;
+  WallThrottle jump_log_;
   ros::Publisher cmd_pub_, plan_pub_, local_plan_pub_;
   ros::Subscriber costmap_sub_, status_sub_, odom_sub_, simple_goal_sub_, moving_sub_;
   ros::ServiceClient reset_client_, clear_client_;

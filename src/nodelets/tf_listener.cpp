@@ -47,9 +47,7 @@ void TfListener::received(const ros::MessageEvent<tf2_msgs::TFMessage const>& ev
     buffer_.clear();
     newest_.clear();
     ++jumps_;
-    const ros::WallTime wall = ros::WallTime::now();  // a bag may loop every second: one line per 10 s
-    if (last_log_.isZero() || (wall - last_log_).toSec() >= 10.0) {
-      last_log_ = wall;
+    if (jump_log_.ready()) {  // a bag may loop every second
       ROS_INFO_NAMED(logger_, "tf: time moved backwards (a looping bag or a restarted simulator, %u time(s) so "
                               "far); cleared the buffer's moving transforms, kept the static ones", jumps_);
     }

@@ -18,6 +18,8 @@
 #include <tf2_msgs/TFMessage.h>
 #include <tf2_ros/buffer.h>
 
+#include "footpath_nav/ros/wall_throttle.h"
+
 namespace footpath_nav {
 
 class TfListener {
@@ -41,7 +43,7 @@ class TfListener {
   std::map<std::string, ros::Time> newest_;  // per child frame, of the dynamic transforms
   ros::Time last_clock_;
   unsigned jumps_ = 0;
-  ros::WallTime last_log_;
+  WallThrottle jump_log_;
   // Its own queue and thread, as tf2_ros's listener: lookups waiting in callbacks still get tf.
   ros::CallbackQueue queue_;
   ros::NodeHandle nh_;
