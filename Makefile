@@ -8,10 +8,10 @@ export PYTHONDONTWRITEBYTECODE := 1
 COLCON_BUILD_ARGS := --base-paths . --event-handlers console_direct+ \
   --cmake-args -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3
 ROS_ENV := source install/setup.bash
-BAG := rosbags/footpath_scene.bag
+SCENE_BAG := rosbags/footpath_scene.bag
 DEMO_OUT ?= output/perception_demo
 
-.PHONY: setup sim-setup train-setup build testdata test demo demo-bag eval bench sim-bench seg-bench sim-screenshots models train-models clean
+.PHONY: setup sim-setup train-setup build testdata test demo demo-bag replay soak eval bench sim-bench seg-bench sim-screenshots models train-models clean
 
 setup:
 	bash scripts/setup_system.sh
@@ -28,7 +28,7 @@ build: setup sim-setup
 	colcon build $(COLCON_BUILD_ARGS)
 
 # The procedural RealSense bag (a few MB, regenerated rather than committed).
-$(BAG): scripts/make_test_bag.py scripts/footpath_scene.py
+$(SCENE_BAG): scripts/make_test_bag.py scripts/footpath_scene.py
 	/usr/bin/python3 scripts/make_test_bag.py --output $@
 
 # Short simulator bags (deterministic by seed, ~10 MB each, regenerated rather than committed).
@@ -41,7 +41,7 @@ rosbags/sim_outdoor_materials_seam.bag: scripts/make_sim_bags $(wildcard sim/*.p
 	$(MAKE_SIM_BAG) outdoor_materials_seam
 
 testdata: setup sim-setup
-	$(MAKE) --no-print-directory $(BAG) $(SIM_BAGS)
+	$(MAKE) --no-print-directory $(SCENE_BAG) $(SIM_BAGS)
 
 # The tiny stand-in ONNX models in models/test are committed; this remakes them byte for byte.
 models: setup
@@ -63,7 +63,29 @@ demo: build
 
 # The perception chain on the replayed procedural RealSense bag (the first stage's demo).
 demo-bag: build testdata
-	$(ROS_ENV) && bash scripts/run_perception_demo.sh $(BAG) $(DEMO_OUT)
+	$(ROS_ENV) && bash scripts/run_perception_demo.sh $(SCENE_BAG) $(DEMO_OUT)
+
+# Any bag with the robot's topics through footpath_nav.launch on the bag's clock; rates and
+# latencies of mask, obstacle cloud, scan and costmap once a second and a summary at the end
+# (README "Bag replay"): make replay [BAG=...] [RATE=1] [LOOP=1] [RVIZ=1] [MODE=fused] [ENVIRONMENT=outdoor]
+# [REPLAY_ARGS="velodyne_points:=/mid/points topics:='...'"] (more of launch/replay.launch's args)
+BAG ?= rosbags/sim_outdoor_grass.bag
+RATE ?= 1
+LOOP ?= 0
+RVIZ ?= 0
+MODE ?= fused
+ENVIRONMENT ?= outdoor
+DURATION ?= 0
+REPLAY_ARGS ?=
+yes = $(if $(filter 1 true yes,$(1)),true,false)
+replay: build $(filter $(SIM_BAGS),$(BAG))
+	$(ROS_ENV) && roslaunch footpath_nav replay.launch bag:=$(abspath $(BAG)) rate:=$(RATE) \
+	  loop:=$(call yes,$(LOOP)) rviz:=$(call yes,$(RVIZ)) mode:=$(MODE) environment:=$(ENVIRONMENT) duration:=$(DURATION) $(REPLAY_ARGS)
+
+# 30 minutes of the grass bag looped at 4x: the manager's memory and the chain's stalls.
+SOAK_ARGS ?=
+soak: build testdata
+	$(ROS_ENV) && scripts/replay_soak $(SOAK_ARGS)
 
 # The paper's experiment (docs/results.md); EVAL_ARGS="--worlds outdoor_grass --trials 1" for a subset.
 EVAL_ARGS ?=
@@ -92,4 +114,4 @@ train-models: train-setup
 	bash scripts/train_shipped_models.sh all
 
 clean:
-	rm -rf build install log output $(BAG)
+	rm -rf build install log output $(SCENE_BAG)

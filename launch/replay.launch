@@ -6,7 +6,7 @@
 
      Only the robot's sensor topics are played (not the bag's /cmd_vel or ground truth). A bag
      without /tf_static needs the mounts from elsewhere (robot_state_publisher, or
-     tf2_ros static_transform_publisher as test/rostest/replay_no_tf_static.test does). -->
+     tf2_ros static_transform_publisher as test/rostest/replay.test tf_static:=false does). -->
 <launch>
   <arg name="bag" doc="absolute path of the bag"/>
   <arg name="rate" default="1.0" doc="rosbag play's rate (0.1-5 tested)"/>
@@ -21,6 +21,12 @@
   <arg name="topics" default="/clock /tf /tf_static /odom /camera/color/image_raw /camera/color/camera_info /camera/depth_registered/points /velodyne_points"
        doc="the bag's topics that are played"/>
   <arg name="manager" default="footpath_nav_manager"/>
+  <!-- The robot's topics in the bag (footpath_nav.launch's args; the Jackal's Velodyne is /mid/points). -->
+  <arg name="image" default="/camera/color/image_raw"/>
+  <arg name="points" default="/camera/depth_registered/points"/>
+  <arg name="camera_info" default="/camera/color/camera_info"/>
+  <arg name="velodyne_points" default="/velodyne_points"/>
+  <arg name="odom" default="/odom"/>
   <!-- Played at R times its speed, a camera sends R times as many clouds a second, and each waits
        for its mask through the segmentation's latency (0.3-0.4 s seen at 4x on 2 cores): the
        robot's 5 at 1x, 20 at 4x. -->
@@ -36,6 +42,11 @@
     <arg name="environment" value="$(arg environment)"/>
     <arg name="model" value="$(arg model)"/>
     <arg name="sync_queue_size" value="$(arg sync_queue_size)"/>
+    <arg name="image" value="$(arg image)"/>
+    <arg name="points" value="$(arg points)"/>
+    <arg name="camera_info" value="$(arg camera_info)"/>
+    <arg name="velodyne_points" value="$(arg velodyne_points)"/>
+    <arg name="odom" value="$(arg odom)"/>
   </include>
 
   <node pkg="rosbag" type="play" name="replay" required="$(eval not arg('loop') and arg('duration') == 0)"
@@ -46,6 +57,7 @@
     <param name="manager" value="/$(arg manager)"/>
     <param name="duration" value="$(arg duration)"/>
     <param name="summary_file" value="$(arg summary_file)"/>
+    <param name="topics/image" value="$(arg image)"/>
   </node>
 
   <include if="$(arg rviz)" file="$(find footpath_nav)/launch/rviz.launch"/>

@@ -6,6 +6,7 @@ namespace footpath_nav {
 
 TfListener::TfListener(tf2_ros::Buffer& buffer, const std::string& logger, double jump_tolerance)
     : buffer_(buffer), logger_(logger), jump_tolerance_(jump_tolerance) {
+  buffer_.setUsingDedicatedThread(true);  // lookups with a timeout may wait: this thread fills it
   nh_.setCallbackQueue(&queue_);
   const auto hints = ros::TransportHints().tcpNoDelay();
   tf_sub_ = nh_.subscribe<tf2_msgs::TFMessage>(
