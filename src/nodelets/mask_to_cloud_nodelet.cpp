@@ -41,6 +41,7 @@ using sensor_msgs::PointCloud2;
 class MaskToCloudNodelet : public nodelet::Nodelet {
  private:
   using ApproximatePolicy = message_filters::sync_policies::ApproximateTime<Image, PointCloud2>;
+  using Pairer = StampPairer<Image::ConstPtr, PointCloud2::ConstPtr>;
 
   void onInit() override {
     ros::NodeHandle& nh = getNodeHandle();
@@ -68,6 +69,14 @@ class MaskToCloudNodelet : public nodelet::Nodelet {
                                "published");
       return;
     }
+    if (queue_size_ < 1) {
+      config_error_.report(nh, getName(),
+                           "MaskToCloud: bad parameter " + pnh.resolveName("queue_size") + ": must be >= 1 (got " +
+                               std::to_string(queue_size_) + "; it is how many masks and clouds wait for their "
+                               "partner, e.g. the cloud rate times the segmentation's latency); nothing will be "
+                               "published");
+      return;
+    }
     if (fill_holes_ && !(fill_range_ > 0)) {
       config_error_.report(nh, getName(),
                            "MaskToCloud: bad parameter " + pnh.resolveName("fill_range") + ": must be > 0 m (got " +
@@ -83,7 +92,7 @@ class MaskToCloudNodelet : public nodelet::Nodelet {
     // Exact pairs come from a StampPairer (it survives time going back, ExactTime does not);
     // approximate ones from message_filters, started afresh when time goes back.
     if (approximate_) resetApproximateSync();
-    else exact_pairer_ = std::make_unique<StampPairer<Image::ConstPtr, PointCloud2::ConstPtr>>(std::size_t(std::max(1, queue_size_)));
+    else exact_pairer_ = std::make_unique<Pairer>(std::size_t(queue_size_));
     mask_sub_.registerCallback(&MaskToCloudNodelet::maskCb, this);
     points_sub_.registerCallback(&MaskToCloudNodelet::cloudCb, this);
     watchdog_ = nh.createWallTimer(ros::WallDuration(1.0), &MaskToCloudNodelet::checkPairing, this);
@@ -138,6 +147,8 @@ class MaskToCloudNodelet : public nodelet::Nodelet {
       points_sub_.unsubscribe();
       info_sub_.shutdown();
       subscribed_ = false;
+      std::lock_guard<std::mutex> pair_lock(pair_mutex_);  // nobody listens: let the clouds go
+      if (exact_pairer_) exact_pairer_->clear();
     } else if (!subscribed_) {
       ros::NodeHandle& nh = getNodeHandle();
       // The pairer holds what waits for a partner; the subscriber queues only bridge a busy callback.
@@ -278,7 +289,7 @@ class MaskToCloudNodelet : public nodelet::Nodelet {
   message_filters::Subscriber<Image> mask_sub_;
   message_filters::Subscriber<PointCloud2> points_sub_;
   std::mutex pair_mutex_;
-  std::unique_ptr<StampPairer<Image::ConstPtr, PointCloud2::ConstPtr>> exact_pairer_;
+  std::unique_ptr<Pairer> exact_pairer_;
   ros::Time last_now_;
   WallThrottle jump_log_;
   std::unique_ptr<message_filters::Synchronizer<ApproximatePolicy>> approximate_sync_;
