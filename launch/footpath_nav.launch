@@ -11,6 +11,8 @@
      paper used wheel encoders only) or /odometry/filtered, velocities /cmd_vel (twist_mux). -->
 <launch>
   <arg name="manager" default="footpath_nav_manager" doc="the one nodelet manager (started here)"/>
+  <arg name="num_worker_threads" default="4"
+       doc="the manager's callback threads; nodelet's default is one per core, and on 2 cores the segmentation and the costmap then hold both while the short callbacks' one-deep queues overflow"/>
   <arg name="mode" default="fused" doc="fused | lidar_only | ss_only (see navigation.launch)"/>
 
   <!-- camera -->
@@ -42,7 +44,9 @@
   <arg name="odom" default="/odom" doc="Jackal: /jackal_velocity_controller/odom or /odometry/filtered"/>
   <arg name="cmd_vel" default="/cmd_vel"/>
 
-  <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen"/>
+  <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen">
+    <param name="num_worker_threads" value="$(arg num_worker_threads)"/>
+  </node>
 
   <include if="$(arg realsense)" file="$(find realsense2_camera)/launch/rs_rgbd.launch">
     <arg name="external_manager" value="true"/>

@@ -28,8 +28,9 @@
   <arg name="velodyne_points" default="/velodyne_points"/>
   <arg name="odom" default="/odom"/>
   <!-- Played at R times its speed, a camera sends R times as many clouds a second, and each waits
-       for its mask through the segmentation's latency (0.3-0.5 s of wall time seen at 4x on 2
-       cores): 1 s of a 10 Hz camera's clouds at that rate, 40 at 4x. -->
+       for its mask through the segmentation's latency (0.2-0.4 s of wall time seen at 4x on 2
+       cores). MaskToCloud keeps only the clouds newer than the newest mask, so this is a bound:
+       1 s of a 10 Hz camera's clouds at that rate, 40 at 4x. -->
   <arg name="sync_queue_size" default="$(eval max(5, int(round(10 * float(arg('rate'))))))"
        doc="clouds MaskToCloud keeps waiting for their mask"/>
 

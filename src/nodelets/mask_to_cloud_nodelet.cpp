@@ -92,7 +92,9 @@ class MaskToCloudNodelet : public nodelet::Nodelet {
     // Exact pairs come from a StampPairer (it survives time going back, ExactTime does not);
     // approximate ones from message_filters, started afresh when time goes back.
     if (approximate_) resetApproximateSync();
-    else exact_pairer_ = std::make_unique<Pairer>(std::size_t(queue_size_));
+    // One segmenter and one camera keep their frames' order: a cloud older than the newest mask
+    // can no longer pair, so only the clouds within the segmentation's latency wait.
+    else exact_pairer_ = std::make_unique<Pairer>(std::size_t(queue_size_), true);
     mask_sub_.registerCallback(&MaskToCloudNodelet::maskCb, this);
     points_sub_.registerCallback(&MaskToCloudNodelet::cloudCb, this);
     watchdog_ = nh.createWallTimer(ros::WallDuration(1.0), &MaskToCloudNodelet::checkPairing, this);
@@ -125,19 +127,35 @@ class MaskToCloudNodelet : public nodelet::Nodelet {
   void maskCb(const Image::ConstPtr& mask) {
     last_mask_ = mask->header.stamp;
     ++masks_;
-    std::lock_guard<std::mutex> lock(pair_mutex_);
-    checkTimeJump();
-    if (approximate_) return approximate_sync_->add<0>(mask);
-    if (auto cloud = exact_pairer_->addFirst(std::int64_t(mask->header.stamp.toNSec()), mask)) syncedCb(mask, *cloud);
+    pair(mask, nullptr);
   }
 
   void cloudCb(const PointCloud2::ConstPtr& cloud) {
     last_points_ = cloud->header.stamp;
     ++clouds_;
-    std::lock_guard<std::mutex> lock(pair_mutex_);
+    pair(nullptr, cloud);
+  }
+
+  // One of mask and cloud has arrived; splits it with its partner if that is waiting.
+  void pair(Image::ConstPtr mask, PointCloud2::ConstPtr cloud) {
+    std::unique_lock<std::mutex> lock(pair_mutex_);
     checkTimeJump();
-    if (approximate_) return approximate_sync_->add<1>(cloud);
-    if (auto mask = exact_pairer_->addSecond(std::int64_t(cloud->header.stamp.toNSec()), cloud)) syncedCb(*mask, cloud);
+    if (approximate_) {
+      if (mask) approximate_sync_->add<0>(mask);
+      else approximate_sync_->add<1>(cloud);
+      return;
+    }
+    if (mask) {
+      auto waiting = exact_pairer_->addFirst(std::int64_t(mask->header.stamp.toNSec()), mask);
+      if (!waiting) return;
+      cloud = *waiting;
+    } else {
+      auto waiting = exact_pairer_->addSecond(std::int64_t(cloud->header.stamp.toNSec()), cloud);
+      if (!waiting) return;
+      mask = *waiting;
+    }
+    lock.unlock();  // both callbacks share the nodelet's single-threaded queue: no second split
+    syncedCb(mask, cloud);
   }
 
   void connectCb() {
@@ -151,9 +169,10 @@ class MaskToCloudNodelet : public nodelet::Nodelet {
       if (exact_pairer_) exact_pairer_->clear();
     } else if (!subscribed_) {
       ros::NodeHandle& nh = getNodeHandle();
-      // The pairer holds what waits for a partner; the subscriber queues only bridge a busy callback.
-      mask_sub_.subscribe(nh, "mask", std::min(queue_size_, 5));
-      points_sub_.subscribe(nh, "points", std::min(queue_size_, 5));
+      // The subscriber queues hold what arrives while a pair is being split (a 40 Hz replay brings
+      // several clouds meanwhile, among them the next mask's); the pairer drops what cannot pair.
+      mask_sub_.subscribe(nh, "mask", queue_size_);
+      points_sub_.subscribe(nh, "points", queue_size_);
       if (fill_holes_) info_sub_ = nh.subscribe("camera_info", 1, &MaskToCloudNodelet::infoCb, this);
       subscribed_ = true;
       last_pair_wall_ = ros::WallTime::now();

@@ -102,3 +102,38 @@ TEST(StampPairer, ExactTimeStallsWhereThePairerDoesNot) {
   }
   EXPECT_EQ(per_loop, (std::vector<int>{3, 0, 0}));
 }
+
+// A fast replay: a cloud with every image (40 a second at 4x), a mask for one image in ten. In
+// order, only the clouds newer than the newest mask wait, whatever queue_size allows.
+TEST(StampPairer, InOrderHoldsOnlyWhatCanStillPair) {
+  StampPairer<int, int> in_order(40, true), by_arrival(40);
+  int pairs_in_order = 0, pairs_by_arrival = 0;
+  for (int loop = 0; loop < 3; ++loop) {
+    in_order.clear(), by_arrival.clear();  // as MaskToCloud does when time goes back
+    for (int t = 4000; t <= 6500; t += 25) {
+      pairs_in_order += bool(in_order.addSecond(ms(t), t));
+      pairs_by_arrival += bool(by_arrival.addSecond(ms(t), t));
+      // The segmenter's mask of the image 100 ms back comes now (its latency).
+      if (t >= 4100 && t % 250 == 100) {
+        pairs_in_order += bool(in_order.addFirst(ms(t - 100), t));
+        pairs_by_arrival += bool(by_arrival.addFirst(ms(t - 100), t));
+        EXPECT_LE(in_order.waitingSeconds(), 4u) << "t " << t;  // 100 ms of clouds after the mask
+      }
+    }
+  }
+  EXPECT_EQ(pairs_in_order, pairs_by_arrival);
+  EXPECT_EQ(pairs_in_order, 3 * 10);
+  EXPECT_EQ(by_arrival.waitingSeconds(), 40u);
+}
+
+TEST(StampPairer, InOrderDropsAMaskWhoseCloudCanNoLongerCome) {
+  StampPairer<int, char> p(5, true);
+  p.addFirst(ms(100), 1);  // its cloud was lost
+  p.addFirst(ms(200), 2);
+  EXPECT_EQ(p.addSecond(ms(200), 'b'), 2);
+  EXPECT_EQ(p.waitingFirsts(), 0u);  // 100 went: clouds come in order, 200 came
+  EXPECT_EQ(p.dropped(), 1u);
+  // Time goes back (the next loop): the new, older stamps pair as before.
+  p.addSecond(ms(100), 'c');
+  EXPECT_EQ(p.addFirst(ms(100), 3), 'c');
+}

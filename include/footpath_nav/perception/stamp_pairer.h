@@ -4,8 +4,14 @@
 // and drops every newer arrival instead, so once queue_size such entries wait it pairs nothing
 // again; here an unpaired entry is gone after queue_size newer arrivals on its side, whatever
 // the clock did.
+//
+// With in_order (each stream arrives in stamp order: one camera, one segmenter that keeps the
+// frames' order) an arrival stamped t also drops the other side's entries stamped before t: their
+// partner would have come before it. Then what waits is bounded by the latency between the two
+// streams, not by queue_size (40 clouds of 3 MB at 4x replay otherwise).
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <deque>
@@ -18,7 +24,8 @@ namespace footpath_nav {
 template <class First, class Second>
 class StampPairer {
  public:
-  explicit StampPairer(std::size_t queue_size) : queue_size_(queue_size) {
+  explicit StampPairer(std::size_t queue_size, bool in_order = false)
+      : queue_size_(queue_size), in_order_(in_order) {
     if (queue_size == 0) throw std::invalid_argument("StampPairer: queue_size must be >= 1");
   }
 
@@ -40,6 +47,12 @@ class StampPairer {
   template <class T, class Partner>
   std::optional<Partner> add(std::int64_t stamp, T value, std::deque<std::pair<std::int64_t, T>>& mine,
                              std::deque<std::pair<std::int64_t, Partner>>& theirs) {
+    if (in_order_) {
+      const auto before = theirs.size();
+      theirs.erase(std::remove_if(theirs.begin(), theirs.end(), [&](const auto& e) { return e.first < stamp; }),
+                   theirs.end());
+      dropped_ += before - theirs.size();
+    }
     for (auto it = theirs.begin(); it != theirs.end(); ++it) {
       if (it->first != stamp) continue;
       std::optional<Partner> partner(std::move(it->second));
@@ -59,6 +72,7 @@ class StampPairer {
   }
 
   std::size_t queue_size_;
+  bool in_order_;
   std::deque<std::pair<std::int64_t, First>> firsts_;
   std::deque<std::pair<std::int64_t, Second>> seconds_;
   std::size_t dropped_ = 0;
