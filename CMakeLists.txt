@@ -131,6 +131,8 @@ if(CATKIN_ENABLE_TESTING)
 
   catkin_add_gtest(test_stamp_pairer test/unit/test_stamp_pairer.cpp)
   target_link_libraries(test_stamp_pairer gtest_main ${catkin_LIBRARIES})
+  catkin_add_gtest(test_time_jump_detector test/unit/test_time_jump_detector.cpp)
+  target_link_libraries(test_time_jump_detector gtest_main)
 
   catkin_add_gtest(test_scan_flattener test/unit/test_scan_flattener.cpp)
   target_link_libraries(test_scan_flattener gtest_main footpath_nav_perception)
@@ -155,7 +157,7 @@ if(CATKIN_ENABLE_TESTING)
     test/rostest/test_footpath_nav_launch.py test/rostest/test_move_base_config.py
     test/rostest/test_nav_bad_config.py test/rostest/test_sim_topics.py test/rostest/test_time_jump.py test/rostest/test_closed_loop.py
     test/rostest/test_sim_bag_costmap.py test/rostest/test_shipped_models.py test/rostest/test_glass_door.py test/rostest/test_seam_bridge.py
-    test/rostest/test_replay.py test/rostest/fake_jackal.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+    test/rostest/test_replay.py test/rostest/fake_jackal.py test/rostest/test_param_defaults.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   add_rostest(test/rostest/perception_chain.test)
   add_rostest(test/rostest/perception_nodes.test)
   add_rostest(test/rostest/lazy_subscription.test)
@@ -169,6 +171,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/rostest/nav_bad_config.test)
   add_rostest(test/rostest/sim.test)
   add_rostest(test/rostest/time_jump.test)
+  add_rostest(test/rostest/param_defaults.test)
   add_rostest(test/rostest/replay.test)
   # At 4x on 2 cores the fused costmap cannot keep up with 20 Velodyne raytracing updates a second
   # (1.6-2.4 costmaps a second instead of 8): the camera chain alone is checked at that rate.

@@ -31,17 +31,15 @@ TrajectoryPlannerROS:         # Jackal limits; rotation capped so the camera's v
   occdist_scale: 0.02
   xy_goal_tolerance: 0.1      # Jackal 0.25; goals are relative to the start in odom, which drifts
                               # (turns in place): 0.25 m in odom ended 0.51 m from the true goal
-  yaw_goal_tolerance: 3.1416  # any yaw: the paper's goals are positions
+  yaw_goal_tolerance: 3.14159265358979  # any yaw: the paper's goals are positions
   # Extension: samples held this long against the costmap's moving obstacles (walkers); one
   # passing nearer than walker_clearance is dropped, standing still (yielding) is a candidate, and
   # when even standing still would be walked into, the sample keeping most clearance is driven.
   dynamic_sim_time: 3.0
-  # A walker's disc is its body: the tracker infers the far side the LiDAR does not see. Before
-  # it did, the disc was centred on the near side's points, ~0.14 m short and ~0.1 m too wide,
-  # which padded these two by 0.1-0.24 m; they were raised by 0.15 m to keep that margin. Both
-  # are measured from the padded footprint (footprint_padding 0.1): change them with it (with
-  # padding 0.15 and these, indoor_corners with its walker failed 3 of 3, the robot standing or
-  # wedged among the chairs; 0.40 / 0.90 there, the same gap to the body, passed 6 of 6).
+  # A walker's disc is its body: the tracker infers the far side the LiDAR does not see. Both
+  # are measured from the padded footprint (footprint_padding 0.1): change them with it, keeping
+  # the same gap to the body (0.55 / 1.05 m); with a wider padding and these unchanged the robot
+  # stands or wedges among indoor_corners' chairs.
   walker_clearance: 0.45      # m, from the padded footprint (0.55 from the body's sides)
   walker_comfort: 0.95        # m, likewise
   walker_lane_bias: 48.0      # following a walker: out of its lane (it may turn back unforeseen)

@@ -359,10 +359,9 @@ bool MovingObstacleTracker::update(const std::vector<Eigen::Vector2f>& points, d
   }
   // Tracks unseen too long go (those that turned or stood are kept a while as lost); new
   // clusters start tracks, taking a lost track's turns and stands when it could have walked
-  // there since it was last seen. Not handed to a live track at the timeout: wall pieces sliding with the robot read as young
-  // walkers (33 arrow ids away from any pedestrian in a recorded indoor_corners trial) and could
-  // take a pacer's memory, leaving the pacer, found again, knowing nothing; tried in session 19,
-  // not shown to help (docs/results.md).
+  // there since it was last seen. Not handed to a live track at the timeout: wall pieces sliding
+  // with the robot read as young walkers and could take a pacer's memory, leaving the pacer,
+  // found again, knowing nothing.
   for (auto it = track_state_.begin(); it != track_state_.end();) {
     if (stamp - it->state.last_seen <= config_.track_timeout) {
       ++it;

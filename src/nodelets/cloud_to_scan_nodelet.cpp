@@ -16,6 +16,7 @@
 #include "footpath_nav/ros/config_error_reminder.h"
 #include "footpath_nav/ros/point_cloud2_view.h"
 #include "footpath_nav/ros/tf_listener.h"
+#include "footpath_nav/ros/param_defaults.h"
 
 namespace footpath_nav {
 
@@ -26,20 +27,22 @@ class CloudToScanNodelet : public nodelet::Nodelet {
   void onInit() override {
     ros::NodeHandle& pnh = getPrivateNodeHandle();
     ScanConfig config;
-    pnh.param<std::string>("target_frame", target_frame_, "");
-    pnh.param("transform_tolerance", tolerance_, 0.01);
-    pnh.param("min_height", config.min_height, config.min_height);
-    pnh.param("max_height", config.max_height, config.max_height);
-    pnh.param("angle_min", config.angle_min, config.angle_min);
-    pnh.param("angle_max", config.angle_max, config.angle_max);
-    pnh.param("angle_increment", config.angle_increment, config.angle_increment);
-    pnh.param("scan_time", scan_time_, 1.0 / 30.0);
-    pnh.param("range_min", config.range_min, config.range_min);
-    pnh.param("range_max", config.range_max, config.range_max);
-    pnh.param("use_inf", config.use_inf, config.use_inf);
-    pnh.param("inf_epsilon", config.inf_epsilon, config.inf_epsilon);
+    readParam(pnh, "target_frame", target_frame_, "");
+    readParam(pnh, "transform_tolerance", tolerance_, 0.01);
+    readParam(pnh, "min_height", config.min_height, config.min_height);
+    readParam(pnh, "max_height", config.max_height, config.max_height);
+    // The defaults are the RealSense colour camera's view on the 0.5 deg grid (ScanFlattener's
+    // own, as pointcloud_to_laserscan's, are a full turn at 1 deg).
+    readParam(pnh, "angle_min", config.angle_min, -0.54692725846);
+    readParam(pnh, "angle_max", config.angle_max, 0.54692725846);
+    readParam(pnh, "angle_increment", config.angle_increment, 0.00872664626);
+    readParam(pnh, "scan_time", scan_time_, 0.1);
+    readParam(pnh, "range_min", config.range_min, 0.1);
+    readParam(pnh, "range_max", config.range_max, config.range_max);
+    readParam(pnh, "use_inf", config.use_inf, config.use_inf);
+    readParam(pnh, "inf_epsilon", config.inf_epsilon, config.inf_epsilon);
     int concurrency_level = 1;
-    pnh.param("concurrency_level", concurrency_level, 1);
+    readParam(pnh, "concurrency_level", concurrency_level, 1);
     try {
       flattener_ = std::make_unique<ScanFlattener>(config);
     } catch (const std::exception& e) {
@@ -134,7 +137,7 @@ class CloudToScanNodelet : public nodelet::Nodelet {
   ros::NodeHandle nh_;
   std::string target_frame_;
   ConfigErrorReminder config_error_;
-  double tolerance_ = 0.01, scan_time_ = 1.0 / 30.0;
+  double tolerance_ = 0.01, scan_time_ = 0.1;
   int queue_size_ = 1;
   message_filters::Subscriber<PointCloud2> cloud_sub_;
   std::shared_ptr<tf2_ros::Buffer> tf_buffer_;

@@ -34,6 +34,7 @@
 #include "footpath_nav/ros/tf_listener.h"
 #include "footpath_nav/ros/walker_markers.h"
 #include "footpath_nav/ros/wall_throttle.h"
+#include "footpath_nav/ros/param_defaults.h"
 
 namespace footpath_nav {
 
@@ -100,26 +101,26 @@ class CostmapNodelet : public nodelet::Nodelet {
   template <class T>
   static T require(ros::NodeHandle& nh, const std::string& name, T fallback, bool positive = false) {
     T v;
-    nh.param(name, v, fallback);
+    readParam(nh, name, v, fallback);
     if (positive && !(v > T(0)))
       throw std::invalid_argument("param " + nh.resolveName(name) + " must be > 0");
     return v;
   }
 
   void readParams(ros::NodeHandle& pnh) {
-    pnh.param<std::string>("global_frame", global_frame_, "odom");
-    pnh.param<std::string>("robot_base_frame", robot_frame_, "base_link");
+    readParam(pnh, "global_frame", global_frame_, "odom");
+    readParam(pnh, "robot_base_frame", robot_frame_, "base_link");
     width_ = require(pnh, "width", 10.0, true);
     height_ = require(pnh, "height", 10.0, true);
     resolution_ = require(pnh, "resolution", 0.05, true);
     update_frequency_ = require(pnh, "update_frequency", 5.0, true);
     publish_frequency_ = require(pnh, "publish_frequency", 2.0, true);
-    pnh.param("rolling_window", rolling_, true);
-    pnh.param("reset_distance", reset_distance_, 3.0);  // move_base's conservative_reset_dist
+    readParam(pnh, "rolling_window", rolling_, true);
+    readParam(pnh, "reset_distance", reset_distance_, 3.0);  // move_base's conservative_reset_dist
     transform_tolerance_ = require(pnh, "transform_tolerance", 0.3, true);
     footprint_ = readFootprint(pnh);
     int unseen_cost = 0;
-    pnh.param("unseen_footpath_cost", unseen_cost, 0);
+    readParam(pnh, "unseen_footpath_cost", unseen_cost, 0);
     if (unseen_cost < 0 || unseen_cost > 252)
       throw std::invalid_argument("param " + pnh.resolveName("unseen_footpath_cost") + " must be in 0..252 (0 = off)");
     unseen_footpath_cost_ = std::uint8_t(unseen_cost);
@@ -127,14 +128,14 @@ class CostmapNodelet : public nodelet::Nodelet {
 
     InflationConfig inflation;
     ros::NodeHandle inh(pnh, "inflation");
-    inh.param("inflation_radius", inflation.inflation_radius, 0.55);
-    inh.param("cost_scaling_factor", inflation.cost_scaling_factor, 10.0);
-    inh.param("inflate_unknown", inflation.inflate_unknown, false);
+    readParam(inh, "inflation_radius", inflation.inflation_radius, inflation.inflation_radius);
+    readParam(inh, "cost_scaling_factor", inflation.cost_scaling_factor, inflation.cost_scaling_factor);
+    readParam(inh, "inflate_unknown", inflation.inflate_unknown, inflation.inflate_unknown);
     inflation.inscribed_radius = inscribed_radius_;
     inflation_ = std::make_unique<InflationLayer>(inflation);
 
     ros::NodeHandle onh(pnh, "obstacles");
-    onh.param<std::string>("observation_sources", source_names_, "");
+    readParam(onh, "observation_sources", source_names_, "");
     std::istringstream names(source_names_);
     for (std::string name; names >> name;) {
       ros::NodeHandle snh(onh, name);
@@ -191,23 +192,23 @@ class CostmapNodelet : public nodelet::Nodelet {
     if (std::any_of(sources_.begin(), sources_.end(), [](const auto& s) { return s->track_motion; })) {
       ros::NodeHandle mnh(pnh, "moving_obstacles");
       MovingObstacleConfig tc;
-      mnh.param("cluster_cell", tc.cluster_cell, tc.cluster_cell);
-      mnh.param("min_points", tc.min_points, tc.min_points);
-      mnh.param("max_radius", tc.max_radius, tc.max_radius);
-      mnh.param("max_speed", tc.max_speed, tc.max_speed);
-      mnh.param("min_speed", tc.min_speed, tc.min_speed);
-      mnh.param("history", tc.history, tc.history);
-      mnh.param("min_history", tc.min_history, tc.min_history);
-      mnh.param("track_timeout", tc.track_timeout, tc.track_timeout);
-      mnh.param("turn_memory", tc.turn_memory, tc.turn_memory);
-      mnh.param("first_stand", tc.first_stand, tc.first_stand);
-      mnh.param("turn_window", tc.turn_window, tc.turn_window);
-      mnh.param("join_occluded", tc.join_occluded, tc.join_occluded);
-      mnh.param("prediction_time", prediction_.prediction_time, prediction_.prediction_time);
-      mnh.param("prediction_step", prediction_.time_step, prediction_.time_step);
-      mnh.param("padding", prediction_.padding, prediction_.padding);
+      readParam(mnh, "cluster_cell", tc.cluster_cell, tc.cluster_cell);
+      readParam(mnh, "min_points", tc.min_points, tc.min_points);
+      readParam(mnh, "max_radius", tc.max_radius, tc.max_radius);
+      readParam(mnh, "max_speed", tc.max_speed, tc.max_speed);
+      readParam(mnh, "min_speed", tc.min_speed, tc.min_speed);
+      readParam(mnh, "history", tc.history, tc.history);
+      readParam(mnh, "min_history", tc.min_history, tc.min_history);
+      readParam(mnh, "track_timeout", tc.track_timeout, tc.track_timeout);
+      readParam(mnh, "turn_memory", tc.turn_memory, tc.turn_memory);
+      readParam(mnh, "first_stand", tc.first_stand, tc.first_stand);
+      readParam(mnh, "turn_window", tc.turn_window, tc.turn_window);
+      readParam(mnh, "join_occluded", tc.join_occluded, tc.join_occluded);
+      readParam(mnh, "prediction_time", prediction_.prediction_time, prediction_.prediction_time);
+      readParam(mnh, "prediction_step", prediction_.time_step, prediction_.time_step);
+      readParam(mnh, "padding", prediction_.padding, prediction_.padding);
       int sweep_cost = prediction_.cost;
-      mnh.param("cost", sweep_cost, sweep_cost);
+      readParam(mnh, "cost", sweep_cost, sweep_cost);
       if (sweep_cost < 1 || sweep_cost > 252)
         throw std::invalid_argument("moving_obstacles/cost must be in 1..252 (below inscribed)");
       prediction_.cost = std::uint8_t(sweep_cost);

@@ -1,4 +1,5 @@
 #include "footpath_nav/ros/footprint_param.h"
+#include "footpath_nav/ros/param_defaults.h"
 
 #include <cmath>
 #include <sstream>
@@ -39,7 +40,7 @@ costmap::Polygon readFootprint(ros::NodeHandle& nh, costmap::Polygon* body) {
     }
   } else {
     double radius;
-    nh.param("robot_radius", radius, 0.46);
+    readParam(nh, "robot_radius", radius, 0.46);
     try {
       footprint = costmap::circleFootprint(radius);
     } catch (const std::invalid_argument& e) {
@@ -47,7 +48,7 @@ costmap::Polygon readFootprint(ros::NodeHandle& nh, costmap::Polygon* body) {
     }
   }
   double padding;
-  nh.param("footprint_padding", padding, 0.01);
+  readParam(nh, "footprint_padding", padding, 0.1);
   if (!std::isfinite(padding) || padding < 0.0)
     throw std::invalid_argument(nh.resolveName("footprint_padding") + " must be a finite distance >= 0 (m)");
   if (body) *body = footprint;

@@ -11,11 +11,14 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <thread>
+#include <utility>
 
 #include <message_filters/subscriber.h>
 #include <message_filters/sync_policies/approximate_time.h>
 #include <message_filters/synchronizer.h>
 #include <nodelet/nodelet.h>
+#include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <pluginlib/class_list_macros.hpp>
 #include <sensor_msgs/CameraInfo.h>
@@ -28,9 +31,11 @@
 #include "footpath_nav/perception/mask_cloud_splitter.h"
 #include "footpath_nav/perception/stamp_pairer.h"
 #include "footpath_nav/ros/config_error_reminder.h"
+#include "footpath_nav/ros/latest_only_runner.h"
 #include "footpath_nav/ros/point_cloud2_view.h"
 #include "footpath_nav/ros/tf_listener.h"
 #include "footpath_nav/ros/wall_throttle.h"
+#include "footpath_nav/ros/param_defaults.h"
 
 namespace footpath_nav {
 
@@ -39,6 +44,15 @@ using sensor_msgs::Image;
 using sensor_msgs::PointCloud2;
 
 class MaskToCloudNodelet : public nodelet::Nodelet {
+ public:
+  ~MaskToCloudNodelet() override {
+    intake_running_ = false;
+    if (intake_thread_.joinable()) intake_thread_.join();
+    mask_sub_.unsubscribe();
+    points_sub_.unsubscribe();
+    split_runner_.reset();  // waits for a split in progress
+  }
+
  private:
   using ApproximatePolicy = message_filters::sync_policies::ApproximateTime<Image, PointCloud2>;
   using Pairer = StampPairer<Image::ConstPtr, PointCloud2::ConstPtr>;
@@ -46,17 +60,17 @@ class MaskToCloudNodelet : public nodelet::Nodelet {
   void onInit() override {
     ros::NodeHandle& nh = getNodeHandle();
     ros::NodeHandle& pnh = getPrivateNodeHandle();
-    pnh.param("queue_size", queue_size_, 5);
-    pnh.param("approximate_sync", approximate_, false);
-    pnh.param("unmatched_warning_time", unmatched_warning_time_, 5.0);
-    pnh.param("fill_holes_on_ground", fill_holes_, true);
-    pnh.param("ground_frame", ground_frame_, std::string("base_link"));
-    pnh.param("ground_height", ground_height_, 0.0);
-    pnh.param("fill_range", fill_range_, 5.0);
-    pnh.param("bridge_ground_seams", bridge_seams_, true);
-    pnh.param("seam_max_depth", seam_max_depth_, 0.5);
-    pnh.param("seam_ground_tolerance", seam_ground_tolerance_, 0.06);
-    pnh.param("seam_min_width", seam_min_width_, 1.0);
+    readParam(pnh, "queue_size", queue_size_, 5);
+    readParam(pnh, "approximate_sync", approximate_, false);
+    readParam(pnh, "unmatched_warning_time", unmatched_warning_time_, 5.0);
+    readParam(pnh, "fill_holes_on_ground", fill_holes_, true);
+    readParam(pnh, "ground_frame", ground_frame_, std::string("base_link"));
+    readParam(pnh, "ground_height", ground_height_, 0.0);
+    readParam(pnh, "fill_range", fill_range_, 5.0);
+    readParam(pnh, "bridge_ground_seams", bridge_seams_, true);
+    readParam(pnh, "seam_max_depth", seam_max_depth_, 0.5);
+    readParam(pnh, "seam_ground_tolerance", seam_ground_tolerance_, 0.06);
+    readParam(pnh, "seam_min_width", seam_min_width_, 1.0);
     if (bridge_seams_ && !(seam_max_depth_ > 0 && seam_ground_tolerance_ > 0 && seam_min_width_ >= 0)) {
       config_error_.report(nh, getName(),
                            "MaskToCloud: bad parameter " + pnh.resolveName("seam_max_depth") + " (" +
@@ -89,6 +103,16 @@ class MaskToCloudNodelet : public nodelet::Nodelet {
       tf_listener_ = std::make_shared<TfListener>(*tf_buffer_, getName());
     }
 
+    // Masks and clouds are paired on a thread of their own, so that none waits behind a split
+    // (the subscriber queues stay short); the newest pair is split on the nodelet's queue.
+    split_runner_ = std::make_unique<LatestOnlyRunner<std::pair<Image::ConstPtr, PointCloud2::ConstPtr>>>(
+        nh.getCallbackQueue(), [this](auto& pair) { syncedCb(pair.first, pair.second); });
+    intake_nh_ = nh;
+    intake_nh_.setCallbackQueue(&intake_queue_);
+    intake_thread_ = std::thread([this] {
+      while (intake_running_ && intake_nh_.ok()) intake_queue_.callAvailable(ros::WallDuration(0.05));
+    });
+
     // Exact pairs come from a StampPairer (it survives time going back, ExactTime does not);
     // approximate ones from message_filters, started afresh when time goes back.
     if (approximate_) resetApproximateSync();
@@ -108,7 +132,7 @@ class MaskToCloudNodelet : public nodelet::Nodelet {
   void resetApproximateSync() {
     approximate_sync_ = std::make_unique<message_filters::Synchronizer<ApproximatePolicy>>(
         ApproximatePolicy(queue_size_));
-    approximate_sync_->registerCallback(&MaskToCloudNodelet::syncedCb, this);
+    approximate_sync_->registerCallback(&MaskToCloudNodelet::offerPair, this);
   }
 
   // A looping bag or a restarted simulator: what waits for a partner belongs to the old timeline.
@@ -154,8 +178,12 @@ class MaskToCloudNodelet : public nodelet::Nodelet {
       if (!waiting) return;
       mask = *waiting;
     }
-    lock.unlock();  // both callbacks share the nodelet's single-threaded queue: no second split
-    syncedCb(mask, cloud);
+    lock.unlock();
+    offerPair(mask, cloud);
+  }
+
+  void offerPair(const Image::ConstPtr& mask, const PointCloud2::ConstPtr& cloud) {
+    split_runner_->offer({mask, cloud});
   }
 
   void connectCb() {
@@ -169,10 +197,10 @@ class MaskToCloudNodelet : public nodelet::Nodelet {
       if (exact_pairer_) exact_pairer_->clear();
     } else if (!subscribed_) {
       ros::NodeHandle& nh = getNodeHandle();
-      // The subscriber queues hold what arrives while a pair is being split (a 40 Hz replay brings
-      // several clouds meanwhile, among them the next mask's); the pairer drops what cannot pair.
-      mask_sub_.subscribe(nh, "mask", queue_size_);
-      points_sub_.subscribe(nh, "points", queue_size_);
+      // The pairer holds what waits for a partner; the subscriber queues only bridge the intake
+      // thread's wake-up.
+      mask_sub_.subscribe(intake_nh_, "mask", std::min(queue_size_, 5));
+      points_sub_.subscribe(intake_nh_, "points", std::min(queue_size_, 5));
       if (fill_holes_) info_sub_ = nh.subscribe("camera_info", 1, &MaskToCloudNodelet::infoCb, this);
       subscribed_ = true;
       last_pair_wall_ = ros::WallTime::now();
@@ -305,6 +333,11 @@ class MaskToCloudNodelet : public nodelet::Nodelet {
     pub.publish(out);
   }
 
+  ros::CallbackQueue intake_queue_;
+  ros::NodeHandle intake_nh_;
+  std::atomic<bool> intake_running_{true};
+  std::thread intake_thread_;
+  std::unique_ptr<LatestOnlyRunner<std::pair<Image::ConstPtr, PointCloud2::ConstPtr>>> split_runner_;
   message_filters::Subscriber<Image> mask_sub_;
   message_filters::Subscriber<PointCloud2> points_sub_;
   std::mutex pair_mutex_;

@@ -30,6 +30,7 @@
 #include "footpath_nav/ros/tf_listener.h"
 #include "footpath_nav/ros/walker_markers.h"
 #include "footpath_nav/ros/wall_throttle.h"
+#include "footpath_nav/ros/param_defaults.h"
 
 namespace footpath_nav {
 
@@ -91,62 +92,64 @@ class PlannerNodelet : public nodelet::Nodelet {
   }
 
   void readParams(ros::NodeHandle& pnh) {
-    pnh.param<std::string>("global_frame", global_frame_, "odom");
-    pnh.param<std::string>("robot_base_frame", robot_frame_, "base_link");
-    pnh.param("controller_frequency", controller_frequency_, 10.0);
-    pnh.param("planner_frequency", planner_frequency_, 2.0);
-    pnh.param("costmap_timeout", costmap_timeout_, 1.0);
+    readParam(pnh, "global_frame", global_frame_, "odom");
+    readParam(pnh, "robot_base_frame", robot_frame_, "base_link");
+    readParam(pnh, "controller_frequency", controller_frequency_, 10.0);
+    readParam(pnh, "planner_frequency", planner_frequency_, 2.0);
+    readParam(pnh, "costmap_timeout", costmap_timeout_, 1.0);
     if (!(controller_frequency_ > 0) || !(planner_frequency_ > 0) || !(costmap_timeout_ > 0))
       throw std::invalid_argument("controller_frequency, planner_frequency and costmap_timeout must be > 0");
     footprint_ = readFootprint(pnh, &body_);
 
     GlobalPlannerConfig g;
     ros::NodeHandle gnh(pnh, "GlobalPlanner");
-    gnh.param("allow_unknown", g.allow_unknown, g.allow_unknown);
-    gnh.param("neutral_cost", g.neutral_cost, g.neutral_cost);
-    gnh.param("cost_factor", g.cost_factor, g.cost_factor);
+    readParam(gnh, "allow_unknown", g.allow_unknown, g.allow_unknown);
+    readParam(gnh, "neutral_cost", g.neutral_cost, g.neutral_cost);
+    readParam(gnh, "cost_factor", g.cost_factor, g.cost_factor);
     int lethal_cost = int(g.lethal_cost);
-    gnh.param("lethal_cost", lethal_cost, lethal_cost);
+    readParam(gnh, "lethal_cost", lethal_cost, lethal_cost);
     if (lethal_cost < 1 || lethal_cost > 254) throw std::invalid_argument("GlobalPlanner/lethal_cost must be in 1..254");
     g.lethal_cost = unsigned(lethal_cost);
-    gnh.param("unknown_cost", g.unknown_cost, g.unknown_cost);
-    gnh.param("min_exit_distance", g.min_exit_distance, g.min_exit_distance);
+    readParam(gnh, "unknown_cost", g.unknown_cost, g.unknown_cost);
+    readParam(gnh, "min_exit_distance", g.min_exit_distance, g.min_exit_distance);
     planner_ = std::make_unique<GlobalPlanner>(g);
 
     TrajectoryRolloutConfig t;
     ros::NodeHandle tnh(pnh, "TrajectoryPlannerROS");
-    tnh.param("max_vel_x", t.max_vel_x, t.max_vel_x);
-    tnh.param("min_vel_x", t.min_vel_x, t.min_vel_x);
-    tnh.param("max_vel_theta", t.max_vel_theta, t.max_vel_theta);
-    tnh.param("min_in_place_vel_theta", t.min_in_place_vel_theta, t.min_in_place_vel_theta);
-    tnh.param("acc_lim_x", t.acc_lim_x, t.acc_lim_x);
-    tnh.param("acc_lim_theta", t.acc_lim_theta, t.acc_lim_theta);
-    tnh.param("sim_time", t.sim_time, t.sim_time);
-    tnh.param("vx_samples", t.vx_samples, t.vx_samples);
-    tnh.param("vtheta_samples", t.vtheta_samples, t.vtheta_samples);
-    tnh.param("path_distance_bias", t.path_distance_bias, t.path_distance_bias);
-    tnh.param("goal_distance_bias", t.goal_distance_bias, t.goal_distance_bias);
-    tnh.param("occdist_scale", t.occdist_scale, t.occdist_scale);
-    tnh.param("xy_goal_tolerance", t.xy_goal_tolerance, t.xy_goal_tolerance);
-    tnh.param("yaw_goal_tolerance", t.yaw_goal_tolerance, t.yaw_goal_tolerance);
-    tnh.param("dynamic_sim_time", t.dynamic_sim_time, t.dynamic_sim_time);
-    tnh.param("walker_clearance", t.walker_clearance, t.walker_clearance);
-    tnh.param("walker_comfort", t.walker_comfort, t.walker_comfort);
-    tnh.param("walker_distance_bias", t.walker_distance_bias, t.walker_distance_bias);
-    tnh.param("walker_lane_bias", t.walker_lane_bias, t.walker_lane_bias);
-    tnh.param("walker_lane_range", t.walker_lane_range, t.walker_lane_range);
-    tnh.param("walker_turn_back_time", t.walker_turn_back_time, t.walker_turn_back_time);
-    tnh.param("pacer_sim_time", t.pacer_sim_time, t.pacer_sim_time);
-    tnh.param("forward_point_distance", t.forward_point_distance, t.forward_point_distance);
+    readParam(tnh, "max_vel_x", t.max_vel_x, t.max_vel_x);
+    readParam(tnh, "min_vel_x", t.min_vel_x, t.min_vel_x);
+    readParam(tnh, "max_vel_theta", t.max_vel_theta, t.max_vel_theta);
+    readParam(tnh, "min_in_place_vel_theta", t.min_in_place_vel_theta, t.min_in_place_vel_theta);
+    readParam(tnh, "acc_lim_x", t.acc_lim_x, t.acc_lim_x);
+    readParam(tnh, "acc_lim_theta", t.acc_lim_theta, t.acc_lim_theta);
+    readParam(tnh, "sim_time", t.sim_time, t.sim_time);
+    readParam(tnh, "vx_samples", t.vx_samples, t.vx_samples);
+    readParam(tnh, "vtheta_samples", t.vtheta_samples, t.vtheta_samples);
+    readParam(tnh, "path_distance_bias", t.path_distance_bias, t.path_distance_bias);
+    readParam(tnh, "goal_distance_bias", t.goal_distance_bias, t.goal_distance_bias);
+    readParam(tnh, "occdist_scale", t.occdist_scale, t.occdist_scale);
+    // The Jackal's as shipped (config/planner.yaml); TrajectoryRolloutConfig's are the library's,
+    // for a bare footprint (the clearances here are from the padded one).
+    readParam(tnh, "xy_goal_tolerance", t.xy_goal_tolerance, 0.1);
+    readParam(tnh, "yaw_goal_tolerance", t.yaw_goal_tolerance, t.yaw_goal_tolerance);
+    readParam(tnh, "dynamic_sim_time", t.dynamic_sim_time, t.dynamic_sim_time);
+    readParam(tnh, "walker_clearance", t.walker_clearance, 0.45);
+    readParam(tnh, "walker_comfort", t.walker_comfort, 0.95);
+    readParam(tnh, "walker_distance_bias", t.walker_distance_bias, t.walker_distance_bias);
+    readParam(tnh, "walker_lane_bias", t.walker_lane_bias, t.walker_lane_bias);
+    readParam(tnh, "walker_lane_range", t.walker_lane_range, t.walker_lane_range);
+    readParam(tnh, "walker_turn_back_time", t.walker_turn_back_time, t.walker_turn_back_time);
+    readParam(tnh, "pacer_sim_time", t.pacer_sim_time, t.pacer_sim_time);
+    readParam(tnh, "forward_point_distance", t.forward_point_distance, t.forward_point_distance);
     t.controller_frequency = controller_frequency_;
     rollout_ = std::make_unique<TrajectoryRollout>(t);
 
     SupervisorConfig s;
-    pnh.param("planner_patience", s.planner_patience, s.planner_patience);
-    pnh.param("controller_patience", s.controller_patience, s.controller_patience);
-    pnh.param("oscillation_timeout", s.oscillation_timeout, s.oscillation_timeout);
-    pnh.param("oscillation_distance", s.oscillation_distance, s.oscillation_distance);
-    pnh.param("recovery_behavior_enabled", s.recovery_behavior_enabled, s.recovery_behavior_enabled);
+    readParam(pnh, "planner_patience", s.planner_patience, s.planner_patience);
+    readParam(pnh, "controller_patience", s.controller_patience, s.controller_patience);
+    readParam(pnh, "oscillation_timeout", s.oscillation_timeout, s.oscillation_timeout);
+    readParam(pnh, "oscillation_distance", s.oscillation_distance, s.oscillation_distance);
+    readParam(pnh, "recovery_behavior_enabled", s.recovery_behavior_enabled, s.recovery_behavior_enabled);
     s.rotate_speed = rotate_speed_ = std::max(t.min_in_place_vel_theta, std::min(0.5, t.max_vel_theta));
     supervisor_ = std::make_unique<NavigationSupervisor>(s);
   }

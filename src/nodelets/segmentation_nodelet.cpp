@@ -10,6 +10,7 @@
 
 #include "footpath_nav/perception/segmenter.h"
 #include "footpath_nav/ros/config_error_reminder.h"
+#include "footpath_nav/ros/param_defaults.h"
 
 namespace footpath_nav {
 
@@ -21,20 +22,20 @@ class SegmentationNodelet : public nodelet::Nodelet {
 
     SegmenterConfig config;
     try {
-    pnh.param<std::string>("model", config.model, "");
-    pnh.param("input_width", config.input_width, config.input_width);
-    pnh.param("input_height", config.input_height, config.input_height);
+    readParam(pnh, "model", config.model, "");
+    readParam(pnh, "input_width", config.input_width, config.input_width);
+    readParam(pnh, "input_height", config.input_height, config.input_height);
     readTriple(pnh, "mean", config.normalisation.mean);
     readTriple(pnh, "std", config.normalisation.std);
-    pnh.param("footpath_class", config.rule.footpath_class, config.rule.footpath_class);
+    readParam(pnh, "footpath_class", config.rule.footpath_class, config.rule.footpath_class);
     double threshold = config.rule.threshold;
-    pnh.param("threshold", threshold, threshold);
+    readParam(pnh, "threshold", threshold, threshold);
     config.rule.threshold = float(threshold);
-    pnh.param<std::string>("backend", config.backend, config.backend);
-    pnh.param<std::string>("target", config.target, config.target);
-    pnh.param("threads", config.threads, config.threads);
-    pnh.param("queue_size", queue_size_, 1);
-    pnh.param("overlay_alpha", overlay_alpha_, 0.5);
+    readParam(pnh, "backend", config.backend, config.backend);
+    readParam(pnh, "target", config.target, config.target);
+    readParam(pnh, "threads", config.threads, config.threads);
+    readParam(pnh, "queue_size", queue_size_, 1);
+    readParam(pnh, "overlay_alpha", overlay_alpha_, 0.5);
     readTriple(pnh, "overlay_color", overlay_rgb_);
 
       segmenter_ = std::make_unique<Segmenter>(config);
@@ -55,6 +56,7 @@ class SegmentationNodelet : public nodelet::Nodelet {
   }
 
   static void readTriple(ros::NodeHandle& pnh, const std::string& name, std::array<float, 3>& value) {
+    pnh.setParam("defaults/" + name, std::vector<double>(value.begin(), value.end()));
     std::vector<double> v;
     if (!pnh.getParam(name, v)) return;
     if (v.size() != 3) throw std::runtime_error("param " + pnh.resolveName(name) + " needs 3 values (R, G, B)");

@@ -2,10 +2,13 @@
 
 #include <tf2/exceptions.h>
 
+#include <utility>
+#include <vector>
+
 namespace footpath_nav {
 
 TfListener::TfListener(tf2_ros::Buffer& buffer, const std::string& logger, double jump_tolerance)
-    : buffer_(buffer), logger_(logger), jump_tolerance_(jump_tolerance) {
+    : buffer_(buffer), logger_(logger), jump_detector_(jump_tolerance) {
   buffer_.setUsingDedicatedThread(true);  // lookups with a timeout may wait: this thread fills it
   nh_.setCallbackQueue(&queue_);
   const auto hints = ros::TransportHints().tcpNoDelay();
@@ -29,28 +32,22 @@ TfListener::~TfListener() {
 
 unsigned TfListener::jumps() const {
   std::lock_guard<std::mutex> lock(mutex_);
-  return jumps_;
+  return jump_detector_.jumps();
 }
 
 void TfListener::received(const ros::MessageEvent<tf2_msgs::TFMessage const>& event, bool is_static) {
   const tf2_msgs::TFMessage& msg = *event.getConstMessage();
   const std::string authority = event.getPublisherName();
   std::lock_guard<std::mutex> lock(mutex_);
-  const ros::Time now = ros::Time::now();
-  bool jumped = now < last_clock_;
-  last_clock_ = now;
+  std::vector<std::pair<std::string, double>> stamps;
   if (!is_static)
-    for (const auto& t : msg.transforms) {
-      const auto it = newest_.find(t.child_frame_id);
-      if (it != newest_.end() && t.header.stamp.toSec() + jump_tolerance_ < it->second.toSec()) jumped = true;
-    }
-  if (jumped) {
+    for (const auto& t : msg.transforms) stamps.emplace_back(t.child_frame_id, t.header.stamp.toSec());
+  if (jump_detector_.observe(ros::Time::now().toSec(), stamps)) {
     buffer_.clear();
-    newest_.clear();
-    ++jumps_;
     if (jump_log_.ready()) {  // a bag may loop every second
       ROS_INFO_NAMED(logger_, "tf: time moved backwards (a looping bag or a restarted simulator, %u time(s) so "
-                              "far); cleared the buffer's moving transforms, kept the static ones", jumps_);
+                              "far); cleared the buffer's moving transforms, kept the static ones",
+                     jump_detector_.jumps());
     }
   }
   for (const auto& t : msg.transforms) {
@@ -59,11 +56,6 @@ void TfListener::received(const ros::MessageEvent<tf2_msgs::TFMessage const>& ev
     } catch (const tf2::TransformException& e) {
       ROS_ERROR_THROTTLE_NAMED(10.0, logger_, "tf: bad transform from %s ('%s' -> '%s'): %s", authority.c_str(),
                                t.header.frame_id.c_str(), t.child_frame_id.c_str(), e.what());
-      continue;
-    }
-    if (!is_static) {
-      ros::Time& newest = newest_[t.child_frame_id];
-      if (t.header.stamp > newest) newest = t.header.stamp;
     }
   }
 }

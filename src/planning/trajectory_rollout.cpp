@@ -246,9 +246,9 @@ double TrajectoryRollout::walkerClearance(const costmap::Polygon& footprint, con
   double least = std::numeric_limits<double>::infinity();
   if (walkers.empty() || footprint.empty()) return least;
   // Where each walker will be, step by step: straight on, turning back where it turned before
-  // (walker_motion.h). (Turning them back at lethal cells was tried: the costmap's lethal cells
+  // (walker_motion.h). They are not turned back at lethal cells: the costmap's lethal cells
   // include the camera's footpath edges, which walkers cross, so a walker stepping onto the path
-  // was predicted to bounce off it.)
+  // would be predicted to bounce off it.
   std::vector<costmap::WalkerMotion> at;
   for (const auto& w : walkers) at.push_back({{w.x, w.y}, {w.vx, w.vy}, w.turns, w.wait, w.turn_wait});
   const double step = 0.1;  // s: at 1.5 m/s closing, 0.15 m between checks

@@ -238,8 +238,8 @@ TEST(GlobalPlanner, GoalOutsideBehindTheStartStillMakesProgress) {
 // narrows to 1.2 m 0.2 m ahead of the robot (walls 0.15 m thick: 1.65 and 1.05 m clear); all
 // beyond the walls unknown. Inflated with costmap.yaml's settings, the narrow part's middle costs
 // 99, a step there 347, more than the unknown price of the way on (unknown_cost 20: 110), so the
-// cheapest exit was the narrowing's mouth 0.15 m ahead: the robot took the path's end for the
-// goal and stood there until recovered (2 of 3 seeds of the session 10 baselines, assisted).
+// cheapest exit would be the narrowing's mouth 0.15 m ahead, and the robot would take the path's
+// end for the goal and stand there until recovered.
 TEST(GlobalPlanner, GoalOutsideDownANarrowingCorridorGoesThroughIt) {
   cv::InflationConfig ic;
   ic.inflation_radius = 0.5, ic.cost_scaling_factor = 5.0, ic.inscribed_radius = 0.315;  // padded Jackal

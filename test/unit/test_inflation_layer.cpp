@@ -33,6 +33,7 @@ TEST(InflationLayer, CostsFollowCostmap2dsFormula) {
 TEST(InflationLayer, UnknownCellsOnlyTakeInscribedAndLethalCosts) {
   InflationConfig c;
   c.inflation_radius = 0.5, c.inscribed_radius = 0.2;
+  c.inflate_unknown = false;  // costmap_2d's default
   CostmapGrid obstacles(41, 1, 0.05, 0.0, 0.0, NO_INFORMATION);
   obstacles.setCost(0, 0, LETHAL_OBSTACLE);
   CostmapGrid master;

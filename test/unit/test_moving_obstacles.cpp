@@ -310,9 +310,9 @@ TEST(MovingObstacleTracker, AWalkerBehindAPoleIsOneClusterNotTwo) {
 
 // A lost pacer's memory waits for the pacer: unseen 13.0-14.6 s (behind something, or against a
 // wall), with a post 0.6 m from where it was lost seen from 12.9 s on (a younger track). Handed
-// to a live track at the timeout (tried in session 19), the post took the pacer's turns, and the
-// robot took the pacer found again for a walker that may turn anywhere (indoor_corners with
-// pedestrians: 6 s standing, and walked into once).
+// to a live track at the timeout, the post would take the pacer's turns, and the robot would
+// take the pacer found again for a walker that may turn anywhere (in indoor_corners with
+// pedestrians it stood, and was walked into).
 TEST(MovingObstacleTracker, ALostPacersMemoryGoesToThePacerFoundAgainNotToAnotherTrack) {
   MovingObstacleTracker tracker;
   std::mt19937 rng(13);
@@ -441,7 +441,8 @@ bool sweptAt(const CostmapGrid& g, double x, double y) {
 
 TEST(PredictedMotion, CrossingWalkerBlocksTheLaneAheadOfIt) {
   CostmapGrid g(200, 200, 0.05, -5, -5, FREE_SPACE);
-  PredictedMotionConfig c;  // 2 s, padding 0.1
+  PredictedMotionConfig c;
+  c.prediction_time = 2.0, c.padding = 0.1;
   EXPECT_GT(markPredictedMotion({walker(2, -1.5f, 0, 1.0f)}, c, 0.0, 0, 0, 0.34, g, g), 0u);
   EXPECT_TRUE(sweptAt(g, 2, 0));      // crosses the robot's lane at x = 2 within 1.5 s
   EXPECT_TRUE(sweptAt(g, 2, 0.45));   // at 2 s, plus radius and padding
@@ -533,7 +534,7 @@ TEST(WalkerMotion, AWallTurnIsAddedUnlessAKnownTurnComesFirst) {
   EXPECT_TRUE(unseen.turns.empty());
 }
 
-// outdoor_materials (session 12): a pacer at x = 3 walking between y = -2 and y = 5 at 1.2 m/s,
+// outdoor_materials: a pacer at x = 3 walking between y = -2 and y = 5 at 1.2 m/s,
 // seen only within 2.8 m of the robot's line: lost beyond, its turn at y = 5 unseen. Found again
 // coming back, it is the same walker and keeps the turn it was seen to make at y = -2; a walker
 // found elsewhere (across the robot's way at x = 6) does not get it.

@@ -743,11 +743,11 @@ TEST(TrajectoryRollout, FollowsAWalkerOutOfItsLaneAndSeesItTurnSoon) {
   EXPECT_LT(widest, 1.5 - 0.215) << "and not into the wall";
 }
 
-// indoor_glass seeds 1 and 2 (session 8): the robot stood at the edge of the pacer's lane and the
-// pacer passed 0.02 m from its front. Whatever the phase at which it arrives, told the pacer's
-// ends and stands exactly, the rollout waits clear of the lane and crosses within a stand. (This
-// passed before the fix: the recorded cause was the tracker's, a pacer re-tracked without its
-// turns walking to the wall; see DoesNotDriveIntoTheLaneOfAWalkerWalkingToAWall.)
+// indoor_glass seeds 1 and 2: a robot standing at the edge of the pacer's lane is passed 0.02 m
+// from its front. Whatever the phase at which it arrives, told the pacer's ends and stands
+// exactly, the rollout waits clear of the lane and crosses within a stand. (The trials' cause was
+// the tracker's, a pacer re-tracked without its turns walking to the wall; see
+// DoesNotDriveIntoTheLaneOfAWalkerWalkingToAWall.)
 TEST(TrajectoryRollout, WaitsClearOfAPacersLaneWheneverItArrives) {
   CostmapGrid g(300, 120, kRes, -3.0, -3.0, cv::FREE_SPACE);
   addObstacle(g, [](double, double y) { return std::abs(y) >= 1.4; });
@@ -778,9 +778,9 @@ TEST(TrajectoryRollout, WaitsClearOfAPacersLaneWheneverItArrives) {
   EXPECT_EQ(crossed, runs) << "it crossed within 50 s at every phase";
 }
 
-// indoor_glass seed 1 (session 8): the pacer, not yet seen to turn, walked away across the
-// robot's way to the wall 0.84 m on; judged walking on, its wake was free, and the robot drove
-// into its lane behind it, where the pacer, back from the wall, walked into it. Told of the turn
+// indoor_glass seed 1: the pacer, not yet seen to turn, walks away across the robot's way to the
+// wall 0.84 m on; predicted to walk on, its wake looks free, and a robot driving into its lane
+// behind it is walked into by the pacer back from the wall. Told of the turn
 // at the wall (the costmap's wallAhead), the robot stops short of the lane.
 TEST(TrajectoryRollout, DoesNotDriveIntoTheLaneOfAWalkerWalkingToAWall) {
   CostmapGrid g(300, 120, kRes, -3.0, -3.0, cv::FREE_SPACE);
@@ -877,7 +877,7 @@ TEST(TrajectoryRollout, DoesNotStandForAWalkerThatIsNotInTheWay) {
   EXPECT_NE(coming.status, Command::Status::kFollowing) << statusName(coming.status);
 }
 
-// outdoor_shadows seed 0 (session 11): a walker paces across the footpath at x = 14 between
+// outdoor_shadows seed 0: a walker paces across the footpath at x = 14 between
 // y = 4 and y = -2.5 at 1 m/s; the tracker had seen it turn at y = 4, not yet at -2.5. As it
 // walked away to -2.5, 2 m off, the robot set off across its wake (predicted straight on, the
 // wake was free) and the walker, turning back, walked into its side. Here at x = 3: the robot
@@ -1020,8 +1020,8 @@ TEST(TrajectoryRollout, CrossesAPacersBeatWithTheShippedFootprint) {
 // right wall (its 0.15 m thick face at y = -1.325, lethal from the cells at 1.3), the goal
 // behind it. With the shipped footprint and padding the padded corners cannot sweep a turn in
 // place there, and the base does not reverse. It arcs away from the wall and turns, facing the
-// goal within 10 s, never more than 0.5 m further from it, the body never within the judge's
-// 0.1 m of the wall. (Ranked by their ends alone, the samples crept the robot on along the wall,
+// goal within 10 s, never more than 0.5 m further from it, the body never within the
+// 0.1 m of the wall a trial allows. (Ranked by their ends alone, the samples crept the robot on along the wall,
 // facing back: 1.3 m in 16 s in the trial, until assisted.)
 TEST(TrajectoryRollout, TurnsAroundBesideAWallItCannotTurnAgainst) {
   CostmapGrid g(200, 120, kRes, -4.0, -3.0, cv::FREE_SPACE);

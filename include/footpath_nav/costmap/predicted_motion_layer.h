@@ -15,9 +15,9 @@ namespace footpath_nav {
 namespace costmap {
 
 struct PredictedMotionConfig {
-  double prediction_time = 2.0;  // s ahead
+  double prediction_time = 3.0;  // s ahead
   double time_step = 0.1;        // s between swept discs (at 2.5 m/s: 0.25 m, under one disc)
-  double padding = 0.1;          // m added to each obstacle's radius
+  double padding = 0.2;          // m added to each obstacle's radius
   std::uint8_t cost = 200;       // of a swept cell (below inscribed, 253); never lowers a cell
 };
 

@@ -1,7 +1,7 @@
 // A narrow band of background lying flat on the ground with footpath just nearer and just farther
 // in the same image column is footpath: the seam between two pavings, which the outdoor model
-// took for background in outdoor_materials (gravel meeting asphalt), and the robot stood before
-// the band of lethal cells across the path until an operator moved it on (session 11).
+// took for background in outdoor_materials (gravel meeting asphalt), so that the robot stood
+// before the band of lethal cells across the path until an operator moved it on.
 //
 // Only what cannot be an obstacle is bridged: every point of the band with depth lies within
 // `tolerance` of the ground plane (a kerb, a step or anything standing up fails), at most a

@@ -1,13 +1,11 @@
 // Fills a tf2 buffer from /tf and /tf_static as tf2_ros::TransformListener does, and clears its
 // dynamic transforms (static ones stay: tf2 keeps them through a clear) when time goes back,
-// before storing the transform that shows it. tf2_ros's listener looks only at the clock, so the
-// transforms a looping bag sends just before its /clock restarts are stored on the old timeline
-// (TF_REPEATED_DATA by the hundred) and cleared a moment later with it: the first part of each
-// loop then has no tf. Here a transform stamped more than `jump_tolerance` before the newest of
-// its frame is the jump too.
+// before storing the transform that shows it (timing/time_jump_detector.h says when). tf2_ros's
+// listener looks only at the clock, so the transforms a looping bag sends just before its /clock
+// restarts are stored on the old timeline (TF_REPEATED_DATA by the hundred) and cleared a moment
+// later with it: the first part of each loop then has no tf.
 #pragma once
 
-#include <map>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -19,6 +17,7 @@
 #include <tf2_ros/buffer.h>
 
 #include "footpath_nav/ros/wall_throttle.h"
+#include "footpath_nav/timing/time_jump_detector.h"
 
 namespace footpath_nav {
 
@@ -38,11 +37,8 @@ class TfListener {
 
   tf2_ros::Buffer& buffer_;
   std::string logger_;
-  double jump_tolerance_;
   mutable std::mutex mutex_;
-  std::map<std::string, ros::Time> newest_;  // per child frame, of the dynamic transforms
-  ros::Time last_clock_;
-  unsigned jumps_ = 0;
+  TimeJumpDetector jump_detector_;
   WallThrottle jump_log_;
   // Its own queue and thread, as tf2_ros's listener: lookups waiting in callbacks still get tf.
   ros::CallbackQueue queue_;
