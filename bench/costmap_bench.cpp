@@ -6,7 +6,7 @@
 // the same readings and their master grids are compared after every update: the bench exits
 // non-zero on any difference, so the ratio never compares different work.
 //
-// Issue goal: under 5 ms per update on one core. The process pins itself to one CPU before
+// Goal: under 5 ms per update on one core. The process pins itself to one CPU before
 // OpenCV starts its thread pool (so distanceTransform runs on that core too); `--all-cores` skips
 // the pinning. `--fused` adds the camera's footpath points (clear_endpoints), as
 // navigation.launch's fused mode: there rays with the same end cell can differ in whether they

@@ -47,7 +47,7 @@ struct ShippedModel {
 };
 const ShippedModel kShippedModels[] = {{"outdoor", FOOTPATH_NAV_SOURCE_DIR "/models/footpath_outdoor.onnx"},
                                        {"indoor", FOOTPATH_NAV_SOURCE_DIR "/models/footpath_indoor.onnx"}};
-constexpr double kSegmentationGoalMs = 60.0;  // issue 5: per frame, OpenCV DNN, 2 threads
+constexpr double kSegmentationGoalMs = 60.0;  // the goal: per frame, OpenCV DNN, 2 threads
 
 // ------------------------------------------------------------------------------------------------
 // Timing

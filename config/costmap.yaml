@@ -66,7 +66,7 @@ moving_obstacles:
   join_occluded: false     # true: one walker, not two, when a pole in front cuts it in two (see README)
   prediction_time: 3.0     # s ahead that is marked
   prediction_step: 0.1     # s
-  padding: 0.2             # m around each walker (0.1 until the walker's disc became its body, not ~0.1 m wider)
+  padding: 0.2             # m around each walker's disc (the disc is its body, so this is all the margin)
   cost: 200                # of a swept cell (1..252)
 
 inflation:

@@ -63,7 +63,7 @@
     <rosparam command="load" file="$(find footpath_nav)/config/footprint.yaml"/>
     <!-- With the camera, free cells are footpath it has seen (its footpath points clear them):
          make unseen cells 10x dearer than those so paths keep to the footpath (measured in the
-         simulator's outdoor_grass: 2.4 s unsafe time instead of 12.9 s). The LiDAR alone frees
+         simulator's outdoor_grass, 2026-12-13, e3161e8: 2.4 s unsafe time instead of 12.9 s). The LiDAR alone frees
          only the cells along its rays to obstacles; there a high price would herd paths into
          those rays, so it keeps the default. -->
     <param name="GlobalPlanner/unknown_cost" value="$(eval 20 if arg('mode') == 'lidar_only' else 150)"/>

@@ -103,8 +103,8 @@ finetune() {
 # Stage 3 of the outdoor model: stage 2 fell short on the held-out random worlds (98.30 % pixel
 # accuracy, missing far, thin path ends) and on CamVid (IoU 0.544), so it is fine-tuned again
 # with 320 more random worlds (outdoor_extra, four times outdoor_train) and CamVid five times over. It starts from
-# stage 2's export, as it was run (session 17: stage 2's checkpoint was gone, only the shipped
-# ONNX was left; --init-from re-splits its folded BatchNorm, onnx_weights.py).
+# stage 2's export, as the shipped model did (--init-from re-splits its folded BatchNorm,
+# onnx_weights.py).
 stage3() {
   [ "$WHICH" = indoor ] || outdoor_stage3
   [ "$WHICH" = outdoor ] || indoor_stage3
@@ -134,9 +134,9 @@ train_stage3() {
 
 # Stage 3 of the indoor model: stage 2 lost the table and chair legs of indoor_corners (96.7 %)
 # and indoor_glass's leaf at close range; random corridors had no furniture at all. Fine-tuned
-# from stage 2's export (as run, session 18: models/footpath_indoor.onnx, the same weights) with
-# indoor_furniture_train added. NOT SHIPPED: models/footpath_indoor.onnx has been committed twice,
-# issue 5's limit, so this stage is exported to $WORK/indoor_ft3.onnx and evaluated there.
+# from stage 2's export (models/footpath_indoor.onnx holds the same weights) with
+# indoor_furniture_train added. NOT SHIPPED (models/README.md, "Not shipped"): this stage is
+# exported to $WORK/indoor_ft3.onnx and evaluated there, never written to models/.
 indoor_stage3() {
   local s2=$WORK/indoor_ft.onnx
   if [ ! -f "$s2" ] && [ -f "$WORK/indoor_ft/last.pt" ]; then

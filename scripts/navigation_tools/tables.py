@@ -12,7 +12,7 @@ COLUMNS = ("world", "mode", "pedestrians", "seed", "success", "goal_reached", "d
 
 def least_pedestrian_gap(trial):
     """The least distance (m) between the robot's footprint and a pedestrian's disc over a trial,
-    from its ground-truth track (10 Hz); None without pedestrians. The judge counts < 0.1 m."""
+    from its ground-truth track (10 Hz); None without pedestrians. Under 0.1 m counts as a collision."""
     from sim.groundtruth import footprint_gap
     from sim.world import load_world
     radii = [p["radius"] for p in load_world(trial["world"])["pedestrians"]]
@@ -24,7 +24,7 @@ def least_pedestrian_gap(trial):
 def least_glass_gap(trial, step=0.01):
     """The least distance (m) between the robot's footprint and a glass pane (walls and doors of
     glass, their frames not counted) over a trial, from its ground-truth track; None in a world
-    without glass. The judge counts < 0.1 m, as for pedestrians."""
+    without glass. Under 0.1 m counts as a collision, as for pedestrians."""
     from sim.groundtruth import footprint_gap
     from sim.world import load_world
     panes = [o for o in load_world(trial["world"])["obstacles"] if o["type"] == "glass"]

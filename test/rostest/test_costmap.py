@@ -254,19 +254,16 @@ class CostmapTest(unittest.TestCase):
     def test_h_a_walker_that_stood_before_is_expected_to_stand_as_long(self):
         if MODE == 'ss_only':
             self.skipTest('the walker tracker runs on the LiDAR')
-        # indoor_glass's pacer now: across 2.5 m ahead, 2 s walking (0.8 m/s) and 4 s standing at
+        # indoor_glass's pacer: across 2.5 m ahead, 2 s walking (0.8 m/s) and 4 s standing at
         # each end. After its first stand, its next stands come with a walker_wait marker (same id
         # as its arrow, "waits T s") counting down the 4 s it stood before, less the fit's 1 s.
         # Once seen to stand, it also comes with a walker_turn_wait marker ("stands T s at turns").
-        # Four stands, so that a track lost once (unseen for track_timeout, 0.6 s of scans: a
-        # fresh-clone CI once had no marker in the second stand) still shows it later. Its beat
-        # (y 0 to 1.6 m) keeps it clear of the pole's bearing: walking behind the pole (y -0.8 to
-        # 0.8, to session 18), the pole took the beams of its points in the Velodyne flattened to
-        # a scan and at some places the rest fell into two clusters; the track split (CIs: a new
-        # track at 7.9 s, the old one still alive) and its stands were learnt a beat later
-        # (0081fec's CI failed this rostest; its output did not say which test). The tracker's
-        # join_occluded (off by default: README) joins such parts
-        # (MovingObstacleTracker.AWalkerBehindAPoleIsOneClusterNotTwo).
+        # Four stands, so that a track lost once (unseen for track_timeout, 0.6 s of scans) still
+        # shows it later. Its beat (y 0 to 1.6 m) keeps it clear of the pole's bearing: walking
+        # behind the pole, the pole takes the beams of some of its points in the Velodyne
+        # flattened to a scan, the rest can fall into two clusters, the track splits and its
+        # stands are learnt a beat later. The tracker's join_occluded (off by default: README)
+        # joins such parts (MovingObstacleTracker.AWalkerBehindAPoleIsOneClusterNotTwo).
         self.publish_without_walker(1.0)  # any earlier track times out
 
         def pacer_y(t):

@@ -4,8 +4,7 @@ appearance: gravel from x = 10 to 15, asphalt on; the robot drives at y = 0 from
 through the perception and navigation nodelets. The outdoor model calls the seam between gravel
 and asphalt background in a band a few pixel rows high, broken where it calls parts of it
 footpath, and the camera drops depth at random pixels in it; the seam bridge must take it all
-for footpath, or a line of lethal cells lies across the path and the robot stands before it (as
-in session 14's seed-1 trials)."""
+for footpath, or a line of lethal cells lies across the path and the robot stands before it."""
 import os
 import sys
 import unittest

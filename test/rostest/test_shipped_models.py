@@ -2,7 +2,7 @@
 """The shipped models (models/footpath_outdoor.onnx, footpath_indoor.onnx) in the C++ Segmentation
 nodelet on a simulator bag: both give masks of the camera image's size and header, and the mask
 of the model for the bag's environment agrees with the simulator's ground-truth mask on >= 97% of
-pixels outdoors (issue 5; 95% indoors, below), frame by frame matched by stamp."""
+pixels (both environments, below), frame by frame matched by stamp."""
 import os
 import sys
 import time
@@ -17,9 +17,9 @@ sys.path.insert(0, os.path.join(sys.argv[sys.argv.index('--source-dir') + 1], 't
 import perception_test_tools as tools  # noqa: E402
 
 ENV = sys.argv[sys.argv.index('--environment') + 1]
-# Issue 5 asks >= 97 % of the outdoor model on the outdoor bag; the indoor model, fine-tuned with
+# The outdoor model must agree on >= 97 % of the outdoor bag; the indoor model, fine-tuned with
 # glass doors, is held to the same on the indoor bag, which drives at the half-closed glass door
-# (measured 98.7 %; stage 1 called part of the pane floor and reached 96.6 %, models/README.md).
+# (98.7 % measured, models/README.md).
 MIN_AGREEMENT = {'outdoor': 0.97, 'indoor': 0.97}[ENV]
 
 

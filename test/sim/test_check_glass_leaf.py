@@ -1,6 +1,6 @@
 """scripts/check_glass_leaf on the shipped indoor model: it finds indoor_glass's door leaf in the
 render and reports how much of it the model calls footpath. From 2.5 m the model sees the pane
-(the regression this guards: stage 1 called the floor behind it footpath); what it reports from
+(the regression this guards: calling the floor behind it footpath); what it reports from
 1 m is today's limit (models/README.md), printed, not asserted."""
 import os
 import re

@@ -151,7 +151,7 @@ def test_pixel_label_matches_surface(grass_sim):
 
 def test_sky_gives_no_depth():
     # The far plane (~200 m) is beyond the camera's range: with noise growing as range squared it
-    # used to scatter ~300 phantom points a frame to 0.2-10 m.
+    # would scatter ~300 phantom points a frame to 0.2-10 m.
     sim = Simulator(load_world("outdoor_grass", pedestrians=False), noise=True, seed=3)
     try:
         for _ in range(3):
@@ -222,7 +222,7 @@ def _straight_lateral_errors(**odometry):
 
 def test_odometry_heading_follows_the_gyro():
     # The Jackal's filtered odometry takes its heading from the IMU's gyro: over indoor_glass's
-    # 24 m straight the lateral error stays well inside the 0.5 m goal judge in every seed, where
+    # 24 m straight the lateral error stays well inside the 0.5 m goal tolerance in every seed, where
     # the wheels' own heading (their scale error and tick noise) bends it by about that much.
     # (The figures in sim/robot.py and docs/results.md: pytest -s -k gyro test/sim/test_sim.py.)
     gyro, wheels = _straight_lateral_errors(), _straight_lateral_errors(gyro=False)
