@@ -54,7 +54,7 @@ export ROS_MASTER_URI="http://localhost:$PORT"
 export ROS_IP=127.0.0.1
 unset ROS_HOSTNAME
 
-# Process bookkeeping: each background job runs in its own session (setsid), so its process
+# Process bookkeeping: each background job runs detached by setsid, so its process
 # group can be signalled; roslaunch also puts each node in its own group, so we note every
 # descendant and stop stragglers by pid.
 declare -A PGID=()

@@ -88,7 +88,7 @@ export ROS_LOG_DIR="$LOGDIR"
 RUNDIR="$(mktemp -d "${TMPDIR:-/tmp}/rviz_screenshot.XXXXXX")"
 export ROS_HOME="$RUNDIR/ros_home"   # rviz keeps its "recent configs" file here, not in ~/.ros
 
-# Each background job runs in its own session (setsid) so its whole group can be signalled;
+# Each background job runs detached by setsid so its whole group can be signalled;
 # roslaunch puts nodes in their own groups, so descendants are also stopped by pid.
 declare -A PGID=()
 start_bg() {  # name logfile cmd...
