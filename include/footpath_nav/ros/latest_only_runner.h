@@ -4,7 +4,6 @@
 // would hold every cloud that arrives meanwhile (40 of 3 MB a second in a 4x replay).
 #pragma once
 
-#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <mutex>
@@ -28,17 +27,10 @@ class LatestOnlyRunner {
 
   void offer(Item item) {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (pending_) ++replaced_;
     pending_ = std::move(item);
     if (scheduled_) return;
     scheduled_ = true;
     queue_->addCallback(boost::make_shared<Call>(this), id());
-  }
-
-  // Items replaced by a newer one before they ran.
-  std::size_t replaced() const {
-    std::lock_guard<std::mutex> lock(mutex_);
-    return replaced_;
   }
 
  private:
@@ -65,10 +57,9 @@ class LatestOnlyRunner {
 
   ros::CallbackQueueInterface* queue_;
   std::function<void(Item&)> work_;
-  mutable std::mutex mutex_;
+  std::mutex mutex_;
   std::optional<Item> pending_;
   bool scheduled_ = false;
-  std::size_t replaced_ = 0;
 };
 
 }  // namespace footpath_nav
