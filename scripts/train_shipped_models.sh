@@ -2,7 +2,7 @@
 # Reproduces the shipped models/footpath_{outdoor,indoor}.onnx and every number of models/README.md:
 # the synthetic data sets, training, export (with its parity gate) and evaluation.
 #
-#   bash scripts/train_shipped_models.sh [datasets|train|finetune|stage3|export|evaluate|sizes|all] [outdoor|indoor|both]
+#   bash scripts/train_shipped_models.sh [datasets|real|recipes|train|finetune|stage3|export|evaluate|sizes|all] [outdoor|indoor|both]
 #
 # Work goes to $WORK (default output/shipped_models); models/ is written only by `export`.
 # Training is CPU-bound and long on 2 cores (about an hour per model): it runs at nice 10 with one
@@ -21,6 +21,11 @@ OUTDOOR_EPOCHS=${OUTDOOR_EPOCHS:-15}   # ~136 steps per epoch (720 synthetic + 3
 INDOOR_EPOCHS=${INDOOR_EPOCHS:-22}     # ~90 steps per epoch (720 synthetic images)
 TIME_LIMIT=${TIME_LIMIT:-100}          # minutes: a cap for a machine slower than planned
 CV='labels=4:1,11:ignore,*:0'   # CamVid: pavement = footpath, unlabelled ignored, all else background
+# CamVid's sequence 0006R0 (101 frames of its train split) is held out whole: frames of one
+# sequence look alike, so only another sequence measures how a model does on streets it never saw.
+CV_HELDOUT="$CAMVID;split=train;prefix=0006R0;$CV"
+CV_TRAIN=("$CAMVID;split=train;exclude=0006R0;$CV" "$CAMVID;split=val;$CV")
+REAL_INDOOR_SRC=${REAL_INDOOR_SRC:-../shared/data/real_indoor_labelme}
 D=$WORK/datasets
 PY=.venv/bin/python
 export MUJOCO_GL=egl
@@ -45,6 +50,39 @@ datasets() {
   mk indoor_test --kind indoor --count 240 --seed 102 --val-fraction 0
   mk outdoor_scenarios_test --kind scenarios --scenarios outdoor --count 200 --per-world 25 --seed 201 --val-fraction 0
   mk indoor_scenarios_test --kind scenarios --scenarios indoor --count 210 --per-world 30 --seed 202 --val-fraction 0
+  real_sets
+}
+
+# The ten real corridor photos (LabelMe, evaluation only) as a dataset folder.
+real_sets() {
+  [ -f "$D/real_indoor/splits.txt" ] || scripts/import_labels --labelme "$REAL_INDOOR_SRC" --out "$D/real_indoor" \
+      --labels 'ground=footpath,not ground=background' --split test
+}
+
+# What makes real frames transfer, measured on CamVid alone (no synthetic data) with the
+# 0006R0 sequence held out: the earlier augmentation against the one for real cameras (the
+# low-camera viewpoint warp of the dashboard frames, camera effects, Dice per image), the same
+# steps and seed, side by side on the 2 cores.
+recipes() {
+  local common=(--height "$H" --width "$W" --decoder-channels "$DECODER" --batch-size 8 --lr 2e-3
+                --dice-weight 1.0 --seed 0 --threads 1 --epochs "${RECIPE_EPOCHS:-20}" --time-limit "$TIME_LIMIT"
+                --ckpt-every 50 --no-progress --resume auto --val-data "$CV_HELDOUT")
+  local train=()
+  for s in "${CV_TRAIN[@]}"; do train+=(--data "$s;horizon=0.45"); done
+  nice -n 10 scripts/train_segmentation "${train[@]}" "${common[@]}" --output "$WORK/recipe_baseline" \
+    > "$WORK/recipe_baseline.train.out" 2>&1 &
+  local a=$!
+  nice -n 10 scripts/train_segmentation "${train[@]}" "${common[@]}" --output "$WORK/recipe_realcam" \
+    --viewpoint-p 0.5 --camera-p 0.5 --dice-per-image > "$WORK/recipe_realcam.train.out" 2>&1 &
+  local b=$!
+  wait $a; wait $b
+  for r in recipe_baseline recipe_realcam; do
+    scripts/export_onnx "$WORK/$r/last.pt" --output "$WORK/$r.onnx" --parity-data "$CV_HELDOUT" --parity-images 8
+    for spec in "$CV_HELDOUT" "$D/real_indoor"; do
+      [ -d "${spec%%;*}" ] || continue
+      echo "$r $(basename "${spec%%;*}"): $(scripts/evaluate_segmentation --model "$WORK/$r.onnx" --data "$spec" --quiet | grep '^overall')"
+    done
+  done | tee "$WORK/recipes.txt"
 }
 
 train_args() {
@@ -151,9 +189,11 @@ indoor_stage3() {
     --val-data "$D/indoor_furniture_train;split=val"
   scripts/export_onnx "$WORK/indoor_ft3/last.pt" --output "$WORK/indoor_ft3.onnx" \
     --parity-data "$CAMVID;split=val;$CV" --parity-images 16 --report "$WORK/indoor_ft3.export.json"
+  real_sets
   for spec in $(test_specs indoor); do
-    scripts/evaluate_segmentation --model "$WORK/indoor_ft3.onnx" --data "$spec" --by-source --quiet \
-      --json "$WORK/eval_indoor_ft3_on_$(basename "$spec").json" | tee "$WORK/eval_indoor_ft3_on_$(basename "$spec").txt"
+    local by=(); [ -f "$spec/sources.txt" ] && by=(--by-source)
+    scripts/evaluate_segmentation --model "$WORK/indoor_ft3.onnx" --data "$spec" "${by[@]}" --quiet \
+      --json "$WORK/eval_indoor_ft3_on_$(spec_name "$spec").json" | tee "$WORK/eval_indoor_ft3_on_$(spec_name "$spec").txt"
   done
 }
 
@@ -165,10 +205,21 @@ shipped_checkpoint() {
   esac
 }
 
+# Every evaluation reports the real sets beside the synthetic ones: CamVid's held-out sequence
+# (and val, a sequence that is also in train) for the outdoor model, the real corridors for both.
 test_specs() {
   case $1 in
-    outdoor) echo "$D/outdoor_test" "$D/outdoor_scenarios_test" "$CAMVID;split=val;$CV";;
-    indoor) echo "$D/indoor_test" "$D/indoor_scenarios_test";;
+    outdoor) echo "$D/outdoor_test" "$D/outdoor_scenarios_test" "$CV_HELDOUT" "$CAMVID;split=val;$CV" "$D/real_indoor";;
+    indoor) echo "$D/indoor_test" "$D/indoor_scenarios_test" "$D/real_indoor";;
+  esac
+}
+
+# A short name for a spec's result files: the folder, and for CamVid its part.
+spec_name() {
+  case $1 in
+    *prefix=0006R0*) echo camvid_0006R0;;
+    *split=val*) echo "$(basename "${1%%;*}")_val";;
+    *) basename "${1%%;*}";;
   esac
 }
 
@@ -183,8 +234,9 @@ export_models() {
 
 evaluate() {
   for k in $(kinds); do
+    real_sets
     for spec in $(test_specs "$k"); do
-      name=$(basename "${spec%%;*}"); [ "$name" = camvid ] && name=camvid_val
+      name=$(spec_name "$spec")
       by=(); [ -f "${spec%%;*}/sources.txt" ] && by=(--by-source)  # per scenario (make_dataset's sources.txt)
       scripts/evaluate_segmentation --model "models/footpath_$k.onnx" --data "$spec" "${by[@]}" --quiet \
         --json "$WORK/eval_${k}_on_$name.json" | tee "$WORK/eval_${k}_on_$name.txt"
@@ -214,6 +266,8 @@ case $STAGE in
   export) export_models;;
   evaluate) evaluate;;
   sizes) sizes;;
+  real) real_sets;;
+  recipes) recipes;;
   all) datasets; train; finetune; stage3; export_models; evaluate;;
-  *) echo "usage: $0 [datasets|train|finetune|stage3|export|evaluate|sizes|all] [outdoor|indoor|both]" >&2; exit 2;;
+  *) echo "usage: $0 [datasets|real|recipes|train|finetune|stage3|export|evaluate|sizes|all] [outdoor|indoor|both]" >&2; exit 2;;
 esac

@@ -12,8 +12,12 @@ for every other value; the default "0:0,1:1,255:1" takes 0 as background and 1 o
 and calls any other value an error. CamVid (class 4 = pavement, 11 = unlabelled):
 "4:1,11:ignore,*:0".
 
+A folder may hold its own label map in DIR/label_map.txt (import_labels writes one).
+
 A dataset is named on the command line as a spec: "DIR", "DIR;split=train",
-"DIR;labels=4:1,11:ignore,*:0" or both, "DIR;split=val;labels=..." (quote it in the shell).
+"DIR;labels=4:1,11:ignore,*:0" or both, "DIR;split=val;labels=..." (quote it in the shell);
+"prefix=A|B" / "exclude=A|B" keep / drop frames by name prefix (CamVid's sequences), and
+"horizon=0.4" marks frames filmed from higher up than the robot (parse_spec says more).
 """
 
 import os
@@ -76,20 +80,67 @@ class LabelMap:
         return self.lut[mask].astype(np.uint8)
 
 
+class DatasetSpec:
+    """A dataset as named on the command line: folder, split, label map, frame-name filters and
+    the viewpoint it was filmed from (what the viewpoint augmentation needs)."""
+
+    def __init__(self, root, split=None, label_map=None, prefixes=(), excludes=(), horizon=None):
+        self.root, self.split = root, split
+        self.label_map = label_map or LabelMap(default_label_map(root))
+        self.prefixes, self.excludes, self.horizon = tuple(prefixes), tuple(excludes), horizon
+
+    def keep(self, stem):
+        if self.prefixes and not stem.startswith(self.prefixes):
+            return False
+        return not (self.excludes and stem.startswith(self.excludes))
+
+    def scan(self, check=True):
+        return [s for s in scan(self.root, self.split, self.label_map, check=check, keep=self.keep)]
+
+
+def default_label_map(root):
+    """A folder's own label map (ROOT/label_map.txt, written by import_labels), else the default."""
+    path = os.path.join(root, "label_map.txt")
+    if os.path.exists(path):
+        with open(path) as f:
+            text = f.read().strip()
+        if text:
+            return text
+    return DEFAULT_LABEL_MAP
+
+
 def parse_spec(spec):
-    """'DIR;split=train;labels=MAP' -> (dir, split or None, LabelMap)."""
+    """'DIR;split=train;labels=MAP;prefix=A|B;exclude=C|D;horizon=0.45' -> DatasetSpec.
+
+    prefix/exclude keep or drop the frames whose name starts with one of the '|'-separated
+    prefixes (CamVid's sequences: exclude=0006R0 holds that whole sequence out). horizon is the
+    row of the horizon as a fraction of the image height, given for frames filmed from higher up
+    than the robot's camera (a car's dashboard): those frames get the viewpoint augmentation."""
     parts = spec.split(";")
-    root, split, labels = parts[0], None, DEFAULT_LABEL_MAP
+    root, split, labels, prefixes, excludes, horizon = parts[0], None, None, (), (), None
     for part in parts[1:]:
         key, _, value = part.partition("=")
-        key = key.strip()
+        key, value = key.strip(), value.strip()
         if key == "split":
-            split = value.strip() or None
+            split = value or None
         elif key in ("labels", "label_map", "label-map"):
-            labels = value.strip()
+            labels = value
+        elif key == "prefix":
+            prefixes = tuple(v for v in value.split("|") if v)
+        elif key == "exclude":
+            excludes = tuple(v for v in value.split("|") if v)
+        elif key == "horizon":
+            try:
+                horizon = float(value)
+            except ValueError:
+                horizon = -1.0
+            if not 0.0 <= horizon < 1.0:
+                raise ValueError("dataset spec %r: horizon=%r must be a fraction of the image height in [0, 1)"
+                                 % (spec, value))
         else:
-            raise ValueError("dataset spec %r: unknown option %r (split=NAME, labels=MAP)" % (spec, key))
-    return root, split, LabelMap(labels)
+            raise ValueError("dataset spec %r: unknown option %r (split=NAME, labels=MAP, prefix=A|B, "
+                             "exclude=A|B, horizon=FRACTION)" % (spec, key))
+    return DatasetSpec(root, split, LabelMap(labels) if labels else None, prefixes, excludes, horizon)
 
 
 class Sample:
@@ -106,7 +157,7 @@ def _image_size(path):
     return img.shape[1], img.shape[0]
 
 
-def scan(root, split=None, label_map=None, check=True, max_listed=10):
+def scan(root, split=None, label_map=None, check=True, max_listed=10, keep=None):
     """-> list of Sample, sorted by stem. With check, reads every mask and image and raises
     DatasetError naming the files with problems: images without a mask, masks without an image,
     unreadable files, image/mask size mismatches, masks that are not one channel, mask values
@@ -147,6 +198,10 @@ def scan(root, split=None, label_map=None, check=True, max_listed=10):
             raise DatasetError("%s: %d stems of split %r have no image in %s: %s" % (
                 split_file, len(missing_img), split, img_dir, ", ".join(missing_img[:max_listed])))
         stems = sorted(set(wanted))
+    if keep is not None:
+        stems = [s for s in stems if keep(s)]
+        if not stems:
+            raise DatasetError("%s: no image left after the spec's prefix/exclude filters" % root)
 
     problems = []
 
@@ -157,7 +212,7 @@ def scan(root, split=None, label_map=None, check=True, max_listed=10):
             problems.append("%s (%d): %s" % (kind, len(items), shown))
 
     note("images without a mask in %s" % mask_dir, [images[s] for s in stems if s not in masks])
-    if split is None:
+    if split is None and keep is None:
         note("masks without an image in %s" % img_dir, [masks[s] for s in sorted(masks) if s not in images])
     samples = [Sample(s, images[s], masks[s]) for s in stems if s in masks]
     if check:
@@ -265,13 +320,72 @@ def shadow(rgb, rng, min_factor=0.35, max_factor=0.75):
     return np.clip(rgb.astype(np.float32) * gain + 0.5, 0, 255).astype(np.uint8)
 
 
+def viewpoint(rgb, target, rng, horizon, max_shear=0.6, max_above=0.12):
+    """A frame filmed from higher up and farther back (a car's dashboard) seen as from a low camera
+    pitched down on the footpath itself. For the ground plane, moving the camera sideways by s is a
+    shear about the horizon row (x += s/height * rows below it) and lowering and pitching it
+    down brings the horizon up and the near ground closer: a crop from just above the horizon to
+    the bottom, scaled up. One affine warp; pixels with no source become IGNORE in the target.
+    horizon: the horizon's row as a fraction of the height."""
+    h, w = target.shape
+    vh = horizon * h
+    k = rng.uniform(-max_shear, max_shear)
+    top = max(0.0, vh - rng.uniform(0.0, max_above) * h)
+    ch = h - top
+    cw = min(float(w), ch * (w / float(h)) * rng.uniform(0.8, 1.25))
+    x0 = rng.uniform(0.0, w - cw)
+    sx, sy = w / cw, h / ch
+    m = np.array([[sx, sx * k, -sx * (k * vh + x0)], [0.0, sy, -sy * top]], np.float32)
+    rgb = cv2.warpAffine(np.ascontiguousarray(rgb), m, (w, h), flags=cv2.INTER_LINEAR,
+                         borderMode=cv2.BORDER_REFLECT_101)
+    target = cv2.warpAffine(np.ascontiguousarray(target), m, (w, h), flags=cv2.INTER_NEAREST,
+                            borderMode=cv2.BORDER_CONSTANT, borderValue=IGNORE)
+    return rgb, target
+
+
+def camera_effects(rgb, rng):
+    """What a real camera adds that renders and curated photos lack: motion blur, vignetting,
+    over- or under-exposure, a strong white-balance cast and JPEG artefacts (each at random)."""
+    img = rgb.astype(np.float32)
+    h, w = img.shape[:2]
+    if rng.random() < 0.3:
+        n = int(rng.integers(3, 10))
+        kernel = np.zeros((n, n), np.float32)
+        kernel[n // 2, :] = 1.0 / n
+        rot = cv2.getRotationMatrix2D(((n - 1) / 2.0, (n - 1) / 2.0), rng.uniform(0, 180), 1.0)
+        kernel = cv2.warpAffine(kernel, rot, (n, n))
+        img = cv2.filter2D(img, -1, kernel / max(1e-6, kernel.sum()))
+    if rng.random() < 0.4:
+        yy, xx = np.mgrid[0:h, 0:w].astype(np.float32)
+        r2 = ((xx - w / 2.0) / (w / 2.0)) ** 2 + ((yy - h / 2.0) / (h / 2.0)) ** 2
+        img = img * (1.0 - rng.uniform(0.1, 0.45) * r2 / 2.0)[..., None]
+    if rng.random() < 0.4:
+        img = img * rng.uniform(0.5, 1.7)                                    # exposure
+    if rng.random() < 0.3:
+        img = img * rng.uniform(0.8, 1.2, size=3)                            # white-balance cast
+    out = np.clip(img + 0.5, 0, 255).astype(np.uint8)
+    if rng.random() < 0.4:
+        ok, buf = cv2.imencode(".jpg", out, [cv2.IMWRITE_JPEG_QUALITY, int(rng.integers(25, 90))])
+        if ok:
+            out = cv2.imdecode(buf, cv2.IMREAD_UNCHANGED).reshape(out.shape)
+    return out
+
+
 class Augmenter:
-    def __init__(self, flip_p=0.5, photometric_p=0.8, shadow_p=0.4, crop_min_scale=0.75, strength=1.0):
+    """viewpoint_p and camera_p are 0 by default, so that the earlier recipes draw the same numbers."""
+
+    def __init__(self, flip_p=0.5, photometric_p=0.8, shadow_p=0.4, crop_min_scale=0.75, strength=1.0,
+                 viewpoint_p=0.0, camera_p=0.0):
         self.flip_p, self.photometric_p, self.shadow_p = flip_p, photometric_p, shadow_p
         self.crop_min_scale, self.strength = crop_min_scale, strength
+        self.viewpoint_p, self.camera_p = viewpoint_p, camera_p
 
-    def __call__(self, rgb, target, rng):
-        if rng.random() < 0.5:
+    def __call__(self, rgb, target, rng, horizon=None):
+        warped = False
+        if horizon is not None and self.viewpoint_p > 0 and rng.random() < self.viewpoint_p:
+            rgb, target = viewpoint(rgb, target, rng, horizon)
+            warped = True
+        if not warped and rng.random() < 0.5:
             rgb, target = random_crop(rgb, target, rng, self.crop_min_scale)
         if rng.random() < self.flip_p:
             rgb, target = rgb[:, ::-1], target[:, ::-1]
@@ -279,6 +393,8 @@ class Augmenter:
             rgb = shadow(np.ascontiguousarray(rgb), rng)
         if rng.random() < self.photometric_p:
             rgb = photometric(rgb, rng, self.strength)
+        if self.camera_p > 0 and rng.random() < self.camera_p:
+            rgb = camera_effects(np.ascontiguousarray(rgb), rng)
         return np.ascontiguousarray(rgb), np.ascontiguousarray(target)
 
 

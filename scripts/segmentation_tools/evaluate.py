@@ -83,8 +83,9 @@ def main(argv=None):
     try:
         sets = []
         for spec in args.data:
-            root, split, lmap = D.parse_spec(spec)
-            samples = D.scan(root, split, lmap, check=True)
+            ds = D.parse_spec(spec)
+            root, lmap = ds.root, ds.label_map
+            samples = ds.scan(check=True)
             sources = {}
             if args.by_source:
                 sources = read_sources(root)

@@ -39,8 +39,7 @@ def parse_args(argv):
 def pick_images(specs, count):
     samples = []
     for spec in specs:
-        root, split, lmap = D.parse_spec(spec)
-        samples += D.scan(root, split, lmap, check=False)
+        samples += D.parse_spec(spec).scan(check=False)
     if not samples:
         return []
     count = min(count, len(samples))

@@ -71,6 +71,12 @@ def parse_args(argv):
     ap.add_argument("--shadow-p", type=float, default=0.4)
     ap.add_argument("--photometric-p", type=float, default=0.8)
     ap.add_argument("--crop-min-scale", type=float, default=0.75)
+    ap.add_argument("--viewpoint-p", type=float, default=0.0,
+                    help="probability of the low-camera viewpoint warp for frames of a spec with horizon=")
+    ap.add_argument("--camera-p", type=float, default=0.0,
+                    help="probability of camera effects (motion blur, vignetting, exposure, colour cast, JPEG)")
+    ap.add_argument("--dice-per-image", action="store_true",
+                    help="Dice per image, averaged, so that a small footpath counts as much as a large one")
     ap.add_argument("--no-augment", action="store_true")
     ap.add_argument("--log", default=None, help="log file (default OUTPUT/train.log, appended)")
     ap.add_argument("--log-every", type=int, default=10, metavar="STEPS")
@@ -124,20 +130,22 @@ def make_logger(path):
 
 
 def load_sets(specs, width, height, log):
-    """-> (list of (rgb, target) resized to the input size, list of names, dataset descriptions)."""
-    pairs, names, described = [], [], []
+    """-> (list of (rgb, target) resized to the input size, list of names, dataset descriptions,
+    list of each pair's horizon: None, or the spec's horizon for the viewpoint augmentation)."""
+    pairs, names, described, horizons = [], [], [], []
     for spec in specs:
-        root, split, lmap = D.parse_spec(spec)
-        samples = D.scan(root, split, lmap, check=True)
+        ds = D.parse_spec(spec)
+        samples = ds.scan(check=True)
         for s in samples:
             rgb = D.read_rgb(s.image)
-            target = D.read_target(s.mask, lmap)
+            target = D.read_target(s.mask, ds.label_map)
             pairs.append(D.resize_pair(rgb, target, width, height))
             names.append(s.image)
-        described.append({"spec": spec, "root": os.path.abspath(root), "split": split,
-                          "labels": lmap.text, "images": len(samples)})
+            horizons.append(ds.horizon)
+        described.append({"spec": spec, "root": os.path.abspath(ds.root), "split": ds.split,
+                          "labels": ds.label_map.text, "images": len(samples)})
         log.info("dataset %s: %d images", spec, len(samples))
-    return pairs, names, described
+    return pairs, names, described, horizons
 
 
 def to_tensors(batch, torch, device):
@@ -148,13 +156,15 @@ def to_tensors(batch, torch, device):
     return x.to(device), y.to(device)
 
 
-def soft_dice(logits, y, torch):
-    """1 - soft Dice of the footpath class over the batch, ignore pixels left out."""
+def soft_dice(logits, y, torch, per_image=False):
+    """1 - soft Dice of the footpath class over the batch (or per image, averaged), ignore pixels
+    left out."""
     valid = (y != IGNORE).float()
     p = torch.softmax(logits, 1)[:, FOOTPATH_CLASS] * valid
     t = (y == 1).float()
-    inter = (p * t).sum()
-    return 1 - (2 * inter + 1) / (p.sum() + t.sum() + 1)
+    dims = (1, 2) if per_image else (0, 1, 2)
+    inter = (p * t).sum(dims)
+    return (1 - (2 * inter + 1) / (p.sum(dims) + t.sum(dims) + 1)).mean()
 
 
 def validate(model, pairs, torch, device, batch_size):
@@ -233,8 +243,8 @@ def main(argv=None):
     say("start: device %s, torch %s, %d threads, argv %s", device, torch.__version__,
         torch.get_num_threads(), " ".join(sys.argv[1:] if argv is None else argv))
     try:
-        train_pairs, _, train_desc = load_sets(args.data, args.width, args.height, log)
-        val_pairs, _, val_desc = load_sets(args.val_data, args.width, args.height, log)
+        train_pairs, _, train_desc, train_horizons = load_sets(args.data, args.width, args.height, log)
+        val_pairs, _, val_desc, _ = load_sets(args.val_data, args.width, args.height, log)
     except (D.DatasetError, ValueError) as e:
         say("error: %s", e)
         return 2
@@ -290,7 +300,8 @@ def main(argv=None):
         say("resumed from %s at step %d", resume, step)
 
     augment = None if args.no_augment else D.Augmenter(args.flip_p, args.photometric_p, args.shadow_p,
-                                                       args.crop_min_scale)
+                                                       args.crop_min_scale, viewpoint_p=args.viewpoint_p,
+                                                       camera_p=args.camera_p)
 
     def checkpoint(path, epoch):
         atomic_save({"model": model.state_dict(), "optimizer": opt.state_dict(),
@@ -320,14 +331,14 @@ def main(argv=None):
             for i in idx:
                 rgb, target = train_pairs[i]
                 if augment is not None:
-                    rgb, target = augment(rgb, target, D.sample_rng(args.seed, epoch, int(i)))
+                    rgb, target = augment(rgb, target, D.sample_rng(args.seed, epoch, int(i)), train_horizons[i])
                 items.append((rgb, target))
             x, y = to_tensors(items, torch, device)
             t0 = time.time()
             logits = model(x)
             loss = loss_fn(logits, y)
             if args.dice_weight > 0:
-                loss = loss + args.dice_weight * soft_dice(logits, y, torch)
+                loss = loss + args.dice_weight * soft_dice(logits, y, torch, args.dice_per_image)
             opt.zero_grad(set_to_none=True)
             loss.backward()
             opt.step()

@@ -33,8 +33,14 @@ def test_label_maps():
     for bad in ("4:2", "4", "300:1", "x:1"):
         with pytest.raises(ValueError):
             D.LabelMap(bad)
-    root, split, lmap = D.parse_spec("/d;split=val;labels=4:1,*:0")
-    assert (root, split, lmap.text) == ("/d", "val", "4:1,*:0")
+    ds = D.parse_spec("/d;split=val;labels=4:1,*:0;prefix=0006R0|0001TP;horizon=0.45")
+    assert (ds.root, ds.split, ds.label_map.text, ds.horizon) == ("/d", "val", "4:1,*:0", 0.45)
+    assert ds.keep("0006R0_f1") and ds.keep("0001TP_2") and not ds.keep("0016E5_1")
+    ex = D.parse_spec("/d;exclude=0006R0")
+    assert not ex.keep("0006R0_f1") and ex.keep("0016E5_1") and ex.label_map.text == D.DEFAULT_LABEL_MAP
+    for bad in ("/d;horizon=1.5", "/d;horizon=x"):
+        with pytest.raises(ValueError, match="horizon"):
+            D.parse_spec(bad)
     with pytest.raises(ValueError, match="unknown option"):
         D.parse_spec("/d;splt=val")
 
@@ -123,3 +129,54 @@ def test_augmentation_deterministic_and_aligned():
         assert np.count_nonzero((ct == 1) != (ci[..., 0] > 100)) <= ct.shape[0]
     sh = D.shadow(np.full((64, 96, 3), 200, np.uint8), np.random.default_rng(2))
     assert sh.max() <= 200 and sh.min() < 160
+
+
+def street(h=64, w=96, horizon=0.45):
+    """A dashboard view: sky above the horizon row, road in the middle, pavement strips at both sides
+    below it (footpath), as CamVid frames are."""
+    img = np.zeros((h, w, 3), np.uint8)
+    target = np.zeros((h, w), np.uint8)
+    vh = int(horizon * h)
+    img[:vh] = (150, 180, 230)
+    for y in range(vh, h):
+        half = (y - vh) / float(h - vh) * w / 2.0
+        img[y] = (90, 90, 90)
+        left, right = int(w / 2 - half), int(w / 2 + half)
+        img[y, :left], img[y, right:] = (200, 170, 140), (200, 170, 140)
+        target[y, :left], target[y, right:] = 1, 1
+    return img, target, vh
+
+
+def test_viewpoint_warp_looks_down_from_a_low_camera():
+    img, target, vh = street()
+    above = []
+    for i in range(30):
+        wi, wt = D.viewpoint(img, target, np.random.default_rng(i), 0.45)
+        assert wi.shape == img.shape and wt.shape == target.shape
+        assert set(np.unique(wt)) <= {0, 1, IGNORE}
+        # the horizon comes up: at most 12 % of the height (scaled) of sky stays above it
+        sky_rows = int(np.argmax((np.abs(wi.astype(int) - (150, 180, 230)).sum(2) > 30).any(1)))
+        above.append(sky_rows)
+        # the image and the target move together: pavement colour where the target says footpath
+        fp = wt == 1
+        assert fp.any() and (np.abs(wi[fp].astype(int) - (200, 170, 140)).sum(1) < 60).mean() > 0.9
+    assert max(above) <= 0.12 * 64 / (1 - 0.45) + 2
+    a = D.viewpoint(img, target, np.random.default_rng(5), 0.45)
+    b = D.viewpoint(img, target, np.random.default_rng(5), 0.45)
+    assert np.array_equal(a[0], b[0]) and np.array_equal(a[1], b[1])
+    # only specs that say where their horizon is are warped
+    aug = D.Augmenter(flip_p=0.0, photometric_p=0.0, shadow_p=0.0, crop_min_scale=1.0, viewpoint_p=1.0)
+    same = aug(img, target, D.sample_rng(0, 0, 0))
+    assert np.array_equal(same[0], img)
+    assert not np.array_equal(aug(img, target, D.sample_rng(0, 0, 0), horizon=0.45)[0], img)
+
+
+def test_camera_effects_keep_the_frame():
+    img, target, _ = street()
+    outs = [D.camera_effects(img, np.random.default_rng(i)) for i in range(20)]
+    assert all(o.shape == img.shape and o.dtype == np.uint8 for o in outs)
+    assert sum(not np.array_equal(o, img) for o in outs) >= 15
+    assert np.array_equal(D.camera_effects(img, np.random.default_rng(3)), outs[3])
+    # the default Augmenter draws no camera effect, so earlier recipes are unchanged
+    plain = D.Augmenter()
+    assert plain.camera_p == 0.0 and plain.viewpoint_p == 0.0

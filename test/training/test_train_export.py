@@ -172,7 +172,7 @@ def test_init_from_an_exported_onnx(smoke, tmp_path, capsys):
     data, out = smoke
     onnx_path = tmp_path / "m.onnx"
     assert X.main([str(out / "last.pt"), "--output", str(onnx_path), "--parity-data", data]) == 0
-    pairs, _, _ = T.load_sets([data], 96, 64, T.make_logger(str(tmp_path / "l.log")))
+    pairs, _, _, _ = T.load_sets([data], 96, 64, T.make_logger(str(tmp_path / "l.log")))
     x = T.to_tensors(pairs, torch, "cpu")[0]
     resplit, cfg = load_onnx_weights(str(onnx_path), [x])
     identity, _ = load_onnx_weights(str(onnx_path))
@@ -202,3 +202,16 @@ def test_init_from_an_exported_onnx(smoke, tmp_path, capsys):
     assert T.main(["--data", data, "--output", str(tmp_path / "y"), "--init-from", str(onnx_path),
                    "--height", "64", "--width", "128", "--no-progress"]) == 2
     assert "input_width=96" in (tmp_path / "y" / "train.log").read_text()
+
+
+def test_dice_per_image_weighs_a_small_footpath():
+    """Batch Dice hardly notices a missed small footpath next to a large one; per image it counts half."""
+    y = torch.zeros(2, 8, 8, dtype=torch.long)
+    y[0, :, :6] = 1                          # a large footpath, found
+    y[1, 0, 0] = 1                           # one pixel, missed
+    logits = torch.zeros(2, 2, 8, 8)
+    logits[:, 1] = -20.0
+    logits[0, 1, :, :6] = 20.0
+    batch = float(T.soft_dice(logits, y, torch))
+    per_image = float(T.soft_dice(logits, y, torch, per_image=True))
+    assert batch < 0.02 and per_image > 20 * batch     # (the +1 smoothing halves a one-pixel miss)
