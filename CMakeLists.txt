@@ -10,14 +10,19 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
 find_package(catkin REQUIRED COMPONENTS
   roscpp nodelet pluginlib sensor_msgs std_msgs geometry_msgs message_filters image_transport cv_bridge
-  tf2 tf2_ros tf2_eigen tf2_sensor_msgs tf2_geometry_msgs nav_msgs std_srvs diagnostic_msgs actionlib move_base_msgs visualization_msgs)
+  tf2 tf2_ros tf2_eigen tf2_sensor_msgs tf2_geometry_msgs nav_msgs std_srvs diagnostic_msgs actionlib move_base_msgs visualization_msgs
+  dynamic_reconfigure)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc dnn imgcodecs)
 find_package(Eigen3 REQUIRED)
+
+# Run-time parameters (rqt_reconfigure): the generated footpath_nav/*Config.h.
+generate_dynamic_reconfigure_options(cfg/CloudToScan.cfg)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES footpath_nav_perception footpath_nav_costmap footpath_nav_planning footpath_nav_nodelets
-  CATKIN_DEPENDS roscpp nodelet sensor_msgs message_filters image_transport cv_bridge tf2_ros
+  CATKIN_DEPENDS roscpp nodelet sensor_msgs message_filters image_transport cv_bridge tf2_ros visualization_msgs
+                 dynamic_reconfigure
   DEPENDS OpenCV)
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR})
@@ -61,7 +66,7 @@ add_library(footpath_nav_nodelets
   src/nodelets/planner_nodelet.cpp)
 target_link_libraries(footpath_nav_nodelets footpath_nav_perception footpath_nav_costmap footpath_nav_planning
                       ${catkin_LIBRARIES})
-add_dependencies(footpath_nav_nodelets ${catkin_EXPORTED_TARGETS})
+add_dependencies(footpath_nav_nodelets ${catkin_EXPORTED_TARGETS} ${PROJECT_NAME}_gencfg)
 
 # Each nodelet also as a standalone node.
 foreach(node segmentation:Segmentation mask_to_cloud:MaskToCloud cloud_to_scan:CloudToScan)
@@ -157,7 +162,8 @@ if(CATKIN_ENABLE_TESTING)
     test/rostest/test_footpath_nav_launch.py test/rostest/test_move_base_config.py
     test/rostest/test_nav_bad_config.py test/rostest/test_sim_topics.py test/rostest/test_time_jump.py test/rostest/test_closed_loop.py
     test/rostest/test_sim_bag_costmap.py test/rostest/test_shipped_models.py test/rostest/test_glass_door.py test/rostest/test_seam_bridge.py
-    test/rostest/test_replay.py test/rostest/fake_jackal.py test/rostest/test_param_defaults.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+    test/rostest/test_replay.py test/rostest/fake_jackal.py test/rostest/test_param_defaults.py
+    test/rostest/test_cloud_to_scan_reconfigure.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   add_rostest(test/rostest/perception_chain.test)
   add_rostest(test/rostest/perception_nodes.test)
   add_rostest(test/rostest/lazy_subscription.test)
@@ -172,6 +178,8 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/rostest/sim.test)
   add_rostest(test/rostest/time_jump.test)
   add_rostest(test/rostest/param_defaults.test)
+  add_rostest(test/rostest/cloud_to_scan_reconfigure.test)
+  add_rostest(test/rostest/cloud_to_scan_reconfigure.test ARGS standalone:=true)
   add_rostest(test/rostest/replay.test)
   # At 4x on 2 cores the fused costmap cannot keep up with 20 Velodyne raytracing updates a second
   # (1.6-2.4 costmaps a second instead of 8): the camera chain alone is checked at that rate.

@@ -33,6 +33,7 @@
   <depend>move_base_msgs</depend>
   <depend>tf2_geometry_msgs</depend>
   <depend>visualization_msgs</depend>
+  <depend>dynamic_reconfigure</depend>
   <depend>eigen</depend>
   <depend>libopencv-dev</depend>
 

@@ -14,6 +14,7 @@ PACKAGES=(
   liblaser-geometry-dev libsensor-msgs-dev libstd-srvs-dev python3-sensor-msgs
   libactionlib-dev libmove-base-msgs-dev libnav-msgs-dev libdiagnostic-msgs-dev python3-nav-msgs python3-diagnostic-msgs python3-std-srvs python3-actionlib python3-move-base-msgs
   libvisualization-msgs-dev python3-visualization-msgs
+  libdynamic-reconfigure-config-init-mutex-dev python3-dynamic-reconfigure
   librostest-dev python3-rostest python3-rosbag librosbag-dev python3-roslaunch python3-rosnode
   python3-rostopic rosbash tf2-tools
   libgtest-dev libgmock-dev googletest

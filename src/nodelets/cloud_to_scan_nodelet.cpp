@@ -2,6 +2,7 @@
 #include <mutex>
 #include <thread>
 
+#include <dynamic_reconfigure/server.h>
 #include <message_filters/subscriber.h>
 #include <nodelet/nodelet.h>
 #include <ros/ros.h>
@@ -12,6 +13,7 @@
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/message_filter.h>
 
+#include "footpath_nav/CloudToScanConfig.h"
 #include "footpath_nav/perception/scan_flattener.h"
 #include "footpath_nav/ros/config_error_reminder.h"
 #include "footpath_nav/ros/point_cloud2_view.h"
@@ -26,31 +28,39 @@ class CloudToScanNodelet : public nodelet::Nodelet {
  private:
   void onInit() override {
     ros::NodeHandle& pnh = getPrivateNodeHandle();
-    ScanConfig config;
+    // The defaults are cfg/CloudToScan.cfg's (the RealSense colour camera's view on the 0.5 deg
+    // grid; ScanFlattener's own, as pointcloud_to_laserscan's, are a full turn at 1 deg).
+    const CloudToScanConfig d = CloudToScanConfig::__getDefault__();
+    CloudToScanConfig start = d;
     readParam(pnh, "target_frame", target_frame_, "");
     readParam(pnh, "transform_tolerance", tolerance_, 0.01);
-    readParam(pnh, "min_height", config.min_height, config.min_height);
-    readParam(pnh, "max_height", config.max_height, config.max_height);
-    // The defaults are the RealSense colour camera's view on the 0.5 deg grid (ScanFlattener's
-    // own, as pointcloud_to_laserscan's, are a full turn at 1 deg).
-    readParam(pnh, "angle_min", config.angle_min, -0.54692725846);
-    readParam(pnh, "angle_max", config.angle_max, 0.54692725846);
-    readParam(pnh, "angle_increment", config.angle_increment, 0.00872664626);
+    readParam(pnh, "min_height", start.min_height, d.min_height);
+    readParam(pnh, "max_height", start.max_height, d.max_height);
+    readParam(pnh, "angle_min", start.angle_min, d.angle_min);
+    readParam(pnh, "angle_max", start.angle_max, d.angle_max);
+    readParam(pnh, "angle_increment", start.angle_increment, d.angle_increment);
     readParam(pnh, "scan_time", scan_time_, 0.1);
-    readParam(pnh, "range_min", config.range_min, 0.1);
-    readParam(pnh, "range_max", config.range_max, config.range_max);
-    readParam(pnh, "use_inf", config.use_inf, config.use_inf);
-    readParam(pnh, "inf_epsilon", config.inf_epsilon, config.inf_epsilon);
+    readParam(pnh, "range_min", start.range_min, d.range_min);
+    readParam(pnh, "range_max", start.range_max, d.range_max);
+    readParam(pnh, "use_inf", start.use_inf, d.use_inf);
+    readParam(pnh, "inf_epsilon", start.inf_epsilon, d.inf_epsilon);
     int concurrency_level = 1;
     readParam(pnh, "concurrency_level", concurrency_level, 1);
+    // Checked as given, before dynamic_reconfigure clamps values to the .cfg's ranges: a bad
+    // config fails at start, loudly.
     try {
-      flattener_ = std::make_unique<ScanFlattener>(config);
+      flattener_ = std::make_shared<const ScanFlattener>(scanConfig(start));
     } catch (const std::exception& e) {
       config_error_.report(getNodeHandle(), getName(),
                            std::string("CloudToScan: bad parameter: ") + e.what() + " (in " + pnh.getNamespace() +
                                "); no scan will be published");
       return;
     }
+    const ScanConfig config = flattener_->config();
+    accepted_ = start;
+    reconfigure_ = std::make_unique<dynamic_reconfigure::Server<CloudToScanConfig>>(reconfigure_mutex_, pnh);
+    reconfigure_->setCallback(
+        boost::bind(&CloudToScanNodelet::reconfigure, this, boost::placeholders::_1, boost::placeholders::_2));
 
     // As pointcloud_to_laserscan: 1 = single-threaded, else the manager's thread pool with one
     // queued cloud per thread (0 = one per core).
@@ -76,6 +86,39 @@ class CloudToScanNodelet : public nodelet::Nodelet {
     NODELET_INFO("CloudToScan: %zu beams from %.3f to %.3f rad, heights [%g, %g], frame '%s'",
                  flattener_->beamCount(), config.angle_min, flattener_->lastBeamAngle(), config.min_height,
                  config.max_height, target_frame_.empty() ? "(the cloud's)" : target_frame_.c_str());
+  }
+
+  static ScanConfig scanConfig(const CloudToScanConfig& c) {
+    ScanConfig config;
+    config.min_height = c.min_height;
+    config.max_height = c.max_height;
+    config.angle_min = c.angle_min;
+    config.angle_max = c.angle_max;
+    config.angle_increment = c.angle_increment;
+    config.range_min = c.range_min;
+    config.range_max = c.range_max;
+    config.use_inf = c.use_inf;
+    config.inf_epsilon = c.inf_epsilon;
+    return config;
+  }
+
+  // A new flattener for the next cloud. A setting it refuses keeps the current one, and the
+  // server reports the kept values back (so rqt_reconfigure shows what the scan uses).
+  void reconfigure(CloudToScanConfig& c, uint32_t /*level*/) {
+    try {
+      auto next = std::make_shared<const ScanFlattener>(scanConfig(c));
+      std::lock_guard<std::mutex> lock(flattener_mutex_);
+      flattener_ = next;
+      accepted_ = c;
+    } catch (const std::exception& e) {
+      NODELET_ERROR("CloudToScan: reconfigure refused: %s; the scan keeps its settings", e.what());
+      c = accepted_;
+    }
+  }
+
+  std::shared_ptr<const ScanFlattener> flattener() {
+    std::lock_guard<std::mutex> lock(flattener_mutex_);
+    return flattener_;
   }
 
   void connectCb() {
@@ -118,22 +161,27 @@ class CloudToScanNodelet : public nodelet::Nodelet {
       }
     }
 
+    const std::shared_ptr<const ScanFlattener> flattener = this->flattener();
     auto scan = boost::make_shared<sensor_msgs::LaserScan>();
     scan->header = cloud->header;
     if (!target_frame_.empty()) scan->header.frame_id = target_frame_;
-    const ScanConfig& c = flattener_->config();
+    const ScanConfig& c = flattener->config();
     scan->angle_min = float(c.angle_min);
-    scan->angle_max = float(flattener_->lastBeamAngle());
+    scan->angle_max = float(flattener->lastBeamAngle());
     scan->angle_increment = float(c.angle_increment);
     scan->time_increment = 0.f;
     scan->scan_time = float(scan_time_);
     scan->range_min = float(c.range_min);
     scan->range_max = float(std::min(c.range_max, double(std::numeric_limits<float>::max())));
-    flattener_->flatten(view, to_scan, scan->ranges);
+    flattener->flatten(view, to_scan, scan->ranges);
     scan_pub_.publish(scan);
   }
 
-  std::unique_ptr<ScanFlattener> flattener_;
+  std::mutex flattener_mutex_;
+  std::shared_ptr<const ScanFlattener> flattener_;
+  CloudToScanConfig accepted_;  // the settings of flattener_
+  boost::recursive_mutex reconfigure_mutex_;
+  std::unique_ptr<dynamic_reconfigure::Server<CloudToScanConfig>> reconfigure_;
   ros::NodeHandle nh_;
   std::string target_frame_;
   ConfigErrorReminder config_error_;
