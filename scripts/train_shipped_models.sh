@@ -2,7 +2,7 @@
 # Reproduces the shipped models/footpath_{outdoor,indoor}.onnx and every number of models/README.md:
 # the synthetic data sets, training, export (with its parity gate) and evaluation.
 #
-#   bash scripts/train_shipped_models.sh [datasets|real|recipes|train|finetune|stage3|export|evaluate|sizes|all] [outdoor|indoor|both]
+#   bash scripts/train_shipped_models.sh [datasets|real|recipes|indoor_levers|train|finetune|stage3|export|evaluate|sizes|all] [outdoor|indoor|both]
 #
 # Work goes to $WORK (default output/shipped_models); models/ is written only by `export`.
 # Training is CPU-bound and long on 2 cores (about an hour per model): it runs at nice 10 with one
@@ -214,6 +214,33 @@ test_specs() {
   esac
 }
 
+# What the indoor model lacks on real corridors (it calls walls, doors and people floor), measured
+# by fine-tuning the shipped indoor model: synthetic corridors with camera effects alone, against
+# the same plus CamVid's real streets with the whole ground plane (road and pavement) as floor:
+# real photographs of what is ground and what stands on it. Scored on the real corridors (never
+# trained on) and the synthetic test sets.
+CV_GROUND='labels=3:1,4:1,11:ignore,*:0'
+indoor_levers() {
+  local common=(--init-from models/footpath_indoor.onnx --height "$H" --width "$W" --decoder-channels "$DECODER"
+                --batch-size 8 --lr 1e-3 --warmup-steps 20 --dice-weight 1.0 --dice-per-image --seed 3 --threads 1
+                --steps "${LEVER_STEPS:-250}" --camera-p 0.5 --viewpoint-p 0.5 --ckpt-every 50
+                --no-progress --resume auto --data "$D/indoor_train;split=train" --data "$D/indoor_glass_train;split=train")
+  nice -n 10 scripts/train_segmentation "${common[@]}" --output "$WORK/lever_indoor_synthetic" \
+    > "$WORK/lever_indoor_synthetic.train.out" 2>&1 &
+  local a=$!
+  nice -n 10 scripts/train_segmentation "${common[@]}" --output "$WORK/lever_indoor_streets" \
+    --data "$CAMVID;split=train;$CV_GROUND;horizon=0.45" --data "$CAMVID;split=val;$CV_GROUND;horizon=0.45" \
+    > "$WORK/lever_indoor_streets.train.out" 2>&1 &
+  local b=$!
+  wait $a; wait $b
+  for r in lever_indoor_synthetic lever_indoor_streets; do
+    scripts/export_onnx "$WORK/$r/last.pt" --output "$WORK/$r.onnx" --parity-data "$D/real_indoor" --parity-images 8
+    for spec in "$D/real_indoor" "$D/indoor_test" "$D/indoor_scenarios_test"; do
+      echo "$r $(basename "$spec"): $(scripts/evaluate_segmentation --model "$WORK/$r.onnx" --data "$spec" --quiet | grep '^overall')"
+    done
+  done | tee "$WORK/indoor_levers.txt"
+}
+
 # A short name for a spec's result files: the folder, and for CamVid its part.
 spec_name() {
   case $1 in
@@ -268,6 +295,7 @@ case $STAGE in
   sizes) sizes;;
   real) real_sets;;
   recipes) recipes;;
+  indoor_levers) indoor_levers;;
   all) datasets; train; finetune; stage3; export_models; evaluate;;
-  *) echo "usage: $0 [datasets|real|recipes|train|finetune|stage3|export|evaluate|sizes|all] [outdoor|indoor|both]" >&2; exit 2;;
+  *) echo "usage: $0 [datasets|real|recipes|indoor_levers|train|finetune|stage3|export|evaluate|sizes|all] [outdoor|indoor|both]" >&2; exit 2;;
 esac

@@ -5,7 +5,7 @@
 # person), imported, the shipped model fine-tuned on half of the frames and evaluated on the other
 # half before and after.
 #
-#   bash scripts/training_example.sh [STEPS]      (default 150 fine-tuning steps; ~10 min on 2 cores)
+#   bash scripts/training_example.sh [STEPS]      (default 150 fine-tuning steps, ~10 min on 2 cores; 0: labels only)
 #
 # Writes to $WORK (default output/training_example); never to models/.
 set -eo pipefail
@@ -79,6 +79,7 @@ echo "training_example: pre-labels against the corrected labels (what the person
 scripts/evaluate_segmentation --predictions "$WORK/prelabels/masks" --data "$WORK/mine" --quiet | grep '^overall'
 
 # 6. Fine-tune the shipped model, export with the parity gate, evaluate before and after.
+[ "$STEPS" -gt 0 ] || exit 0
 nice -n 10 scripts/train_segmentation --init-from "$MODEL" --data "$WORK/mine;split=train;horizon=0.45" \
   --val-data "$WORK/mine;split=test" --output "$WORK/finetune" --height 160 --width 224 --batch-size 8 \
   --epochs $(( (STEPS + 5) / 6 )) --max-steps "$STEPS" --lr 5e-4 --warmup-steps 10 --dice-weight 1.0 --dice-per-image \

@@ -48,6 +48,9 @@ def parse_args(argv):
     ap.add_argument("--decoder-channels", default="64,32,16,16,8",
                     help="5 decoder widths, or 'default' for smp's 256,128,64,32,16 (default %(default)s)")
     ap.add_argument("--epochs", type=int, default=40)
+    ap.add_argument("--steps", type=int, default=None,
+                    help="train this many steps in all instead of --epochs (the schedule spans them), so that "
+                         "runs on data sets of different sizes compare at equal steps")
     ap.add_argument("--batch-size", type=int, default=8)
     ap.add_argument("--lr", type=float, default=2e-3, help="peak AdamW learning rate (cosine decay)")
     ap.add_argument("--weight-decay", type=float, default=1e-4)
@@ -252,7 +255,7 @@ def main(argv=None):
     n = len(train_pairs)
     batch = min(args.batch_size, n)
     steps_per_epoch = n // batch
-    total_steps = steps_per_epoch * args.epochs
+    total_steps = args.steps if args.steps else steps_per_epoch * args.epochs
     config = {"encoder": "resnet18", "decoder_channels": list(decoder), "classes": 2,
               "footpath_class": FOOTPATH_CLASS, "input_height": args.height, "input_width": args.width,
               "mean": list(MEAN), "std": list(STD), "pretrained": False, "seed": args.seed,

@@ -56,6 +56,16 @@ def test_smoke_two_steps(smoke):
     assert (out / "best.pt").exists()
 
 
+def test_steps_instead_of_epochs(smoke, tmp_path):
+    """--steps 3 on 4 training images at batch 2: one and a half epochs, the schedule over 3 steps."""
+    data, _ = smoke
+    out = train(data, tmp_path / "steps", "--steps", "3", "--viewpoint-p", "0.5", "--camera-p", "0.5",
+                "--dice-per-image")
+    log = (out / "train.log").read_text()
+    assert "3 steps in all" in log and "step 3/3" in log and "done at step 3/3" in log
+    assert torch.load(out / "last.pt", map_location="cpu")["step"] == 3
+
+
 def test_deterministic_and_resume_equals_uninterrupted(smoke, tmp_path):
     data, out = smoke
     again = train(data, tmp_path / "again", "--max-steps", "2")
