@@ -65,7 +65,7 @@ real_sets() {
 # steps and seed, side by side on the 2 cores.
 recipes() {
   local common=(--height "$H" --width "$W" --decoder-channels "$DECODER" --batch-size 8 --lr 2e-3
-                --dice-weight 1.0 --seed 0 --threads 1 --epochs "${RECIPE_EPOCHS:-20}" --time-limit "$TIME_LIMIT"
+                --dice-weight 1.0 --seed 0 --threads 1 --steps "${RECIPE_STEPS:-360}" --time-limit "$TIME_LIMIT"
                 --ckpt-every 50 --no-progress --resume auto --val-data "$CV_HELDOUT")
   local train=()
   for s in "${CV_TRAIN[@]}"; do train+=(--data "$s;horizon=0.45"); done

@@ -6,6 +6,7 @@
 #include <mutex>
 
 #include <actionlib/server/simple_action_server.h>
+#include <dynamic_reconfigure/server.h>
 #include <diagnostic_msgs/DiagnosticStatus.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/Twist.h>
@@ -21,6 +22,7 @@
 #include <tf2_ros/buffer.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include "footpath_nav/PlannerConfig.h"
 #include "footpath_nav/costmap/cost_values.h"
 #include "footpath_nav/planning/global_planner.h"
 #include "footpath_nav/planning/navigation_supervisor.h"
@@ -50,6 +52,7 @@ class PlannerNodelet : public nodelet::Nodelet {
     config_error_.stop();
     control_timer_.stop();
     for (auto* sub : {&costmap_sub_, &status_sub_, &odom_sub_, &simple_goal_sub_}) sub->shutdown();
+    reconfigure_.reset();
     server_.reset();
     if (reset_call_.valid()) reset_call_.wait();
   }
@@ -81,6 +84,12 @@ class PlannerNodelet : public nodelet::Nodelet {
     moving_sub_ = nh.subscribe("moving_obstacles", 1, &PlannerNodelet::movingCb, this);
     reset_client_ = nh.serviceClient<std_srvs::Empty>("costmap_reset");
     clear_client_ = nh.serviceClient<std_srvs::Empty>("costmap_clear");
+
+    // After the checks of readParams (dynamic_reconfigure clamps to the .cfg's ranges silently).
+    reconfigure_ = std::make_unique<dynamic_reconfigure::Server<PlannerConfig>>(
+        reconfigure_mutex_, ros::NodeHandle(pnh, "TrajectoryPlannerROS"));
+    reconfigure_->setCallback(
+        boost::bind(&PlannerNodelet::reconfigure, this, boost::placeholders::_1, boost::placeholders::_2));
 
     server_ = std::make_unique<Server>(nh, "move_base", false);
     server_->registerGoalCallback([this] { acceptGoal(); });
@@ -116,25 +125,26 @@ class PlannerNodelet : public nodelet::Nodelet {
 
     TrajectoryRolloutConfig t;
     ros::NodeHandle tnh(pnh, "TrajectoryPlannerROS");
-    readParam(tnh, "max_vel_x", t.max_vel_x, t.max_vel_x);
-    readParam(tnh, "min_vel_x", t.min_vel_x, t.min_vel_x);
+    // The run-time tunables' defaults are cfg/Planner.cfg's (the Jackal's, as config/planner.yaml);
+    // TrajectoryRolloutConfig's are the library's.
+    const PlannerConfig d = PlannerConfig::__getDefault__();
+    readParam(tnh, "max_vel_x", t.max_vel_x, d.max_vel_x);
+    readParam(tnh, "min_vel_x", t.min_vel_x, d.min_vel_x);
     readParam(tnh, "max_vel_theta", t.max_vel_theta, t.max_vel_theta);
     readParam(tnh, "min_in_place_vel_theta", t.min_in_place_vel_theta, t.min_in_place_vel_theta);
-    readParam(tnh, "acc_lim_x", t.acc_lim_x, t.acc_lim_x);
-    readParam(tnh, "acc_lim_theta", t.acc_lim_theta, t.acc_lim_theta);
-    readParam(tnh, "sim_time", t.sim_time, t.sim_time);
-    readParam(tnh, "vx_samples", t.vx_samples, t.vx_samples);
-    readParam(tnh, "vtheta_samples", t.vtheta_samples, t.vtheta_samples);
-    readParam(tnh, "path_distance_bias", t.path_distance_bias, t.path_distance_bias);
-    readParam(tnh, "goal_distance_bias", t.goal_distance_bias, t.goal_distance_bias);
-    readParam(tnh, "occdist_scale", t.occdist_scale, t.occdist_scale);
-    // The Jackal's as shipped (config/planner.yaml); TrajectoryRolloutConfig's are the library's,
-    // for a bare footprint (the clearances here are from the padded one).
-    readParam(tnh, "xy_goal_tolerance", t.xy_goal_tolerance, 0.1);
+    readParam(tnh, "acc_lim_x", t.acc_lim_x, d.acc_lim_x);
+    readParam(tnh, "acc_lim_theta", t.acc_lim_theta, d.acc_lim_theta);
+    readParam(tnh, "sim_time", t.sim_time, d.sim_time);
+    readParam(tnh, "vx_samples", t.vx_samples, d.vx_samples);
+    readParam(tnh, "vtheta_samples", t.vtheta_samples, d.vtheta_samples);
+    readParam(tnh, "path_distance_bias", t.path_distance_bias, d.path_distance_bias);
+    readParam(tnh, "goal_distance_bias", t.goal_distance_bias, d.goal_distance_bias);
+    readParam(tnh, "occdist_scale", t.occdist_scale, d.occdist_scale);
+    readParam(tnh, "xy_goal_tolerance", t.xy_goal_tolerance, d.xy_goal_tolerance);
     readParam(tnh, "yaw_goal_tolerance", t.yaw_goal_tolerance, t.yaw_goal_tolerance);
-    readParam(tnh, "dynamic_sim_time", t.dynamic_sim_time, t.dynamic_sim_time);
-    readParam(tnh, "walker_clearance", t.walker_clearance, 0.45);
-    readParam(tnh, "walker_comfort", t.walker_comfort, 0.95);
+    readParam(tnh, "dynamic_sim_time", t.dynamic_sim_time, d.dynamic_sim_time);
+    readParam(tnh, "walker_clearance", t.walker_clearance, d.walker_clearance);
+    readParam(tnh, "walker_comfort", t.walker_comfort, d.walker_comfort);
     readParam(tnh, "walker_distance_bias", t.walker_distance_bias, t.walker_distance_bias);
     readParam(tnh, "walker_lane_bias", t.walker_lane_bias, t.walker_lane_bias);
     readParam(tnh, "walker_lane_range", t.walker_lane_range, t.walker_lane_range);
@@ -143,6 +153,7 @@ class PlannerNodelet : public nodelet::Nodelet {
     readParam(tnh, "forward_point_distance", t.forward_point_distance, t.forward_point_distance);
     t.controller_frequency = controller_frequency_;
     rollout_ = std::make_unique<TrajectoryRollout>(t);
+    forEachRuntimeParam(accepted_, t, [](auto& runtime, auto& rollout) { runtime = rollout; });
 
     SupervisorConfig s;
     readParam(pnh, "planner_patience", s.planner_patience, s.planner_patience);
@@ -152,6 +163,33 @@ class PlannerNodelet : public nodelet::Nodelet {
     readParam(pnh, "recovery_behavior_enabled", s.recovery_behavior_enabled, s.recovery_behavior_enabled);
     s.rotate_speed = rotate_speed_ = std::max(t.min_in_place_vel_theta, std::min(0.5, t.max_vel_theta));
     supervisor_ = std::make_unique<NavigationSupervisor>(s);
+  }
+
+  // The parameters of cfg/Planner.cfg, each with its TrajectoryRolloutConfig field.
+  template <class Visit>
+  static void forEachRuntimeParam(PlannerConfig& c, TrajectoryRolloutConfig& t, Visit visit) {
+    visit(c.max_vel_x, t.max_vel_x), visit(c.min_vel_x, t.min_vel_x), visit(c.acc_lim_x, t.acc_lim_x);
+    visit(c.acc_lim_theta, t.acc_lim_theta), visit(c.sim_time, t.sim_time);
+    visit(c.vx_samples, t.vx_samples), visit(c.vtheta_samples, t.vtheta_samples);
+    visit(c.path_distance_bias, t.path_distance_bias), visit(c.goal_distance_bias, t.goal_distance_bias);
+    visit(c.occdist_scale, t.occdist_scale), visit(c.xy_goal_tolerance, t.xy_goal_tolerance);
+    visit(c.dynamic_sim_time, t.dynamic_sim_time), visit(c.walker_clearance, t.walker_clearance);
+    visit(c.walker_comfort, t.walker_comfort);
+  }
+
+  // A new rollout from the next control cycle on; a setting it refuses keeps the current one,
+  // and the server reports the kept values back.
+  void reconfigure(PlannerConfig& c, uint32_t /*level*/) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    TrajectoryRolloutConfig t = rollout_->config();
+    forEachRuntimeParam(c, t, [](auto& runtime, auto& rollout) { rollout = runtime; });
+    try {
+      rollout_ = std::make_unique<TrajectoryRollout>(t);
+      accepted_ = c;
+    } catch (const std::exception& e) {
+      NODELET_ERROR("Planner: reconfigure refused: %s; the planner keeps its settings", e.what());
+      c = accepted_;
+    }
   }
 
   // ---- inputs
@@ -473,6 +511,9 @@ class PlannerNodelet : public nodelet::Nodelet {
   costmap::Polygon footprint_, body_;
   std::unique_ptr<GlobalPlanner> planner_;
   std::unique_ptr<TrajectoryRollout> rollout_;
+  PlannerConfig accepted_;  // the run-time settings of rollout_
+  boost::recursive_mutex reconfigure_mutex_;
+  std::unique_ptr<dynamic_reconfigure::Server<PlannerConfig>> reconfigure_;
   std::unique_ptr<NavigationSupervisor> supervisor_;
   std::unique_ptr<Server> server_;
   std::shared_ptr<tf2_ros::Buffer> tf_;

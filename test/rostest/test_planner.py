@@ -158,6 +158,32 @@ class PlannerTest(unittest.TestCase):
                         'service was called under the planner lock)')
         self.assertEqual(self.client.get_state(), GoalStatus.SUCCEEDED, self.client.get_goal_status_text())
 
+    def test_r_reconfigured_speed_limit_holds(self):
+        """max_vel_x lowered in rqt_reconfigure caps the next goal's commands; a limit the rollout
+        refuses (min_vel_x above max_vel_x) leaves the planner as it was."""
+        from dynamic_reconfigure.client import Client
+        client = Client('planner/TrajectoryPlannerROS', timeout=30)
+        described = {p['name']: p['default'] for p in client.get_parameter_descriptions()}
+        recorded = rospy.get_param('planner/TrajectoryPlannerROS/defaults')
+        for name, value in described.items():       # one default: the .cfg's is the nodelet's
+            self.assertAlmostEqual(recorded[name], value, msg=name)
+        client.update_configuration({'max_vel_x': 0.2})
+        try:
+            start = len(self.cmds.messages)
+            x, y, _ = self.pose()
+            state, text = self.drive_to(x + 1.5, y, timeout=60)
+            self.assertEqual(state, GoalStatus.SUCCEEDED, text)
+            speeds = [m.linear.x for m in self.cmds.messages[start:]]
+            self.assertGreater(max(speeds), 0.1)
+            self.assertLessEqual(max(speeds), 0.2 + 1e-6)
+            kept = client.update_configuration({'min_vel_x': 0.3})
+            self.assertAlmostEqual(kept['min_vel_x'], 0.0)
+            self.assertAlmostEqual(kept['max_vel_x'], 0.2)
+            tools.wait_for(lambda: self.rosout.matching('reconfigure refused: trajectory rollout: min_vel_x'), 5,
+                           'the refusal in the log')
+        finally:
+            client.update_configuration({'max_vel_x': 0.5, 'min_vel_x': 0.0})
+
     def test_w_a_walker_crossing_ahead_is_let_pass(self):  # runs last (after test_9_)
         x0, y0, yaw = self.pose()
         c, s = math.cos(yaw), math.sin(yaw)
