@@ -16,7 +16,7 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc dnn imgcodecs)
 find_package(Eigen3 REQUIRED)
 
 # Run-time parameters (rqt_reconfigure): the generated footpath_nav/*Config.h.
-generate_dynamic_reconfigure_options(cfg/CloudToScan.cfg cfg/Planner.cfg)
+generate_dynamic_reconfigure_options(cfg/CloudToScan.cfg cfg/Planner.cfg cfg/CostmapInflation.cfg)
 
 catkin_package(
   INCLUDE_DIRS include

@@ -11,7 +11,7 @@ ROS_ENV := source install/setup.bash
 SCENE_BAG := rosbags/footpath_scene.bag
 DEMO_OUT ?= output/perception_demo
 
-.PHONY: setup sim-setup train-setup build testdata test demo demo-bag replay soak eval bench sim-bench seg-bench sim-screenshots models train-models clean
+.PHONY: setup sim-setup train-setup build lint testdata test demo demo-bag replay soak eval bench sim-bench seg-bench sim-screenshots models train-models clean
 
 setup:
 	bash scripts/setup_system.sh
@@ -47,7 +47,11 @@ testdata: setup sim-setup
 models: setup
 	/usr/bin/python3 scripts/make_test_models.py --output-dir models/test
 
-test: build testdata train-setup
+# clang-format and flake8 (scripts/lint.sh); part of make test.
+lint: setup
+	bash scripts/lint.sh
+
+test: lint build testdata train-setup
 	rm -rf build/footpath_nav/test_results
 	colcon test --base-paths . --event-handlers console_direct+ --return-code-on-test-failure
 	colcon test-result --verbose --test-result-base build/footpath_nav/test_results | tee build/test-summary.txt

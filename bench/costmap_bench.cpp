@@ -270,7 +270,8 @@ class Baseline {
     const int w = int(sx_), h = int(sy_);
     const int x_lo = std::max(0, -dx), x_hi = std::min(w, w - dx);
     for (int y = std::max(0, -dy); y < std::min(h, h - dy) && x_lo < x_hi; ++y)
-      std::memcpy(&moved[std::size_t(y) * w + x_lo], &cells_[std::size_t(y + dy) * w + x_lo + dx], std::size_t(x_hi - x_lo));
+      std::memcpy(&moved[std::size_t(y) * w + x_lo], &cells_[std::size_t(y + dy) * w + x_lo + dx],
+                  std::size_t(x_hi - x_lo));
     cells_.swap(moved);
     ox_ += dx * res_;
     oy_ += dy * res_;
@@ -424,11 +425,16 @@ class Baseline {
 
 const char* name(std::uint8_t c) {
   switch (c) {
-    case FREE_SPACE: return "free";
-    case LETHAL_OBSTACLE: return "lethal";
-    case INSCRIBED_INFLATED_OBSTACLE: return "inscribed";
-    case NO_INFORMATION: return "unknown";
-    default: return "inflated";
+    case FREE_SPACE:
+      return "free";
+    case LETHAL_OBSTACLE:
+      return "lethal";
+    case INSCRIBED_INFLATED_OBSTACLE:
+      return "inscribed";
+    case NO_INFORMATION:
+      return "unknown";
+    default:
+      return "inflated";
   }
 }
 
@@ -480,9 +486,11 @@ int main(int argc, char** argv) {
     else if (a == "--fused") fused = true;
     else if (a.rfind("--updates=", 0) == 0) updates = std::max(1, std::atoi(a.c_str() + 10));
     else {
-      std::fprintf(stderr, "usage: %s [--updates=N (default 200)] [--all-cores] [--fused]\n"
-                           "  --fused: add the camera's footpath points source (clear_endpoints), as "
-                           "navigation.launch's fused mode\n", argv[0]);
+      std::fprintf(stderr,
+                   "usage: %s [--updates=N (default 200)] [--all-cores] [--fused]\n"
+                   "  --fused: add the camera's footpath points source (clear_endpoints), as "
+                   "navigation.launch's fused mode\n",
+                   argv[0]);
       return 2;
     }
   }
@@ -511,7 +519,8 @@ int main(int argc, char** argv) {
   inflation_config.inscribed_radius = inscribedRadius(padFootprint(parseFootprint(kFootprint), kFootprintPadding));
   const InflationLayer inflation(inflation_config);
 
-  const unsigned cells_x = unsigned(std::lround(kWidth / kResolution)), cells_y = unsigned(std::lround(kHeight / kResolution));
+  const unsigned cells_x = unsigned(std::lround(kWidth / kResolution)),
+                 cells_y = unsigned(std::lround(kHeight / kResolution));
   ObstacleLayer layer(cells_x, cells_y, kResolution, -kWidth / 2, -kHeight / 2);
   CostmapGrid master;
   Baseline base(cells_x, cells_y, kResolution, -kWidth / 2, -kHeight / 2);
@@ -526,7 +535,8 @@ int main(int argc, char** argv) {
   std::vector<double> t_roll_moved, b_roll_moved;  // the updates on which the window moved
   std::vector<double> t_gather, t_roll, t_update, t_decay, t_inflate, t_ours;
   std::vector<double> b_roll, b_update, b_inflate, b_total, b_inflate_cached;
-  std::vector<double> n_points, n_band, n_mark, n_scan_pts, n_scan_clear, n_vrays, n_vends, n_srays, n_sends, n_frays, n_fends;
+  std::vector<double> n_points, n_band, n_mark, n_scan_pts, n_scan_clear, n_vrays, n_vends, n_srays, n_sends, n_frays,
+      n_fends;
   // The walker tracker on the Velodyne's band (the nodelet's trackMotion), with and without
   // joining occluded parts: not part of the update timed above, nor of costmap_2d.
   MovingObstacleConfig join_config, no_join_config;
@@ -572,8 +582,9 @@ int main(int argc, char** argv) {
       const auto t2 = Clock::now();
       base.inflate(inflation, false, base_master);
       const auto t3 = Clock::now();
-      if (k >= warmup) b_roll.push_back(ms(t0, t1)), b_update.push_back(ms(t1, t2)), b_inflate.push_back(ms(t2, t3)),
-          b_total.push_back(ms(t0, t3));
+      if (k >= warmup)
+        b_roll.push_back(ms(t0, t1)), b_update.push_back(ms(t1, t2)), b_inflate.push_back(ms(t2, t3)),
+            b_total.push_back(ms(t0, t3));
     };
     // Alternate who goes first, so neither always finds the caches warmed by the other.
     if (k % 2 == 0) runOurs(), runBase();
@@ -615,7 +626,8 @@ int main(int argc, char** argv) {
     if (layer.grid().cells() != base.cells()) {
       std::size_t n = 0;
       for (std::size_t i = 0; i < base.cells().size(); ++i) n += layer.grid().cells()[i] != base.cells()[i];
-      std::fprintf(stderr, "MISMATCH on update %d: the obstacle layers differ in %zu cells (clearing / marking)\n", k, n);
+      std::fprintf(stderr, "MISMATCH on update %d: the obstacle layers differ in %zu cells (clearing / marking)\n", k,
+                   n);
       reportDiff("master, baseline brute force", k, layer.grid(), master, base, base_master);
       return 1;
     }
@@ -654,18 +666,20 @@ int main(int argc, char** argv) {
   const Stat ours = summarize(t_ours), baseline = summarize(b_total);
   const double ours_update = median(t_update), ours_inflate = median(t_inflate);
   const double base_update = median(b_update), base_inflate = median(b_inflate);
-  std::printf("costmap_bench: %d updates (+%d warm-up), %.0f x %.0f m at %.3f m (%u x %u cells), robot from (%.1f, %.1f) "
-              "yaw %.1f, %.0f cm per update (window rolled on %d)\n",
-              updates, warmup, kWidth, kHeight, kResolution, cells_x, cells_y, kStartX, kStartY, kStartYaw,
-              kStep * 100, rolls);
+  std::printf(
+      "costmap_bench: %d updates (+%d warm-up), %.0f x %.0f m at %.3f m (%u x %u cells), robot from (%.1f, %.1f) "
+      "yaw %.1f, %.0f cm per update (window rolled on %d)\n",
+      updates, warmup, kWidth, kHeight, kResolution, cells_x, cells_y, kStartX, kStartY, kStartYaw, kStep * 100, rolls);
   if (cpu >= 0) std::printf("one core: pinned to CPU %d, OpenCV threads %d\n", cpu, cv::getNumThreads());
   else std::printf("not pinned (--all-cores or affinity unavailable), OpenCV threads %d\n", cv::getNumThreads());
-  std::printf("input per update (medians): velodyne %.0f points (%.0f in 0.1..1.0 m, %.0f of those within "
-              "obstacle_range), footpath scan %d beams -> %.0f points + %.0f clear-only\n",
-              median(n_points), median(n_band), median(n_mark), kScanBeams, median(n_scan_pts), median(n_scan_clear));
-  std::printf("clearing rays per update (medians): velodyne %.0f rays, %.0f unique end cells; scan %.0f rays, %.0f "
-              "unique end cells\n",
-              median(n_vrays), median(n_vends), median(n_srays), median(n_sends));
+  std::printf(
+      "input per update (medians): velodyne %.0f points (%.0f in 0.1..1.0 m, %.0f of those within "
+      "obstacle_range), footpath scan %d beams -> %.0f points + %.0f clear-only\n",
+      median(n_points), median(n_band), median(n_mark), kScanBeams, median(n_scan_pts), median(n_scan_clear));
+  std::printf(
+      "clearing rays per update (medians): velodyne %.0f rays, %.0f unique end cells; scan %.0f rays, %.0f "
+      "unique end cells\n",
+      median(n_vrays), median(n_vends), median(n_srays), median(n_sends));
   if (fused)
     std::printf("--fused: + footpath points %.0f rays (clear_endpoints), %.0f unique end cells\n", median(n_frays),
                 median(n_fends));
@@ -692,13 +706,15 @@ int main(int argc, char** argv) {
               median(n_track_points), median(n_clusters));
   row("tracker update, join_occluded on", t_track, 0);
   row("tracker update, join_occluded off (default)", t_track_no_join, 0);
-  std::printf("\n(base/ours = baseline median / ours median; the cached-kernel row is an extra, not in the baseline "
-              "total: its ratio is brute force / cached)\n");
+  std::printf(
+      "\n(base/ours = baseline median / ours median; the cached-kernel row is an extra, not in the baseline "
+      "total: its ratio is brute force / cached)\n");
   std::printf("speedup, full update: %.1fx (median %.3f vs %.3f ms)\n", baseline.median / ours.median, baseline.median,
               ours.median);
-  std::printf("master grids identical on all %d updates (final: %zu lethal, %zu inscribed, %zu inflated, %zu free, "
-              "%zu unknown)\n",
-              warmup + updates, lethal, inscribed, inflated, free_cells, unknown);
+  std::printf(
+      "master grids identical on all %d updates (final: %zu lethal, %zu inscribed, %zu inflated, %zu free, "
+      "%zu unknown)\n",
+      warmup + updates, lethal, inscribed, inflated, free_cells, unknown);
   std::printf("goal < 5 ms per update on one core: %s (median %.3f ms, min %.3f ms)\n",
               ours.median < 5.0 ? "met" : "MISSED", ours.median, ours.min);
   return 0;

@@ -93,8 +93,8 @@ Eigen::Isometry3f baseFromOptical() {
 struct Frame {
   int width = 0, height = 0;
   sensor_msgs::PointCloud2 cloud;  // organized, PCL PointXYZRGB layout, optical frame
-  cv::Mat rgb;                     // CV_8UC3 RGB, what the segmenter sees
-  cv::Mat mask;                    // CV_8UC1, 255 = footpath
+  cv::Mat rgb;  // CV_8UC3 RGB, what the segmenter sees
+  cv::Mat mask;  // CV_8UC1, 255 = footpath
   std::size_t valid = 0;
 };
 
@@ -141,7 +141,9 @@ Frame makeFrame(int width, int height) {
         p = (ray * t).cast<float>();
         ++f.valid;
       }
-      const std::uint32_t rgb = !hit ? packRgb(140, 175, 225) : footpath ? packRgb(135, 135, 130) : packRgb(60, 130, 50);
+      const std::uint32_t rgb = !hit       ? packRgb(140, 175, 225)
+                                : footpath ? packRgb(135, 135, 130)
+                                           : packRgb(60, 130, 50);
       std::uint8_t* pt = &c.data[std::size_t(v) * c.row_step + std::size_t(u) * c.point_step];
       std::memcpy(pt + 0, &p.x(), 4);
       std::memcpy(pt + 4, &p.y(), 4);
@@ -177,8 +179,9 @@ struct OurPath {
   Eigen::Isometry3f to_base = baseFromOptical();
   // MaskToCloud's bridge_ground_seams, on by default: the floor z = 0 of base_link in the cloud's
   // frame, its default seam_ground_tolerance, seam_max_depth and seam_min_width.
-  std::optional<GroundSeamBridge> bridge{std::in_place, to_base.linear().transpose() * Eigen::Vector3f::UnitZ(),
-                                         -to_base.translation().z(), 0.06f, 0.5f, 1.0f};
+  std::optional<GroundSeamBridge> bridge{
+      std::in_place, to_base.linear().transpose() * Eigen::Vector3f::UnitZ(), -to_base.translation().z(), 0.06f, 0.5f,
+      1.0f};
 
   boost::shared_ptr<sensor_msgs::PointCloud2> obstacle, footpath;
   boost::shared_ptr<sensor_msgs::LaserScan> scan;
@@ -297,10 +300,11 @@ bool benchFrame(int width, int height, Segmenter& seg, int reps) {
   pcl.run(f.mask, f.cloud);
   const std::string diff = disagreement(ours, pcl);
 
-  std::printf("\n%dx%d: cloud %.1f MB (%u B/point), %zu valid points, %zu obstacle / %zu footpath, "
-              "scan %zu beams (%zu finite)\n",
-              width, height, f.cloud.data.size() / 1e6, f.cloud.point_step, f.valid, ours.counts.obstacle,
-              ours.counts.footpath, ours.scan->ranges.size(), finiteBeams(ours.scan->ranges));
+  std::printf(
+      "\n%dx%d: cloud %.1f MB (%u B/point), %zu valid points, %zu obstacle / %zu footpath, "
+      "scan %zu beams (%zu finite)\n",
+      width, height, f.cloud.data.size() / 1e6, f.cloud.point_step, f.valid, ours.counts.obstacle, ours.counts.footpath,
+      ours.scan->ranges.size(), finiteBeams(ours.scan->ranges));
   if (!diff.empty()) {
     std::fprintf(stderr, "FAIL %dx%d: our path and the PCL path disagree: %s\n", width, height, diff.c_str());
     return false;
@@ -389,7 +393,8 @@ bool benchShippedModels(int reps) {
       const Stat whole = timeIt([&] { seg.segment(f.rgb, PixelOrder::RGB, mask); }, reps, 3);
       const std::string name = model.label;
       char label[96], note[96];
-      std::snprintf(label, sizeof label, "%s %dx%d: forward only", name.c_str(), config.input_width, config.input_height);
+      std::snprintf(label, sizeof label, "%s %dx%d: forward only", name.c_str(), config.input_width,
+                    config.input_height);
       row(label, infer);
       std::snprintf(label, sizeof label, "%s: segment() (pre+net+post)", name.c_str());
       std::snprintf(note, sizeof note, "goal <= %.0f ms: %s", kSegmentationGoalMs,
@@ -419,7 +424,8 @@ int main(int argc, char** argv) {
                 CV_VERSION);
     std::printf("per-stage rows use the stand-in model %s; the shipped U-Nets follow\n", kStandInModel);
     bool ok = true;
-    for (const cv::Size size : {cv::Size(640, 480), cv::Size(424, 240)}) ok = benchFrame(size.width, size.height, seg, reps) && ok;
+    for (const cv::Size size : {cv::Size(640, 480), cv::Size(424, 240)})
+      ok = benchFrame(size.width, size.height, seg, reps) && ok;
     ok = benchShippedModels(std::max(10, reps / 2)) && ok;
     return ok ? 0 : 1;
   } catch (const std::exception& e) {

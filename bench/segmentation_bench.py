@@ -115,10 +115,12 @@ def main(argv=None):
             row["height"], row["width"], row["params_m"], row["onnx_mb"], row["median_ms"], row["p10_ms"],
             row["p90_ms"], row["median_ms"] / base))
     print("load average (1 min) before %.2f, after %.2f on %d CPUs" % (load_before[0], load_after[0], os.cpu_count()))
-    print("OpenCV %s, %d threads, median of %d round-robin forwards after 3 warm-ups" % (cv2.__version__, args.threads, args.runs))
+    print("OpenCV %s, %d threads, median of %d round-robin forwards after 3 warm-ups"
+          % (cv2.__version__, args.threads, args.runs))
     if args.json:
         with open(args.json, "w") as f:
-            json.dump({"opencv": cv2.__version__, "rows": rows, "loadavg_before": load_before, "loadavg_after": load_after}, f, indent=1)
+            json.dump({"opencv": cv2.__version__, "rows": rows, "loadavg_before": load_before,
+                       "loadavg_after": load_after}, f, indent=1)
     return 0
 
 

@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """Simulator benchmark: camera (as the node renders it: colour pass, plus the segmentation pass
-in worlds with glass; depth noise, registered cloud) and LiDAR ms per frame at 424x240 and 640x480, and the real-time factor of the full loop (100 Hz
-physics, camera and LiDAR at 10 Hz, odom at 50 Hz, every ROS message built and serialized as the
-node does) with no perception running. Usage: bench/sim_bench.py [--worlds a,b] [--seconds S]"""
+in worlds with glass; depth noise, registered cloud) and LiDAR ms per frame at 424x240 and 640x480,
+and the real-time factor of the full loop (100 Hz physics, camera and LiDAR at 10 Hz, odom at 50 Hz,
+every ROS message built and serialized as the node does) with no perception running.
+Usage: bench/sim_bench.py [--worlds a,b] [--seconds S]"""
 import argparse
 import io
 import json
@@ -33,13 +34,19 @@ def bench(world, w, h, frames, seconds):
     import rospy
     from sim.ros_node import registered_cloud, velodyne_cloud
     sim = Simulator(world, w, h)
-    sim.camera_frame(); sim.lidar_scan()  # warm up
+    # warm up
+    sim.camera_frame()
+    sim.lidar_scan()
     cam, lid = [], []
     for i in range(frames):
         sim.set_robot_pose(sim.world["start"][0] + 0.3 * i, sim.world["start"][1], sim.world["start"][2])
-        t0 = time.perf_counter(); sim.camera_frame(segmentation=False); t1 = time.perf_counter()
-        sim.lidar_scan(); t2 = time.perf_counter()
-        cam.append((t1 - t0) * 1e3); lid.append((t2 - t1) * 1e3)
+        t0 = time.perf_counter()
+        sim.camera_frame(segmentation=False)
+        t1 = time.perf_counter()
+        sim.lidar_scan()
+        t2 = time.perf_counter()
+        cam.append((t1 - t0) * 1e3)
+        lid.append((t2 - t1) * 1e3)
     sim.close()
     # Real-time factor: the node's loop without the ROS transport.
     sim = Simulator(world, w, h)
@@ -84,7 +91,8 @@ def main():
     ap.add_argument("--seconds", type=float, default=5.0, help="simulated seconds for the RTF run")
     ap.add_argument("--res", default="424x240,640x480", help="resolutions, e.g. 424x240")
     a = ap.parse_args()
-    print(f"{'world':18s} {'res':8s} {'camera ms':>10s} {'lidar ms':>9s} {'RTF':>6s}   (medians; {os.cpu_count()} CPUs)")
+    print(f"{'world':18s} {'res':8s} {'camera ms':>10s} {'lidar ms':>9s} {'RTF':>6s}   "
+          f"(medians; {os.cpu_count()} CPUs)")
     for world in a.worlds.split(","):
         for w, h in (tuple(int(v) for v in r.split("x")) for r in a.res.split(",")):
             c, l, rtf = bench(world, w, h, a.frames, a.seconds)

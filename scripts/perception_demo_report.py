@@ -501,7 +501,8 @@ def report(args, data, duplicates, expected, n_expected, reason, out_dir):
         r, okb = returns_of(scan)
         a = beam_angles(scan)
         L.append('')
-        L.append('scan (frame %d, frame_id %s): %d beams %.1f..%+.1f deg at %.2f deg, %d with a return (range %.2f..%.1f m)'
+        L.append('scan (frame %d, frame_id %s): %d beams %.1f..%+.1f deg at %.2f deg, '
+                 '%d with a return (range %.2f..%.1f m)'
                  % (frames.index(middle) + 1, scan.header.frame_id, len(r), math.degrees(a[0]), math.degrees(a[-1]),
                     math.degrees(scan.angle_increment), okb.sum(), scan.range_min, scan.range_max))
         if okb.any():

@@ -18,6 +18,7 @@ PACKAGES=(
   librostest-dev python3-rostest python3-rosbag librosbag-dev python3-roslaunch python3-rosnode
   python3-rostopic rosbash tf2-tools
   libgtest-dev libgmock-dev googletest
+  clang-format python3-flake8
   python3-numpy python3-venv
 )
 

@@ -93,7 +93,8 @@ def points_in_polygon(x, y, poly):
 def footprint_corners(x, y, yaw, length=JACKAL["length"], width=JACKAL["width"]):
     c, s = math.cos(yaw), math.sin(yaw)
     out = []
-    for lx, ly in ((length / 2, width / 2), (length / 2, -width / 2), (-length / 2, -width / 2), (-length / 2, width / 2)):
+    for lx, ly in ((length / 2, width / 2), (length / 2, -width / 2), (-length / 2, -width / 2),
+                   (-length / 2, width / 2)):
         out.append((x + c * lx - s * ly, y + s * lx + c * ly))
     return out
 

@@ -91,24 +91,29 @@ def compile_world(world, camera_width=424, camera_height=240, hfov_deg=69.0, nea
 
     L.append('<asset>')
     sky = "0.55 0.7 0.9" if world["kind"] == "outdoor" else "0.8 0.8 0.8"
-    L.append(f'<texture name="sky" type="skybox" builtin="gradient" rgb1="{sky}" rgb2="0.9 0.9 0.95" width="64" height="64"/>')
+    L.append(f'<texture name="sky" type="skybox" builtin="gradient" rgb1="{sky}" rgb2="0.9 0.9 0.95" '
+             'width="64" height="64"/>')
     for name, m in mats.items():
         r, g, b = m["rgb"]
         dark = _f(r * 0.8, g * 0.8, b * 0.8)
         builtin = "checker" if m.get("checker") else "flat"
         rnd = max(m["noise"], 0.0)
-        mark = f' mark="random" random="{rnd:.3g}" markrgb="{_f(min(1, r * 1.3), min(1, g * 1.3), min(1, b * 1.3))}"' if rnd > 0 else ""
+        mark = (f' mark="random" random="{rnd:.3g}" '
+                f'markrgb="{_f(min(1, r * 1.3), min(1, g * 1.3), min(1, b * 1.3))}"' if rnd > 0 else "")
         L.append(f'<texture name="t_{name}" type="2d" builtin="{builtin}" rgb1="{_f(r, g, b)}" rgb2="{dark}" '
                  f'width="128" height="128"{mark}/>')
         if name == "glass":
-            L.append(f'<material name="m_{name}" rgba="{_f(r, g, b)} 0.18" specular="0.8" shininess="0.9" reflectance="0"/>')
+            L.append(f'<material name="m_{name}" rgba="{_f(r, g, b)} 0.18" specular="0.8" shininess="0.9" '
+                     'reflectance="0"/>')
         else:
-            L.append(f'<material name="m_{name}" texture="t_{name}" texuniform="true" texrepeat="1 1" specular="0.05"/>')
+            L.append(f'<material name="m_{name}" texture="t_{name}" texuniform="true" texrepeat="1 1" '
+                     'specular="0.05"/>')
             # Surface meshes carry their own texture coordinates (world x, y). With texuniform the
             # renderer ignores them and generates coordinates in the mesh's principal-axes frame,
             # where one axis is the 1 cm thickness: the texture came out as streaks along a path
             # and as a single texel (white) on the joint discs.
-            L.append(f'<material name="ms_{name}" texture="t_{name}" texuniform="false" texrepeat="1 1" specular="0.05"/>')
+            L.append(f'<material name="ms_{name}" texture="t_{name}" texuniform="false" texrepeat="1 1" '
+                     'specular="0.05"/>')
     mesh_id = 0
     meshes = []
     for si, s in enumerate(world["surfaces"]):
@@ -141,12 +146,14 @@ def compile_world(world, camera_width=424, camera_height=240, hfov_deg=69.0, nea
     d = (-math.cos(el) * math.cos(az), -math.cos(el) * math.sin(az), -math.sin(el))
     it = sun["intensity"]
     L.append(f'<light name="sun" directional="true" pos="{_f(-d[0] * 30, -d[1] * 30, -d[2] * 30)}" dir="{_f(*d)}" '
-             f'diffuse="{_f(it, it, it * 0.95)}" specular="0.1 0.1 0.1" castshadow="{"true" if sun["shadows"] else "false"}"/>')
+             f'diffuse="{_f(it, it, it * 0.95)}" specular="0.1 0.1 0.1" '
+             f'castshadow="{"true" if sun["shadows"] else "false"}"/>')
     if world["kind"] == "indoor":
-        L.append('<light name="ceiling" pos="0 0 6" dir="0 0 -1" directional="true" diffuse="0.3 0.3 0.3" castshadow="false"/>')
+        L.append('<light name="ceiling" pos="0 0 6" dir="0 0 -1" directional="true" diffuse="0.3 0.3 0.3" '
+                 'castshadow="false"/>')
     gm = world["ground"]
-    L.append(f'<geom name="ground" type="plane" size="{size / 2:.6g} {size / 2:.6g} {PLANE_GRID:.6g}" material="m_{gm}" '
-             f'group="{GROUP_GROUND}" contype="0" conaffinity="0"/>')
+    L.append(f'<geom name="ground" type="plane" size="{size / 2:.6g} {size / 2:.6g} {PLANE_GRID:.6g}" '
+             f'material="m_{gm}" group="{GROUP_GROUND}" contype="0" conaffinity="0"/>')
     info["ground"] = dict(kind="ground", material=gm, footpath=world.get("ground_footpath", False), surface=-1)
     for name, si in meshes:
         s = world["surfaces"][si]
@@ -241,8 +248,9 @@ def compile_world(world, camera_width=424, camera_height=240, hfov_deg=69.0, nea
     for wx in (-0.131, 0.131):
         for wy in (-0.187795, 0.187795):
             nm = f"wheel{len(info)}"
-            L.append(f'<geom name="{nm}" type="cylinder" size="{J["wheel_radius"]} 0.02" pos="{_f(wx, wy, J["wheel_radius"])}" '
-                     f'quat="0.7071068 0.7071068 0 0" rgba="0.05 0.05 0.05 1" group="{GROUP_ROBOT}" contype="0" conaffinity="0"/>')
+            L.append(f'<geom name="{nm}" type="cylinder" size="{J["wheel_radius"]} 0.02" '
+                     f'pos="{_f(wx, wy, J["wheel_radius"])}" quat="0.7071068 0.7071068 0 0" rgba="0.05 0.05 0.05 1" '
+                     f'group="{GROUP_ROBOT}" contype="0" conaffinity="0"/>')
             info[nm] = dict(kind="robot", material="metal", footpath=False, surface=-1)
     cxyz, pitch = J["camera_xyz"], math.radians(J["camera_pitch_deg"])
     # camera_link: ROS x forward, y left, z up, pitched down about y.
@@ -254,7 +262,8 @@ def compile_world(world, camera_width=424, camera_height=240, hfov_deg=69.0, nea
     L.append(f'<body name="velodyne" pos="{_f(*J["velodyne_xyz"])}"/>')
     L.append('</body>')
     # Top-down camera for screenshots.
-    L.append(f'<camera name="topdown" pos="{_f(world["route"][0][0], world["route"][0][1], 30)}" xyaxes="1 0 0 0 1 0" fovy="60"/>')
+    L.append(f'<camera name="topdown" pos="{_f(world["route"][0][0], world["route"][0][1], 30)}" '
+             'xyaxes="1 0 0 0 1 0" fovy="60"/>')
     L.append('</worldbody>')
     L.append('</mujoco>')
     return "\n".join(L), info

@@ -61,10 +61,11 @@ class EncoderOdometry:
     robot_localization fuses them there (the gyro's yaw rate, the wheels' forward speed).
     Heading from the wheels alone is what bends a straight drive: their 0.02 % scale error and
     1 % tick noise left a median 0.30 m (up to 0.54 m) of lateral error over a 24 m straight at
-    0.5 m/s in 20 seeds, the size of the 0.5 m goal tolerance; with the gyro, 0.07 m (up to 0.21 m). The gyro's error is the bias left after
-    its start-up zeroing, drawn per seed (gyro_bias_sd, 0.01 deg/s = 36 deg/h, a consumer MEMS
-    gyro's in-run stability), its white noise (gyro_noise, deg/s/sqrt(Hz)) and a scale error
-    that only net turns feel. gyro=False gives the wheels' heading (track_error applies)."""
+    0.5 m/s in 20 seeds, the size of the 0.5 m goal tolerance; with the gyro, 0.07 m (up to 0.21 m).
+    The gyro's error is the bias left after its start-up zeroing, drawn per seed (gyro_bias_sd,
+    0.01 deg/s = 36 deg/h, a consumer MEMS gyro's in-run stability), its white noise (gyro_noise,
+    deg/s/sqrt(Hz)) and a scale error that only net turns feel. gyro=False gives the wheels'
+    heading (track_error applies)."""
 
     def __init__(self, track=0.37559, wheel_radius=0.098, ticks_per_rev=78000 / 2 / math.pi,
                  scale_error=(0.0002, -0.0002), track_error=0.01, noise=0.01, seed=0, gyro=True,

@@ -77,7 +77,8 @@ def static_transforms(stamp):
     """base_link -> camera_link -> camera_color_optical_frame, base_link -> velodyne."""
     J = JACKAL
     pitch = math.radians(J["camera_pitch_deg"])
-    return [_tf("base_link", "camera_link", stamp, J["camera_xyz"], (0.0, math.sin(pitch / 2), 0.0, math.cos(pitch / 2))),
+    return [_tf("base_link", "camera_link", stamp, J["camera_xyz"],
+                (0.0, math.sin(pitch / 2), 0.0, math.cos(pitch / 2))),
             # camera_link (x fwd, y left, z up) -> optical (x right, y down, z fwd)
             _tf("camera_link", "camera_color_optical_frame", stamp, (0.0, 0.0, 0.0), (-0.5, 0.5, -0.5, 0.5)),
             _tf("base_link", "velodyne", stamp, J["velodyne_xyz"], (0.0, 0.0, 0.0, 1.0))]

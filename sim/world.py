@@ -544,8 +544,8 @@ def random_world(kind, seed, glass_doors=0, furniture=0, walkers=0):
                                       footpath=True, name="path"))
         else:  # patches of different materials
             for a, b in zip(pts[:-1], pts[1:]):
-                w["surfaces"].append(dict(material=rng.choice(mats), polygons=path_polygons([a, b], width), path=([a, b], width),
-                                          footpath=True, name="patch"))
+                w["surfaces"].append(dict(material=rng.choice(mats), polygons=path_polygons([a, b], width),
+                                          path=([a, b], width), footpath=True, name="patch"))
         for _ in range(rng.randint(0, 6)):
             i = rng.randrange(len(pts) - 1)
             t = rng.random()

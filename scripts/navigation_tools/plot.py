@@ -34,7 +34,7 @@ def trajectory_plot(result, path, world=None):
     cv2.circle(img, px(*world["goal"]), int(round(world["goal_tolerance"] * view.f / view.altitude)), GOAL, 2,
                cv2.LINE_AA)
     title = "%s  %s  pedestrians=%s  seed=%s" % (result["world"], result.get("mode"),
-                                                  "yes" if result.get("pedestrians") else "no", result.get("seed"))
+                                                 "yes" if result.get("pedestrians") else "no", result.get("seed"))
     status = "%s  %.1f s  unsafe %.1f s  collisions %s  assists %s" % (
         "SUCCESS" if result.get("success") else "FAILURE", result.get("duration") or 0, result.get("unsafe_time") or 0,
         result.get("collisions"), result.get("assists"))

@@ -7,7 +7,8 @@ import math
 from .trial import MODES
 
 COLUMNS = ("world", "mode", "pedestrians", "seed", "success", "goal_reached", "duration", "unsafe_time",
-           "collisions", "assists", "least_pedestrian_gap", "least_glass_gap", "route_progress", "end", "wall_s", "error")
+           "collisions", "assists", "least_pedestrian_gap", "least_glass_gap", "route_progress", "end", "wall_s",
+           "error")
 
 
 def least_pedestrian_gap(trial):

@@ -208,7 +208,7 @@ def scan(root, split=None, label_map=None, check=True, max_listed=10, keep=None)
     def note(kind, items):
         if items:
             shown = ", ".join(items[:max_listed]) + (" (and %d more)" % (len(items) - max_listed)
-                                                    if len(items) > max_listed else "")
+                                                     if len(items) > max_listed else "")
             problems.append("%s (%d): %s" % (kind, len(items), shown))
 
     note("images without a mask in %s" % mask_dir, [images[s] for s in stems if s not in masks])

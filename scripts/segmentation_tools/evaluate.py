@@ -111,7 +111,8 @@ def main(argv=None):
         if shape and shape != (width, height):
             return fail("%s has a fixed input of %dx%d (WxH); --width/--height ask for %dx%d" % (
                 args.model, shape[0], shape[1], width, height))
-        fp_class = args.footpath_class if args.footpath_class is not None else meta.get("footpath_class", FOOTPATH_CLASS)
+        fp_class = (args.footpath_class if args.footpath_class is not None
+                    else meta.get("footpath_class", FOOTPATH_CLASS))
         try:
             seg = CvSegmenter(args.model, width, height, args.threads, meta.get("mean", MEAN), meta.get("std", STD),
                               fp_class, args.threshold)

@@ -119,4 +119,3 @@ def _resplit_batchnorm(model, pairs, folded_bias, inputs, torch):
             bn.running_var.copy_(v.float())
             bn.weight.copy_(torch.sqrt(v + bn.eps).float())
             bn.bias.copy_((m + folded_bias[k].double()).float())
-

@@ -212,7 +212,8 @@ def init_from_onnx(model, path, config, train_pairs, batch, torch, say):
     if wrong:
         say("error: %s was exported with %s=%s, this run has %s", path, wrong[0], wrong[1], config[wrong[0]])
         return 1
-    parity = parity_check(loaded, path, [rgb for rgb, _ in picks[:batch]], config["input_width"], config["input_height"])
+    parity = parity_check(loaded, path, [rgb for rgb, _ in picks[:batch]], config["input_width"],
+                          config["input_height"])
     if not parity["passed"]:
         say("error: the weights read from %s do not match OpenCV DNN's run of it: max |logit diff| %.2e, "
             "mask agreement %.5f", path, parity["max_abs_logit_diff"], parity["mask_agreement"])

@@ -8,8 +8,8 @@ namespace costmap {
 
 CostmapGrid::CostmapGrid(unsigned size_x, unsigned size_y, double resolution, double origin_x, double origin_y,
                          std::uint8_t fill)
-    : size_x_(size_x), size_y_(size_y), resolution_(resolution), origin_x_(origin_x), origin_y_(origin_y),
-      fill_(fill), cells_(std::size_t(size_x) * size_y, fill) {
+    : size_x_(size_x), size_y_(size_y), resolution_(resolution), origin_x_(origin_x), origin_y_(origin_y), fill_(fill),
+      cells_(std::size_t(size_x) * size_y, fill) {
   if (!(resolution > 0.0)) throw std::invalid_argument("costmap resolution must be > 0");
 }
 

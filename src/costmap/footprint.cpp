@@ -24,8 +24,7 @@ Polygon parseFootprint(const std::string& text) {
   std::vector<double> v;
   double d;
   while (in >> d) v.push_back(d);
-  if (!in.eof())
-    throw std::invalid_argument("footprint '" + text + "' holds something that is not a number");
+  if (!in.eof()) throw std::invalid_argument("footprint '" + text + "' holds something that is not a number");
   if (v.size() % 2 != 0 || v.size() < 6)
     throw std::invalid_argument("footprint '" + text + "' needs at least 3 [x, y] points");
   Polygon p;
@@ -84,7 +83,8 @@ std::vector<std::pair<unsigned, unsigned>> footprintCells(const CostmapGrid& gri
   std::vector<std::pair<unsigned, unsigned>> cells;
   if (poly.size() < 3) return cells;
   double xmin = 1e18, xmax = -1e18, ymin = 1e18, ymax = -1e18;
-  for (const auto& p : poly) xmin = std::min(xmin, p.x), xmax = std::max(xmax, p.x), ymin = std::min(ymin, p.y), ymax = std::max(ymax, p.y);
+  for (const auto& p : poly)
+    xmin = std::min(xmin, p.x), xmax = std::max(xmax, p.x), ymin = std::min(ymin, p.y), ymax = std::max(ymax, p.y);
   int x0, y0, x1, y1;
   grid.worldToMapNoBounds(xmin, ymin, x0, y0);
   grid.worldToMapNoBounds(xmax, ymax, x1, y1);

@@ -105,8 +105,9 @@ std::vector<int> MovingObstacleTracker::joinOccludedParts(const std::vector<Eige
   return group;
 }
 
-std::vector<MovingObstacleTracker::Cluster> MovingObstacleTracker::cluster(
-    const std::vector<Eigen::Vector2f>& points, const Eigen::Vector2f& origin, double range) const {
+std::vector<MovingObstacleTracker::Cluster> MovingObstacleTracker::cluster(const std::vector<Eigen::Vector2f>& points,
+                                                                           const Eigen::Vector2f& origin,
+                                                                           double range) const {
   // Cells keyed by (ix, iy) with their point counts; flood fill labels each with its cluster.
   const double s = config_.cluster_cell;
   auto key = [](long long ix, long long iy) { return (ix << 32) ^ (iy & 0xffffffffLL); };
@@ -169,7 +170,8 @@ std::vector<MovingObstacleTracker::Cluster> MovingObstacleTracker::cluster(
   for (int id = 0; id < int(component_cells.size()); ++id) {
     const auto& cells_of = component_cells[id];
     if (int(component_points[id].size()) < config_.min_points) continue;
-    if (std::any_of(cells_of.begin(), cells_of.end(), [&](const auto& m) { return (cellCentre(m) - origin).norm() > edge; }))
+    if (std::any_of(cells_of.begin(), cells_of.end(),
+                    [&](const auto& m) { return (cellCentre(m) - origin).norm() > edge; }))
       continue;  // cut by the range: its visible part moves with the sensor
     Eigen::Vector2f middle = Eigen::Vector2f::Zero();
     for (const auto& m : cells_of) middle += cellCentre(m);
@@ -216,7 +218,8 @@ bool lineVelocity(const std::vector<std::pair<double, Eigen::Vector2f>>& h, doub
   double stt = 0;
   Eigen::Vector2d stp = Eigen::Vector2d::Zero();
   for (const auto& e : h)
-    if (e.first >= since) stt += (e.first - mt) * (e.first - mt), stp += (e.first - mt) * (e.second.cast<double>() - mp);
+    if (e.first >= since)
+      stt += (e.first - mt) * (e.first - mt), stp += (e.first - mt) * (e.second.cast<double>() - mp);
   if (stt <= 0) return false;
   *v = stp / stt;
   return true;
@@ -258,7 +261,8 @@ void MovingObstacleTracker::fit(Track& t) const {
       // The shortest real stand (a fit window or more; shorter are turns and noise) is what it is
       // expected to stand next: the longest would have the robot start across its way as it
       // set off after a short one.
-      if (stood >= config_.history) t.shortest_stand = t.shortest_stand < 0.0 ? stood : std::min(t.shortest_stand, stood);
+      if (stood >= config_.history)
+        t.shortest_stand = t.shortest_stand < 0.0 ? stood : std::min(t.shortest_stand, stood);
       t.standing = false;
     }
     if (!was_moving) t.leg_start = now, t.speed = 0.f;
@@ -354,7 +358,8 @@ bool MovingObstacleTracker::update(const std::vector<Eigen::Vector2f>& points, d
     t.state.radius = clusters[ci].radius;
     t.state.last_seen = stamp;
     t.history.emplace_back(stamp, clusters[ci].centre);
-    while (t.history.size() > 2 && stamp - t.history.front().first > config_.history) t.history.erase(t.history.begin());
+    while (t.history.size() > 2 && stamp - t.history.front().first > config_.history)
+      t.history.erase(t.history.begin());
     fit(t);
   }
   // Tracks unseen too long go (those that turned or stood are kept a while as lost); new
@@ -392,7 +397,8 @@ bool MovingObstacleTracker::update(const std::vector<Eigen::Vector2f>& points, d
       if (d > float(0.3 + (it->speed + 0.3) * (stamp - it->state.last_seen)) || d >= best) continue;
       if (!it->turns.empty()) {
         const Eigen::Vector2f line = from - it->turns.back().second;
-        if (line.norm() > 0.3f && std::abs(line.x() * (to - from).y() - line.y() * (to - from).x()) / line.norm() > 1.0f)
+        if (line.norm() > 0.3f &&
+            std::abs(line.x() * (to - from).y() - line.y() * (to - from).x()) / line.norm() > 1.0f)
           continue;
       }
       best = d, found = it;

@@ -26,10 +26,8 @@ bool inHeightBand(const Eigen::Vector3f& p, const ObservationSourceConfig& s) {
 
 ObstacleLayer::ObstacleLayer(unsigned size_x, unsigned size_y, double resolution, double origin_x, double origin_y)
     : grid_(size_x, size_y, resolution, origin_x, origin_y, NO_INFORMATION),
-      mark_time_(std::size_t(size_x) * size_y, 0.f),
-      mark_decay_(std::size_t(size_x) * size_y, 0.f),
-      footpath_seen_(std::size_t(size_x) * size_y, 0u),
-      marked_by_(std::size_t(size_x) * size_y, 0u),
+      mark_time_(std::size_t(size_x) * size_y, 0.f), mark_decay_(std::size_t(size_x) * size_y, 0.f),
+      footpath_seen_(std::size_t(size_x) * size_y, 0u), marked_by_(std::size_t(size_x) * size_y, 0u),
       seen_(std::size_t(size_x) * size_y, 0u) {}
 
 void ObstacleLayer::update(const std::vector<Observation>& observations, double now) {
@@ -74,7 +72,8 @@ void ObstacleLayer::raytrace(const Eigen::Vector3f& origin, const Eigen::Vector3
                              std::uint32_t clears) {
   // In cells. The ray stops after `range` metres (costmap_2d's raytrace_range) and at the grid's
   // edge; the end cell is left alone unless clear_end (it holds the obstacle that was seen).
-  double x0 = (origin.x() - grid_.originX()) / grid_.resolution(), y0 = (origin.y() - grid_.originY()) / grid_.resolution();
+  double x0 = (origin.x() - grid_.originX()) / grid_.resolution(),
+         y0 = (origin.y() - grid_.originY()) / grid_.resolution();
   double x1 = (end.x() - grid_.originX()) / grid_.resolution(), y1 = (end.y() - grid_.originY()) / grid_.resolution();
   if (!grid_.inside(int(std::floor(x0)), int(std::floor(y0)))) return;  // sensor outside the window
   const double length = std::hypot(x1 - x0, y1 - y0), max_cells = range / grid_.resolution();
@@ -160,8 +159,9 @@ void ObstacleLayer::clearBeyond(double x, double y, double distance) {
     for (unsigned mx = 0; mx < grid_.sizeX(); ++mx) {
       double wx, wy;
       grid_.mapToWorld(mx, my, wx, wy);
-      if (std::hypot(wx - x, wy - y) > distance) grid_.setCost(mx, my, NO_INFORMATION), marked_by_[grid_.index(mx, my)] = 0,
-                                                 footpath_seen_[grid_.index(mx, my)] = 0;
+      if (std::hypot(wx - x, wy - y) > distance)
+        grid_.setCost(mx, my, NO_INFORMATION), marked_by_[grid_.index(mx, my)] = 0,
+                                                                          footpath_seen_[grid_.index(mx, my)] = 0;
     }
 }
 

@@ -71,7 +71,7 @@ class CloudToScanNodelet : public nodelet::Nodelet {
       tf_buffer_ = std::make_shared<tf2_ros::Buffer>();
       tf_listener_ = std::make_shared<TfListener>(*tf_buffer_, getName());
       tf_filter_ = std::make_unique<tf2_ros::MessageFilter<PointCloud2>>(cloud_sub_, *tf_buffer_, target_frame_,
-                                                                          queue_size_, nh_);
+                                                                         queue_size_, nh_);
       tf_filter_->setTolerance(ros::Duration(tolerance_));
       tf_filter_->registerCallback(boost::bind(&CloudToScanNodelet::cloudCb, this, boost::placeholders::_1));
       tf_filter_->registerFailureCallback(
@@ -83,9 +83,9 @@ class CloudToScanNodelet : public nodelet::Nodelet {
     std::lock_guard<std::mutex> lock(connect_mutex_);
     auto connect = [this](const ros::SingleSubscriberPublisher&) { connectCb(); };
     scan_pub_ = nh_.advertise<sensor_msgs::LaserScan>("scan", 10, connect, connect);
-    NODELET_INFO("CloudToScan: %zu beams from %.3f to %.3f rad, heights [%g, %g], frame '%s'",
-                 flattener_->beamCount(), config.angle_min, flattener_->lastBeamAngle(), config.min_height,
-                 config.max_height, target_frame_.empty() ? "(the cloud's)" : target_frame_.c_str());
+    NODELET_INFO("CloudToScan: %zu beams from %.3f to %.3f rad, heights [%g, %g], frame '%s'", flattener_->beamCount(),
+                 config.angle_min, flattener_->lastBeamAngle(), config.min_height, config.max_height,
+                 target_frame_.empty() ? "(the cloud's)" : target_frame_.c_str());
   }
 
   static ScanConfig scanConfig(const CloudToScanConfig& c) {

@@ -11,6 +11,7 @@
 #include <geometry_msgs/PolygonStamped.h>
 #include <message_filters/subscriber.h>
 #include <nav_msgs/OccupancyGrid.h>
+#include <dynamic_reconfigure/server.h>
 #include <nodelet/nodelet.h>
 #include <pluginlib/class_list_macros.hpp>
 #include <ros/ros.h>
@@ -23,6 +24,7 @@
 #include "footpath_nav/costmap/cost_values.h"
 #include "footpath_nav/costmap/footpath_prior.h"
 #include "footpath_nav/costmap/footprint.h"
+#include "footpath_nav/CostmapInflationConfig.h"
 #include "footpath_nav/costmap/inflation_layer.h"
 #include "footpath_nav/costmap/moving_obstacle_tracker.h"
 #include "footpath_nav/costmap/obstacle_layer.h"
@@ -49,6 +51,7 @@ class CostmapNodelet : public nodelet::Nodelet {
     update_timer_.stop();
     clear_srv_.shutdown();
     reset_srv_.shutdown();
+    reconfigure_.reset();
     sources_.clear();
   }
 
@@ -72,6 +75,22 @@ class CostmapNodelet : public nodelet::Nodelet {
     ros::Time last_received;
   };
 
+  // The next update inflates with these; a set the layer refuses keeps the current one, and the
+  // server reports the kept values back.
+  void reconfigureInflation(CostmapInflationConfig& c, uint32_t /*level*/) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    InflationConfig next = inflation_->config();
+    next.inflation_radius = c.inflation_radius, next.cost_scaling_factor = c.cost_scaling_factor;
+    next.inflate_unknown = c.inflate_unknown;
+    try {
+      inflation_ = std::make_unique<InflationLayer>(next);
+      accepted_inflation_ = c;
+    } catch (const std::exception& e) {
+      NODELET_ERROR("Costmap: inflation reconfigure refused: %s; the inflation keeps its settings", e.what());
+      c = accepted_inflation_;
+    }
+  }
+
   void onInit() override {
     ros::NodeHandle& nh = getNodeHandle();
     ros::NodeHandle& pnh = getPrivateNodeHandle();
@@ -79,13 +98,19 @@ class CostmapNodelet : public nodelet::Nodelet {
       readParams(pnh);
     } catch (const std::exception& e) {
       // A config error: say so loudly now and keep saying it, but leave the manager running.
-      config_error_.report(nh, getName(), "Costmap: bad configuration in " + pnh.getNamespace() + ": " + e.what() +
-                                              "; the costmap is disabled");
+      config_error_.report(
+          nh, getName(),
+          "Costmap: bad configuration in " + pnh.getNamespace() + ": " + e.what() + "; the costmap is disabled");
       return;
     }
     tf_ = std::make_shared<tf2_ros::Buffer>();
     listener_ = std::make_shared<TfListener>(*tf_, getName());
     for (auto& s : sources_) subscribe(nh, *s);
+    // After readParams' checks (dynamic_reconfigure clamps to the .cfg's ranges silently).
+    reconfigure_ = std::make_unique<dynamic_reconfigure::Server<CostmapInflationConfig>>(
+        reconfigure_mutex_, ros::NodeHandle(pnh, "inflation"));
+    reconfigure_->setCallback(
+        boost::bind(&CostmapNodelet::reconfigureInflation, this, boost::placeholders::_1, boost::placeholders::_2));
 
     costmap_pub_ = pnh.advertise<nav_msgs::OccupancyGrid>("costmap", 1, true);
     footprint_pub_ = pnh.advertise<geometry_msgs::PolygonStamped>("footprint", 1);
@@ -102,8 +127,7 @@ class CostmapNodelet : public nodelet::Nodelet {
   static T require(ros::NodeHandle& nh, const std::string& name, T fallback, bool positive = false) {
     T v;
     readParam(nh, name, v, fallback);
-    if (positive && !(v > T(0)))
-      throw std::invalid_argument("param " + nh.resolveName(name) + " must be > 0");
+    if (positive && !(v > T(0))) throw std::invalid_argument("param " + nh.resolveName(name) + " must be > 0");
     return v;
   }
 
@@ -126,13 +150,18 @@ class CostmapNodelet : public nodelet::Nodelet {
     unseen_footpath_cost_ = std::uint8_t(unseen_cost);
     inscribed_radius_ = inscribedRadius(footprint_);
 
+    // The defaults are cfg/CostmapInflation.cfg's (config/costmap.yaml's).
+    const CostmapInflationConfig d = CostmapInflationConfig::__getDefault__();
     InflationConfig inflation;
     ros::NodeHandle inh(pnh, "inflation");
-    readParam(inh, "inflation_radius", inflation.inflation_radius, inflation.inflation_radius);
-    readParam(inh, "cost_scaling_factor", inflation.cost_scaling_factor, inflation.cost_scaling_factor);
-    readParam(inh, "inflate_unknown", inflation.inflate_unknown, inflation.inflate_unknown);
+    readParam(inh, "inflation_radius", inflation.inflation_radius, d.inflation_radius);
+    readParam(inh, "cost_scaling_factor", inflation.cost_scaling_factor, d.cost_scaling_factor);
+    readParam(inh, "inflate_unknown", inflation.inflate_unknown, d.inflate_unknown);
     inflation.inscribed_radius = inscribed_radius_;
     inflation_ = std::make_unique<InflationLayer>(inflation);
+    accepted_inflation_.inflation_radius = inflation.inflation_radius;
+    accepted_inflation_.cost_scaling_factor = inflation.cost_scaling_factor;
+    accepted_inflation_.inflate_unknown = inflation.inflate_unknown;
 
     ros::NodeHandle onh(pnh, "obstacles");
     readParam(onh, "observation_sources", source_names_, "");
@@ -163,7 +192,8 @@ class CostmapNodelet : public nodelet::Nodelet {
       if (s->config.max_obstacle_height < s->config.min_obstacle_height)
         throw std::invalid_argument("source '" + name + "': max_obstacle_height < min_obstacle_height");
       if (!(s->expected_update_rate >= 0.0))
-        throw std::invalid_argument("source '" + name + "': expected_update_rate must be >= 0 (s between readings; 0: any)");
+        throw std::invalid_argument("source '" + name +
+                                    "': expected_update_rate must be >= 0 (s between readings; 0: any)");
       sources_.push_back(std::move(s));
     }
     if (sources_.empty())
@@ -221,7 +251,8 @@ class CostmapNodelet : public nodelet::Nodelet {
       }
     }
 
-    const unsigned cells_x = unsigned(std::lround(width_ / resolution_)), cells_y = unsigned(std::lround(height_ / resolution_));
+    const unsigned cells_x = unsigned(std::lround(width_ / resolution_)),
+                   cells_y = unsigned(std::lround(height_ / resolution_));
     layer_ = std::make_unique<ObstacleLayer>(cells_x, cells_y, resolution_, -width_ / 2, -height_ / 2);
   }
 
@@ -239,13 +270,13 @@ class CostmapNodelet : public nodelet::Nodelet {
       s.filter = std::move(filter);
     } else {
       auto sub = std::make_unique<message_filters::Subscriber<sensor_msgs::PointCloud2>>(nh, s.topic, 5);
-      auto filter = std::make_unique<tf2_ros::MessageFilter<sensor_msgs::PointCloud2>>(*sub, *tf_, global_frame_, 5, nh);
+      auto filter =
+          std::make_unique<tf2_ros::MessageFilter<sensor_msgs::PointCloud2>>(*sub, *tf_, global_frame_, 5, nh);
       filter->setTolerance(ros::Duration(transform_tolerance_));
       filter->registerCallback([this, &s](const sensor_msgs::PointCloud2::ConstPtr& m) { received(s, *m); });
       filter->registerFailureCallback(
-          [this, &s](const sensor_msgs::PointCloud2::ConstPtr& m, tf2_ros::filter_failure_reasons::FilterFailureReason) {
-            tfFailure(s, m->header);
-          });
+          [this, &s](const sensor_msgs::PointCloud2::ConstPtr& m,
+                     tf2_ros::filter_failure_reasons::FilterFailureReason) { tfFailure(s, m->header); });
       s.sub = std::move(sub);
       s.filter = std::move(filter);
     }
@@ -262,10 +293,13 @@ class CostmapNodelet : public nodelet::Nodelet {
   bool sensorPose(const Source& s, const std_msgs::Header& h, Eigen::Isometry3f& global_from_sensor,
                   Eigen::Vector3f& origin) {
     try {
-      global_from_sensor = tf2::transformToEigen(tf_->lookupTransform(global_frame_, h.frame_id, h.stamp)).cast<float>();
+      global_from_sensor =
+          tf2::transformToEigen(tf_->lookupTransform(global_frame_, h.frame_id, h.stamp)).cast<float>();
       origin = global_from_sensor.translation();
       if (!s.sensor_frame.empty())
-        origin = tf2::transformToEigen(tf_->lookupTransform(global_frame_, s.sensor_frame, h.stamp)).cast<float>().translation();
+        origin = tf2::transformToEigen(tf_->lookupTransform(global_frame_, s.sensor_frame, h.stamp))
+                     .cast<float>()
+                     .translation();
       return true;
     } catch (const tf2::TransformException& e) {
       NODELET_ERROR_THROTTLE(5.0, "Costmap: source '%s': %s; dropping its readings", s.config.name.c_str(), e.what());
@@ -292,7 +326,8 @@ class CostmapNodelet : public nodelet::Nodelet {
     s.last_received = ros::Time::now();
     s.readings.emplace_back(msg.header.stamp, std::move(obs));
     // Persistence 0 keeps only the latest reading, as costmap_2d.
-    while (s.readings.size() > 1 && (s.persistence <= 0.0 || (s.readings.back().first - s.readings.front().first).toSec() > s.persistence))
+    while (s.readings.size() > 1 &&
+           (s.persistence <= 0.0 || (s.readings.back().first - s.readings.front().first).toSec() > s.persistence))
       s.readings.pop_front();
   }
 
@@ -307,9 +342,10 @@ class CostmapNodelet : public nodelet::Nodelet {
   // and every stamp kept belong to a future that will not come; start again from now.
   void timeJumpedBack(const ros::Time& now) {
     if (jump_log_.ready()) {  // a fast looping bag jumps every second
-      NODELET_WARN("Costmap: time moved backwards (%.3f -> %.3f s: a looping bag or a restarted simulator); "
-                   "clearing the obstacles and the sources' readings (said once per 10 s)",
-                   last_update_.toSec(), now.toSec());
+      NODELET_WARN(
+          "Costmap: time moved backwards (%.3f -> %.3f s: a looping bag or a restarted simulator); "
+          "clearing the obstacles and the sources' readings (said once per 10 s)",
+          last_update_.toSec(), now.toSec());
     }
     std::lock_guard<std::mutex> lock(mutex_);
     layer_->clear();
@@ -317,7 +353,8 @@ class CostmapNodelet : public nodelet::Nodelet {
     // Readings still waiting for tf are from the old timeline too. The tf buffer is the
     // listener's to clear (TfListener): clearing it here as well threw away the new loop's first
     // transforms, and with them every reading stamped before this update.
-    for (auto& s : sources_) s->readings.clear(), s->filter->clear(), s->last_received = ros::Time(0), s->tracked_stamp = -1.0;
+    for (auto& s : sources_)
+      s->readings.clear(), s->filter->clear(), s->last_received = ros::Time(0), s->tracked_stamp = -1.0;
     last_publish_ = ros::Time(0);
   }
 
@@ -383,7 +420,8 @@ class CostmapNodelet : public nodelet::Nodelet {
       std::vector<Eigen::Vector2f> points;
       points.reserve(obs.points.size());
       for (const auto& p : obs.points)
-        if (p.z() >= s->config.min_obstacle_height && p.z() <= s->config.max_obstacle_height) points.push_back(p.head<2>());
+        if (p.z() >= s->config.min_obstacle_height && p.z() <= s->config.max_obstacle_height)
+          points.push_back(p.head<2>());
       tracker_->update(points, stamp.toSec(), obs.origin.head<2>(), s->config.obstacle_range);
       // A walker's marks stay behind it where no ray crosses them (a LiDAR's rays end on what they
       // hit; ground returns are outside the height band): a trail across the robot's way. Free
@@ -463,7 +501,8 @@ class CostmapNodelet : public nodelet::Nodelet {
     auto fp = boost::make_shared<geometry_msgs::PolygonStamped>();
     fp->header.stamp = now;
     fp->header.frame_id = global_frame_;
-    for (const auto& p : placeFootprint(footprint_, robot.transform.translation.x, robot.transform.translation.y, yaw)) {
+    for (const auto& p :
+         placeFootprint(footprint_, robot.transform.translation.x, robot.transform.translation.y, yaw)) {
       geometry_msgs::Point32 pt;
       pt.x = float(p.x), pt.y = float(p.y);
       fp->polygon.points.push_back(pt);
@@ -504,6 +543,9 @@ class CostmapNodelet : public nodelet::Nodelet {
   std::vector<std::unique_ptr<Source>> sources_;
   std::unique_ptr<ObstacleLayer> layer_;
   std::unique_ptr<InflationLayer> inflation_;
+  CostmapInflationConfig accepted_inflation_;  // the run-time settings of inflation_
+  boost::recursive_mutex reconfigure_mutex_;
+  std::unique_ptr<dynamic_reconfigure::Server<CostmapInflationConfig>> reconfigure_;
   std::unique_ptr<MovingObstacleTracker> tracker_;  // null unless a source has track_motion
   CostmapGrid walls_;  // the tracking sources' marks: what walkers cannot walk through
   PredictedMotionConfig prediction_;

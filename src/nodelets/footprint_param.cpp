@@ -24,7 +24,8 @@ costmap::Polygon readFootprint(ros::NodeHandle& nh, costmap::Polygon* body) {
         for (int j = 0; j < 2; ++j) {
           const auto& c = value[i][j];
           if (c.getType() != XmlRpc::XmlRpcValue::TypeDouble && c.getType() != XmlRpc::XmlRpcValue::TypeInt)
-            throw std::invalid_argument(nh.resolveName("footprint") + ": point " + std::to_string(i) + " is not numeric");
+            throw std::invalid_argument(nh.resolveName("footprint") + ": point " + std::to_string(i) +
+                                        " is not numeric");
           text << (j ? ", " : "") << (c.getType() == XmlRpc::XmlRpcValue::TypeInt ? double(int(c)) : double(c));
         }
         text << ']';

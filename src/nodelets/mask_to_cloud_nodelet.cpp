@@ -86,7 +86,8 @@ class MaskToCloudNodelet : public nodelet::Nodelet {
     if (queue_size_ < 1) {
       config_error_.report(nh, getName(),
                            "MaskToCloud: bad parameter " + pnh.resolveName("queue_size") + ": must be >= 1 (got " +
-                               std::to_string(queue_size_) + "; it is how many masks and clouds wait for their "
+                               std::to_string(queue_size_) +
+                               "; it is how many masks and clouds wait for their "
                                "partner, e.g. the cloud rate times the segmentation's latency); nothing will be "
                                "published");
       return;
@@ -94,7 +95,8 @@ class MaskToCloudNodelet : public nodelet::Nodelet {
     if (fill_holes_ && !(fill_range_ > 0)) {
       config_error_.report(nh, getName(),
                            "MaskToCloud: bad parameter " + pnh.resolveName("fill_range") + ": must be > 0 m (got " +
-                               std::to_string(fill_range_) + "; it is how far from the camera a hole pixel's ground "
+                               std::to_string(fill_range_) +
+                               "; it is how far from the camera a hole pixel's ground "
                                "point may be, e.g. the costmap's obstacle_range); nothing will be published");
       return;
     }
@@ -130,8 +132,8 @@ class MaskToCloudNodelet : public nodelet::Nodelet {
   }
 
   void resetApproximateSync() {
-    approximate_sync_ = std::make_unique<message_filters::Synchronizer<ApproximatePolicy>>(
-        ApproximatePolicy(queue_size_));
+    approximate_sync_ =
+        std::make_unique<message_filters::Synchronizer<ApproximatePolicy>>(ApproximatePolicy(queue_size_));
     approximate_sync_->registerCallback(&MaskToCloudNodelet::offerPair, this);
   }
 
@@ -140,8 +142,10 @@ class MaskToCloudNodelet : public nodelet::Nodelet {
     const ros::Time now = ros::Time::now();
     if (now < last_now_) {
       if (jump_log_.ready())  // a fast looping bag jumps every second
-        NODELET_INFO("MaskToCloud: time moved backwards (%.3f -> %.3f s); unpaired masks and clouds dropped "
-                     "(said once per 10 s)", last_now_.toSec(), now.toSec());
+        NODELET_INFO(
+            "MaskToCloud: time moved backwards (%.3f -> %.3f s); unpaired masks and clouds dropped "
+            "(said once per 10 s)",
+            last_now_.toSec(), now.toSec());
       if (approximate_) resetApproximateSync();
       else exact_pairer_->clear();
     }
@@ -214,8 +218,9 @@ class MaskToCloudNodelet : public nodelet::Nodelet {
     if (masks_ == 0 || clouds_ == 0) {
       // Only one input arrives: almost always a remap pointing at the wrong topic.
       const std::string mask_topic = mask_sub_.getTopic(), points_topic = points_sub_.getTopic();
-      NODELET_ERROR_THROTTLE(10.0, "MaskToCloud: %s arrive on %s but nothing on %s for %.0f s; nothing is published. "
-                                   "Check that topic (remap %s)",
+      NODELET_ERROR_THROTTLE(10.0,
+                             "MaskToCloud: %s arrive on %s but nothing on %s for %.0f s; nothing is published. "
+                             "Check that topic (remap %s)",
                              masks_ ? "masks" : "clouds", (masks_ ? mask_topic : points_topic).c_str(),
                              (masks_ ? points_topic : mask_topic).c_str(), unmatched_warning_time_,
                              masks_ ? "points:=, e.g. the launch arg points" : "mask:=");
@@ -241,16 +246,17 @@ class MaskToCloudNodelet : public nodelet::Nodelet {
   bool groundPlane(const PointCloud2& cloud, Eigen::Vector3f& n, float& d) {
     try {
       // The camera's mount is rigid: the latest transform is as good as the stamp's.
-      const Eigen::Isometry3d cloud_from_ground = tf2::transformToEigen(
-          tf_buffer_->lookupTransform(cloud.header.frame_id, ground_frame_, ros::Time(0)));
+      const Eigen::Isometry3d cloud_from_ground =
+          tf2::transformToEigen(tf_buffer_->lookupTransform(cloud.header.frame_id, ground_frame_, ros::Time(0)));
       const Eigen::Vector3d up = cloud_from_ground.linear() * Eigen::Vector3d::UnitZ();
       const Eigen::Vector3d on_ground = cloud_from_ground * Eigen::Vector3d(0, 0, ground_height_);
       n = up.cast<float>(), d = float(up.dot(on_ground));
       return true;
     } catch (const tf2::TransformException& e) {
-      NODELET_WARN_THROTTLE(10.0, "MaskToCloud: no transform from ground_frame '%s' to the cloud's frame '%s' (%s); "
-                                  "until tf has it, background pixels without depth are dropped and seams are "
-                                  "not bridged",
+      NODELET_WARN_THROTTLE(10.0,
+                            "MaskToCloud: no transform from ground_frame '%s' to the cloud's frame '%s' (%s); "
+                            "until tf has it, background pixels without depth are dropped and seams are "
+                            "not bridged",
                             ground_frame_.c_str(), cloud.header.frame_id.c_str(), e.what());
     }
     return false;
@@ -265,19 +271,22 @@ class MaskToCloudNodelet : public nodelet::Nodelet {
       info = info_;
     }
     if (!info) {
-      NODELET_WARN_THROTTLE(10.0, "MaskToCloud: no camera_info on %s yet; background pixels without depth "
-                                  "(glass) are dropped until it comes. Remap camera_info to the colour camera's, "
-                                  "or set fill_holes_on_ground:=false", info_sub_.getTopic().c_str());
+      NODELET_WARN_THROTTLE(10.0,
+                            "MaskToCloud: no camera_info on %s yet; background pixels without depth "
+                            "(glass) are dropped until it comes. Remap camera_info to the colour camera's, "
+                            "or set fill_holes_on_ground:=false",
+                            info_sub_.getTopic().c_str());
       return nullptr;
     }
     try {
-      return std::make_unique<GroundRayFill>(GroundRayFill::forGrid(info->K[0], info->K[4], info->K[2], info->K[5],
-                                                                    int(info->width), int(info->height),
-                                                                    int(cloud.width), int(cloud.height), n, d,
-                                                                    float(fill_range_)));
+      return std::make_unique<GroundRayFill>(
+          GroundRayFill::forGrid(info->K[0], info->K[4], info->K[2], info->K[5], int(info->width), int(info->height),
+                                 int(cloud.width), int(cloud.height), n, d, float(fill_range_)));
     } catch (const std::invalid_argument& e) {
-      NODELET_ERROR_THROTTLE(10.0, "MaskToCloud: cannot fill depth holes: %s; background pixels without depth "
-                                   "are dropped", e.what());
+      NODELET_ERROR_THROTTLE(10.0,
+                             "MaskToCloud: cannot fill depth holes: %s; background pixels without depth "
+                             "are dropped",
+                             e.what());
     }
     return nullptr;
   }
@@ -285,9 +294,12 @@ class MaskToCloudNodelet : public nodelet::Nodelet {
   void syncedCb(const Image::ConstPtr& mask, const PointCloud2::ConstPtr& cloud) {
     last_pair_wall_ = ros::WallTime::now();
     masks_ = clouds_ = 0;
-    if (mask->encoding != sensor_msgs::image_encodings::MONO8 && mask->encoding != sensor_msgs::image_encodings::TYPE_8UC1) {
-      NODELET_ERROR_THROTTLE(5.0, "MaskToCloud: mask encoding is '%s', expected mono8 (footpath/mask of "
-                                  "footpath_nav/Segmentation); dropping frames", mask->encoding.c_str());
+    if (mask->encoding != sensor_msgs::image_encodings::MONO8 &&
+        mask->encoding != sensor_msgs::image_encodings::TYPE_8UC1) {
+      NODELET_ERROR_THROTTLE(5.0,
+                             "MaskToCloud: mask encoding is '%s', expected mono8 (footpath/mask of "
+                             "footpath_nav/Segmentation); dropping frames",
+                             mask->encoding.c_str());
       return;
     }
     if (mask->data.size() < std::size_t(mask->step) * mask->height || mask->step < mask->width) {
@@ -313,12 +325,14 @@ class MaskToCloudNodelet : public nodelet::Nodelet {
       const PointCloudView view = viewOf(*cloud);
       const cv::Mat mask_view(int(mask->height), int(mask->width), CV_8UC1,
                               const_cast<std::uint8_t*>(mask->data.data()), mask->step);
-      const auto counts = splitter_.split(mask_view, view, want_obstacles ? &obstacle->data : nullptr,
-                                          want_footpath ? &footpath->data : nullptr, fill.get(),
-                                          bridge ? &*bridge : nullptr);
+      const auto counts =
+          splitter_.split(mask_view, view, want_obstacles ? &obstacle->data : nullptr,
+                          want_footpath ? &footpath->data : nullptr, fill.get(), bridge ? &*bridge : nullptr);
       if (counts.bridged > 0)
-        NODELET_INFO_THROTTLE(10.0, "MaskToCloud: %zu background pixels lying on the ground between footpath taken "
-                                    "for a seam in it (bridge_ground_seams)", counts.bridged);
+        NODELET_INFO_THROTTLE(10.0,
+                              "MaskToCloud: %zu background pixels lying on the ground between footpath taken "
+                              "for a seam in it (bridge_ground_seams)",
+                              counts.bridged);
     } catch (const std::exception& e) {
       NODELET_ERROR_THROTTLE(5.0, "MaskToCloud: %s; dropping frames", e.what());
       return;

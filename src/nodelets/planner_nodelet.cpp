@@ -60,6 +60,7 @@ class PlannerNodelet : public nodelet::Nodelet {
  private:
   std::mutex mutex_;  // first member, so it outlives everything that locks it
   ConfigErrorReminder config_error_;
+
  private:
   void onInit() override {
     ros::NodeHandle& nh = getNodeHandle();
@@ -68,8 +69,9 @@ class PlannerNodelet : public nodelet::Nodelet {
       readParams(pnh);
     } catch (const std::exception& e) {
       // A config error: say so loudly now and keep saying it, but leave the manager running.
-      config_error_.report(nh, getName(), "Planner: bad configuration in " + pnh.getNamespace() + ": " + e.what() +
-                                              "; the planner is disabled");
+      config_error_.report(
+          nh, getName(),
+          "Planner: bad configuration in " + pnh.getNamespace() + ": " + e.what() + "; the planner is disabled");
       return;
     }
     tf_ = std::make_shared<tf2_ros::Buffer>();
@@ -117,7 +119,8 @@ class PlannerNodelet : public nodelet::Nodelet {
     readParam(gnh, "cost_factor", g.cost_factor, g.cost_factor);
     int lethal_cost = int(g.lethal_cost);
     readParam(gnh, "lethal_cost", lethal_cost, lethal_cost);
-    if (lethal_cost < 1 || lethal_cost > 254) throw std::invalid_argument("GlobalPlanner/lethal_cost must be in 1..254");
+    if (lethal_cost < 1 || lethal_cost > 254)
+      throw std::invalid_argument("GlobalPlanner/lethal_cost must be in 1..254");
     g.lethal_cost = unsigned(lethal_cost);
     readParam(gnh, "unknown_cost", g.unknown_cost, g.unknown_cost);
     readParam(gnh, "min_exit_distance", g.min_exit_distance, g.min_exit_distance);
@@ -270,7 +273,8 @@ class PlannerNodelet : public nodelet::Nodelet {
       NODELET_ERROR("Planner: rejected move_base_simple/goal: %s", why.c_str());
       return;
     }
-    if (server_->isActive()) server_->setPreempted(move_base_msgs::MoveBaseResult(), "replaced by move_base_simple/goal");
+    if (server_->isActive())
+      server_->setPreempted(move_base_msgs::MoveBaseResult(), "replaced by move_base_simple/goal");
     startGoal("move_base_simple/goal");
   }
 
@@ -312,8 +316,10 @@ class PlannerNodelet : public nodelet::Nodelet {
       // costmap and pose, replan, and restart the patience clocks (the goal stays).
       // (The tf buffer is cleared by TfListener, before the new timeline's first transform.)
       if (jump_log_.ready()) {  // a fast looping bag jumps every second
-        NODELET_WARN("Planner: time moved backwards (%.3f -> %.3f s); replanning from fresh data (said once per "
-                     "10 s)", last_control_.toSec(), now.toSec());
+        NODELET_WARN(
+            "Planner: time moved backwards (%.3f -> %.3f s); replanning from fresh data (said once per "
+            "10 s)",
+            last_control_.toSec(), now.toSec());
       }
       costmap_stamp_ = last_plan_ = ros::Time(0);
       path_.clear();
@@ -327,8 +333,8 @@ class PlannerNodelet : public nodelet::Nodelet {
     in.data_current = have_pose && age <= costmap_timeout_ && sources_ok_;
     if (!have_pose) in.stale_reason = "no robot pose from tf";
     else if (age > costmap_timeout_)
-      in.stale_reason = costmap_stamp_.isZero() ? "no costmap yet"
-                                                : "the costmap is " + std::to_string(age).substr(0, 4) + " s old";
+      in.stale_reason =
+          costmap_stamp_.isZero() ? "no costmap yet" : "the costmap is " + std::to_string(age).substr(0, 4) + " s old";
     else if (!sources_ok_) in.stale_reason = "costmap: " + sources_problem_;
 
     if (in.data_current) {
@@ -339,10 +345,12 @@ class PlannerNodelet : public nodelet::Nodelet {
       in.plan_usable = plan_usable_;
       in.plan_problem = plan_problem_;
       if (!in.goal_reached) {
-        in.command = rollout_->computePreferringPadding(costs_, footprint_, body_, in.pose, velocity(), path_, walkers(now));
+        in.command =
+            rollout_->computePreferringPadding(costs_, footprint_, body_, in.pose, velocity(), path_, walkers(now));
         if (in.command.body_only)
-          NODELET_WARN_THROTTLE(5.0, "Planner: wedged inside footprint_padding (an obstacle within it where the robot "
-                                     "stands); moving with the robot's body footprint until clear: %s",
+          NODELET_WARN_THROTTLE(5.0,
+                                "Planner: wedged inside footprint_padding (an obstacle within it where the robot "
+                                "stands); moving with the robot's body footprint until clear: %s",
                                 planning::statusName(in.command.status));
       }
     }
@@ -430,7 +438,8 @@ class PlannerNodelet : public nodelet::Nodelet {
   void act(const Decision& d, const SupervisorInputs& in) {
     using A = Decision::Action;
     switch (d.action) {
-      case A::kIdle: return;
+      case A::kIdle:
+        return;
       case A::kDrive:
       case A::kRotate:
         publishVelocity(d.velocity);

@@ -6,8 +6,7 @@
 namespace footpath_nav {
 
 PointCloudView viewOf(const sensor_msgs::PointCloud2& cloud) {
-  if (cloud.is_bigendian)
-    throw std::invalid_argument("the cloud is big-endian; republish it little-endian");
+  if (cloud.is_bigendian) throw std::invalid_argument("the cloud is big-endian; republish it little-endian");
   PointCloudView view;
   bool found[3] = {false, false, false};
   std::uint32_t* offsets[3] = {&view.x_offset, &view.y_offset, &view.z_offset};

@@ -22,21 +22,21 @@ class SegmentationNodelet : public nodelet::Nodelet {
 
     SegmenterConfig config;
     try {
-    readParam(pnh, "model", config.model, "");
-    readParam(pnh, "input_width", config.input_width, config.input_width);
-    readParam(pnh, "input_height", config.input_height, config.input_height);
-    readTriple(pnh, "mean", config.normalisation.mean);
-    readTriple(pnh, "std", config.normalisation.std);
-    readParam(pnh, "footpath_class", config.rule.footpath_class, config.rule.footpath_class);
-    double threshold = config.rule.threshold;
-    readParam(pnh, "threshold", threshold, threshold);
-    config.rule.threshold = float(threshold);
-    readParam(pnh, "backend", config.backend, config.backend);
-    readParam(pnh, "target", config.target, config.target);
-    readParam(pnh, "threads", config.threads, config.threads);
-    readParam(pnh, "queue_size", queue_size_, 1);
-    readParam(pnh, "overlay_alpha", overlay_alpha_, 0.5);
-    readTriple(pnh, "overlay_color", overlay_rgb_);
+      readParam(pnh, "model", config.model, "");
+      readParam(pnh, "input_width", config.input_width, config.input_width);
+      readParam(pnh, "input_height", config.input_height, config.input_height);
+      readTriple(pnh, "mean", config.normalisation.mean);
+      readTriple(pnh, "std", config.normalisation.std);
+      readParam(pnh, "footpath_class", config.rule.footpath_class, config.rule.footpath_class);
+      double threshold = config.rule.threshold;
+      readParam(pnh, "threshold", threshold, threshold);
+      config.rule.threshold = float(threshold);
+      readParam(pnh, "backend", config.backend, config.backend);
+      readParam(pnh, "target", config.target, config.target);
+      readParam(pnh, "threads", config.threads, config.threads);
+      readParam(pnh, "queue_size", queue_size_, 1);
+      readParam(pnh, "overlay_alpha", overlay_alpha_, 0.5);
+      readTriple(pnh, "overlay_color", overlay_rgb_);
 
       segmenter_ = std::make_unique<Segmenter>(config);
     } catch (const std::exception& e) {

@@ -45,8 +45,9 @@ void TfListener::received(const ros::MessageEvent<tf2_msgs::TFMessage const>& ev
   if (jump_detector_.observe(ros::Time::now().toSec(), stamps)) {
     buffer_.clear();
     if (jump_log_.ready()) {  // a bag may loop every second
-      ROS_INFO_NAMED(logger_, "tf: time moved backwards (a looping bag or a restarted simulator, %u time(s) so "
-                              "far); cleared the buffer's moving transforms, kept the static ones",
+      ROS_INFO_NAMED(logger_,
+                     "tf: time moved backwards (a looping bag or a restarted simulator, %u time(s) so "
+                     "far); cleared the buffer's moving transforms, kept the static ones",
                      jump_detector_.jumps());
     }
   }

@@ -36,8 +36,8 @@ void MaskCloudSplitter::checkSizes(int mask_width, int mask_height, const PointC
 
 MaskCloudSplitter::Counts MaskCloudSplitter::split(const cv::Mat& mask, const PointCloudView& cloud,
                                                    std::vector<std::uint8_t>* obstacle,
-                                                   std::vector<std::uint8_t>* footpath,
-                                                   const GroundRayFill* fill, const GroundSeamBridge* bridge) {
+                                                   std::vector<std::uint8_t>* footpath, const GroundRayFill* fill,
+                                                   const GroundSeamBridge* bridge) {
   if (mask.type() != CV_8UC1) throw std::invalid_argument("the mask must be mono8");
   checkSizes(mask.cols, mask.rows, cloud);
 

@@ -28,9 +28,16 @@ struct Reader {
     if (p >= end || !varint(key)) return false;
     field = std::uint32_t(key >> 3), wire = int(key & 7);
     switch (wire) {
-      case 0: return varint(value);
-      case 1: if (end - p < 8) return false; p += 8; return true;
-      case 5: if (end - p < 4) return false; p += 4; return true;
+      case 0:
+        return varint(value);
+      case 1:
+        if (end - p < 8) return false;
+        p += 8;
+        return true;
+      case 5:
+        if (end - p < 4) return false;
+        p += 4;
+        return true;
       case 2: {
         std::uint64_t n;
         if (!varint(n) || n > std::uint64_t(end - p)) return false;
@@ -38,16 +45,22 @@ struct Reader {
         p += n;
         return true;
       }
-      default: return false;  // groups (3, 4) are not used by ONNX
+      default:
+        return false;  // groups (3, 4) are not used by ONNX
     }
   }
 };
 
-std::string stringOf(const Reader& r) { return std::string(reinterpret_cast<const char*>(r.p), std::size_t(r.end - r.p)); }
+std::string stringOf(const Reader& r) {
+  return std::string(reinterpret_cast<const char*>(r.p), std::size_t(r.end - r.p));
+}
 
 // ValueInfoProto -> (name, dims).
 bool valueInfo(Reader r, std::string& name, std::vector<std::int64_t>& dims) {
-  std::uint32_t f; int w; Reader sub{}; std::uint64_t v;
+  std::uint32_t f;
+  int w;
+  Reader sub{};
+  std::uint64_t v;
   bool has_shape = false;
   while (r.next(f, w, sub, v)) {
     if (f == 1 && w == 2) name = stringOf(sub);
@@ -77,7 +90,10 @@ std::vector<std::int64_t> onnxInputShape(const std::string& path) {
   if (!file) throw std::runtime_error("cannot read '" + path + "'");
   const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
   Reader model{bytes.data(), bytes.data() + bytes.size()};
-  std::uint32_t f; int w; Reader sub{}; std::uint64_t v;
+  std::uint32_t f;
+  int w;
+  Reader sub{};
+  std::uint64_t v;
   while (model.next(f, w, sub, v)) {
     if (f != 7 || w != 2) continue;  // graph
     std::set<std::string> initializers;

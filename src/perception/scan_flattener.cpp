@@ -20,7 +20,8 @@ inline float fastAtan2(float y, float x) {
   const float hi = std::max(ax, ay), lo = std::min(ax, ay);
   const float t = hi > 0.f ? lo / hi : 0.f;
   const float s = t * t;
-  float a = t * (0.99997726f + s * (-0.33262347f + s * (0.19354346f + s * (-0.11643287f + s * (0.05265332f + s * -0.01172120f)))));
+  float a = t * (0.99997726f +
+                 s * (-0.33262347f + s * (0.19354346f + s * (-0.11643287f + s * (0.05265332f + s * -0.01172120f)))));
   if (ay > ax) a = float(M_PI / 2) - a;
   if (x < 0.f) a = float(M_PI) - a;
   return y < 0.f ? -a : a;
@@ -74,7 +75,7 @@ std::size_t ScanFlattener::flatten(const PointCloudView& cloud, const Eigen::Iso
   float run_min = kNone;
   const float amin_f = float(config_.angle_min), amax_f = float(config_.angle_max);
   const float inv_inc = float(1.0 / config_.angle_increment);
-  const float guard = 4.f * kFastAtanError;         // rad, covers the float rounding too
+  const float guard = 4.f * kFastAtanError;  // rad, covers the float rounding too
   const float guard_beams = guard * inv_inc + 1e-4f;  // the same in beams, plus f's rounding
 
   for (std::uint32_t v = 0; v < cloud.height; ++v) {

@@ -13,18 +13,20 @@ namespace {
 
 const std::map<std::string, int>& backendNames() {
   static const std::map<std::string, int> names = {
-      {"default", cv::dnn::DNN_BACKEND_DEFAULT},  {"opencv", cv::dnn::DNN_BACKEND_OPENCV},
-      {"cuda", cv::dnn::DNN_BACKEND_CUDA},        {"openvino", cv::dnn::DNN_BACKEND_INFERENCE_ENGINE},
-      {"vkcom", cv::dnn::DNN_BACKEND_VKCOM},      {"halide", cv::dnn::DNN_BACKEND_HALIDE}};
+      {"default", cv::dnn::DNN_BACKEND_DEFAULT}, {"opencv", cv::dnn::DNN_BACKEND_OPENCV},
+      {"cuda", cv::dnn::DNN_BACKEND_CUDA},       {"openvino", cv::dnn::DNN_BACKEND_INFERENCE_ENGINE},
+      {"vkcom", cv::dnn::DNN_BACKEND_VKCOM},     {"halide", cv::dnn::DNN_BACKEND_HALIDE}};
   return names;
 }
 
 const std::map<std::string, int>& targetNames() {
-  static const std::map<std::string, int> names = {
-      {"cpu", cv::dnn::DNN_TARGET_CPU},        {"opencl", cv::dnn::DNN_TARGET_OPENCL},
-      {"opencl_fp16", cv::dnn::DNN_TARGET_OPENCL_FP16}, {"cuda", cv::dnn::DNN_TARGET_CUDA},
-      {"cuda_fp16", cv::dnn::DNN_TARGET_CUDA_FP16},     {"myriad", cv::dnn::DNN_TARGET_MYRIAD},
-      {"vulkan", cv::dnn::DNN_TARGET_VULKAN}};
+  static const std::map<std::string, int> names = {{"cpu", cv::dnn::DNN_TARGET_CPU},
+                                                   {"opencl", cv::dnn::DNN_TARGET_OPENCL},
+                                                   {"opencl_fp16", cv::dnn::DNN_TARGET_OPENCL_FP16},
+                                                   {"cuda", cv::dnn::DNN_TARGET_CUDA},
+                                                   {"cuda_fp16", cv::dnn::DNN_TARGET_CUDA_FP16},
+                                                   {"myriad", cv::dnn::DNN_TARGET_MYRIAD},
+                                                   {"vulkan", cv::dnn::DNN_TARGET_VULKAN}};
   return names;
 }
 
@@ -109,7 +111,8 @@ Segmenter::Segmenter(const SegmenterConfig& config) : config_(config) {
   if (cls < 0 || cls >= output_channels_ || (output_channels_ == 1 && cls != 0))
     throw std::runtime_error("footpath_class " + std::to_string(cls) + " does not fit model '" + config.model +
                              "', which outputs " + std::to_string(output_channels_) + " channel(s) (" +
-                             shapeOf(scores) + "); set footpath_class to the footpath channel (0 for a 1-channel "
+                             shapeOf(scores) +
+                             "); set footpath_class to the footpath channel (0 for a 1-channel "
                              "sigmoid model)");
   if (!(config.rule.threshold > 0.f && config.rule.threshold < 1.f))
     throw std::runtime_error("threshold must be in (0, 1), got " + std::to_string(config.rule.threshold));

@@ -31,31 +31,34 @@ struct HeapOrder {
 
 const char* statusName(Plan::Status status) {
   switch (status) {
-    case Plan::Status::kReachedGoal: return "reached goal";
-    case Plan::Status::kGoalOutsideGrid: return "goal outside the costmap: planned to the reachable cell cheapest to go on from";
-    case Plan::Status::kGoalUnreachable: return "goal unreachable: planned to the nearest reachable cell";
-    case Plan::Status::kStartInCollision: return "start in collision (inscribed or lethal cell)";
-    case Plan::Status::kStartOutsideGrid: return "start outside the costmap";
-    case Plan::Status::kNoPath: return "no path: no reachable cell is nearer the goal";
+    case Plan::Status::kReachedGoal:
+      return "reached goal";
+    case Plan::Status::kGoalOutsideGrid:
+      return "goal outside the costmap: planned to the reachable cell cheapest to go on from";
+    case Plan::Status::kGoalUnreachable:
+      return "goal unreachable: planned to the nearest reachable cell";
+    case Plan::Status::kStartInCollision:
+      return "start in collision (inscribed or lethal cell)";
+    case Plan::Status::kStartOutsideGrid:
+      return "start outside the costmap";
+    case Plan::Status::kNoPath:
+      return "no path: no reachable cell is nearer the goal";
   }
   return "unknown status";
 }
 
 GlobalPlanner::GlobalPlanner(const GlobalPlannerConfig& config) : config_(config) {
-  require(config.lethal_cost >= 1 && config.lethal_cost <= costmap::LETHAL_OBSTACLE,
-          "lethal_cost must be in 1..254");
+  require(config.lethal_cost >= 1 && config.lethal_cost <= costmap::LETHAL_OBSTACLE, "lethal_cost must be in 1..254");
   require(config.neutral_cost >= 0.0, "neutral_cost must be >= 0");
   require(config.cost_factor >= 0.0, "cost_factor must be >= 0");
-  require(config.neutral_cost > 0.0 || config.cost_factor > 0.0,
-          "neutral_cost and cost_factor must not both be 0");
+  require(config.neutral_cost > 0.0 || config.cost_factor > 0.0, "neutral_cost and cost_factor must not both be 0");
   require(config.unknown_cost >= 0.0 && config.unknown_cost < 253.0, "unknown_cost must be in 0..252");
   require(config.min_exit_distance >= 0.0, "min_exit_distance must be >= 0");
   for (int c = 0; c < 256; ++c) {
     double step = config.neutral_cost + config.cost_factor * c;
     if (c == costmap::NO_INFORMATION)
       step = config.allow_unknown ? config.neutral_cost + config.cost_factor * config.unknown_cost : -1.0;
-    else if (unsigned(c) >= config.lethal_cost)
-      step = -1.0;
+    else if (unsigned(c) >= config.lethal_cost) step = -1.0;
     step_cost_of_[c] = step;
   }
 }
@@ -189,7 +192,8 @@ Plan GlobalPlanner::plan(const costmap::CostmapGrid& costs, const Pose2& start, 
     else result.poses.back() = goal;
   }
   for (std::size_t i = 1; i + 1 < result.poses.size(); ++i)
-    result.poses[i].yaw = std::atan2(result.poses[i + 1].y - result.poses[i].y, result.poses[i + 1].x - result.poses[i].x);
+    result.poses[i].yaw =
+        std::atan2(result.poses[i + 1].y - result.poses[i].y, result.poses[i + 1].x - result.poses[i].x);
   if (!reached) {
     const Pose2 &last = result.poses.back(), &before = result.poses[result.poses.size() - 2];
     result.poses.back().yaw = std::atan2(last.y - before.y, last.x - before.x);

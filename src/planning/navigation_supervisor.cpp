@@ -8,14 +8,22 @@ namespace planning {
 
 const char* actionName(Decision::Action a) {
   switch (a) {
-    case Decision::Action::kIdle: return "idle";
-    case Decision::Action::kDrive: return "drive";
-    case Decision::Action::kSafetyStop: return "safety stop";
-    case Decision::Action::kConservativeReset: return "conservative reset";
-    case Decision::Action::kRotate: return "rotate recovery";
-    case Decision::Action::kAggressiveReset: return "aggressive reset";
-    case Decision::Action::kSucceeded: return "succeeded";
-    case Decision::Action::kAborted: return "aborted";
+    case Decision::Action::kIdle:
+      return "idle";
+    case Decision::Action::kDrive:
+      return "drive";
+    case Decision::Action::kSafetyStop:
+      return "safety stop";
+    case Decision::Action::kConservativeReset:
+      return "conservative reset";
+    case Decision::Action::kRotate:
+      return "rotate recovery";
+    case Decision::Action::kAggressiveReset:
+      return "aggressive reset";
+    case Decision::Action::kSucceeded:
+      return "succeeded";
+    case Decision::Action::kAborted:
+      return "aborted";
   }
   return "?";
 }
@@ -81,18 +89,18 @@ Decision NavigationSupervisor::step(const SupervisorInputs& in) {
   madeProgress(in);
   if (in.plan_usable) last_plan_ok_ = in.now;
   // Standing still for a walker to pass is a valid command, not a failure to find one.
-  const bool control_ok = (in.command.moving() || in.command.status == Command::Status::kYielding) &&
-                          !in.footprint_in_collision;
+  const bool control_ok =
+      (in.command.moving() || in.command.status == Command::Status::kYielding) && !in.footprint_in_collision;
   if (control_ok) last_control_ok_ = in.now;
 
   if (in.now - last_plan_ok_ > config_.planner_patience)
     return recover(in, "no path towards the goal for " + std::to_string(int(config_.planner_patience)) + " s (" +
                            in.plan_problem + ")");
   if (in.now - last_control_ok_ > config_.controller_patience)
-    return recover(in, in.footprint_in_collision ? "the footprint is in a lethal cell"
-                                                 : std::string("no valid velocity for ") +
-                                                       std::to_string(int(config_.controller_patience)) + " s (" +
-                                                       statusName(in.command.status) + ")");
+    return recover(in, in.footprint_in_collision
+                           ? "the footprint is in a lethal cell"
+                           : std::string("no valid velocity for ") + std::to_string(int(config_.controller_patience)) +
+                                 " s (" + statusName(in.command.status) + ")");
   if (in.now - last_progress_ > config_.oscillation_timeout)
     return recover(in, "no progress of " + std::to_string(config_.oscillation_distance).substr(0, 4) + " m in " +
                            std::to_string(int(config_.oscillation_timeout)) + " s");
@@ -118,7 +126,8 @@ Decision NavigationSupervisor::recover(const SupervisorInputs& in, const std::st
     d.action = Decision::Action::kAborted;
     d.reason = config_.recovery_behavior_enabled
                    ? "aborted after every recovery (clearing beyond the reset distance, rotating in place, "
-                     "clearing all obstacles): " + why
+                     "clearing all obstacles): " +
+                         why
                    : "aborted (recovery behaviours disabled): " + why;
     return d;
   }

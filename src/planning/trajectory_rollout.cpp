@@ -98,15 +98,24 @@ double sample(const Window& w, int i, int count) {
 
 const char* statusName(Command::Status status) {
   switch (status) {
-    case Command::Status::kFollowing: return "following the path";
-    case Command::Status::kYielding: return "yielding: waiting for a walker to pass";
-    case Command::Status::kEvading: return "evading a walker heading into the robot";
-    case Command::Status::kRotatingToPath: return "turning in place towards the path";
-    case Command::Status::kArcingToPath: return "arcing towards the path: no room to turn in place";
-    case Command::Status::kRotatingToGoalYaw: return "turning in place to the goal's yaw";
-    case Command::Status::kGoalReached: return "at the path's end (the goal, or as near it as the plan reaches)";
-    case Command::Status::kNoValidTrajectory: return "no valid trajectory: every sample collides or leaves the costmap";
-    case Command::Status::kEmptyPath: return "empty path";
+    case Command::Status::kFollowing:
+      return "following the path";
+    case Command::Status::kYielding:
+      return "yielding: waiting for a walker to pass";
+    case Command::Status::kEvading:
+      return "evading a walker heading into the robot";
+    case Command::Status::kRotatingToPath:
+      return "turning in place towards the path";
+    case Command::Status::kArcingToPath:
+      return "arcing towards the path: no room to turn in place";
+    case Command::Status::kRotatingToGoalYaw:
+      return "turning in place to the goal's yaw";
+    case Command::Status::kGoalReached:
+      return "at the path's end (the goal, or as near it as the plan reaches)";
+    case Command::Status::kNoValidTrajectory:
+      return "no valid trajectory: every sample collides or leaves the costmap";
+    case Command::Status::kEmptyPath:
+      return "empty path";
   }
   return "unknown status";
 }
@@ -200,8 +209,8 @@ namespace {
 // Turns in place (at the lowest reachable speed) towards `target_yaw`: the sample leaving the
 // least heading error after sim_time, so the turn slows as it nears the heading.
 Command rotateTowards(const TrajectoryRollout& rollout, const costmap::CostmapGrid& costs,
-                      const costmap::Polygon& footprint, const Pose2& pose, const Twist2& current,
-                      double target_yaw, Command::Status status) {
+                      const costmap::Polygon& footprint, const Pose2& pose, const Twist2& current, double target_yaw,
+                      Command::Status status) {
   const TrajectoryRolloutConfig& c = rollout.config();
   const double dt = 1.0 / c.controller_frequency;
   const Window v = window(current.linear, c.acc_lim_x, dt, c.min_vel_x, c.max_vel_x);
@@ -240,9 +249,9 @@ Command rotateTowards(const TrajectoryRollout& rollout, const costmap::CostmapGr
 
 }  // namespace
 
-double TrajectoryRollout::walkerClearance(const costmap::Polygon& footprint, const Pose2& pose,
-                                          const Twist2& velocity, const std::vector<MovingDisc>& walkers,
-                                          bool stop_after, double horizon) const {
+double TrajectoryRollout::walkerClearance(const costmap::Polygon& footprint, const Pose2& pose, const Twist2& velocity,
+                                          const std::vector<MovingDisc>& walkers, bool stop_after,
+                                          double horizon) const {
   double least = std::numeric_limits<double>::infinity();
   if (walkers.empty() || footprint.empty()) return least;
   // Where each walker will be, step by step: straight on, turning back where it turned before
@@ -293,9 +302,9 @@ double TrajectoryRollout::walkerClearance(const costmap::Polygon& footprint, con
 }
 
 Command TrajectoryRollout::computePreferringPadding(const costmap::CostmapGrid& costs, const costmap::Polygon& padded,
-                                                   const costmap::Polygon& body, const Pose2& pose,
-                                                   const Twist2& current_velocity, const Path& global_path,
-                                                   const std::vector<MovingDisc>& walkers) const {
+                                                    const costmap::Polygon& body, const Pose2& pose,
+                                                    const Twist2& current_velocity, const Path& global_path,
+                                                    const std::vector<MovingDisc>& walkers) const {
   Command command = compute(costs, padded, pose, current_velocity, global_path, walkers);
   // Only once the padding is already broken where the robot stands: ahead of a narrowing (a glass
   // door's leaf) the robot stops and recovers rather than creeps past nearer than the padding.
@@ -307,8 +316,8 @@ Command TrajectoryRollout::computePreferringPadding(const costmap::CostmapGrid& 
 }
 
 Command TrajectoryRollout::compute(const costmap::CostmapGrid& costs, const costmap::Polygon& footprint,
-                                   const Pose2& pose, const Twist2& current_velocity,
-                                   const Path& global_path, const std::vector<MovingDisc>& walkers) const {
+                                   const Pose2& pose, const Twist2& current_velocity, const Path& global_path,
+                                   const std::vector<MovingDisc>& walkers) const {
   Command result;
   if (global_path.empty()) return result;  // kEmptyPath
 
@@ -344,12 +353,12 @@ Command TrajectoryRollout::compute(const costmap::CostmapGrid& costs, const cost
     ++ahead;
   const double path_heading = std::atan2(global_path[ahead].y - pose.y, global_path[ahead].x - pose.x);
   // A turn in place stands in a walker's way as standing still does: not while one is coming.
-  const bool walker_coming = !walkers.empty() &&
-                             walkerClearance(footprint, pose, {0.0, 0.0}, walkers) < config_.walker_clearance;
+  const bool walker_coming =
+      !walkers.empty() && walkerClearance(footprint, pose, {0.0, 0.0}, walkers) < config_.walker_clearance;
   bool turn_blocked = false;
   if (std::abs(normalizeAngle(path_heading - pose.yaw)) > config_.rotate_to_path_angle && !walker_coming) {
-    Command turn = rotateTowards(*this, costs, footprint, pose, current_velocity, path_heading,
-                                 Command::Status::kRotatingToPath);
+    Command turn =
+        rotateTowards(*this, costs, footprint, pose, current_velocity, path_heading, Command::Status::kRotatingToPath);
     if (turn.status != Command::Status::kNoValidTrajectory) return turn;
     // Cannot turn here (the footprint's corners would sweep into a wall beside it, and the base
     // does not reverse): the samples are ranked by how far they turn towards the path first, so
@@ -368,8 +377,8 @@ Command TrajectoryRollout::compute(const costmap::CostmapGrid& costs, const cost
 
   const double dt = 1.0 / config_.controller_frequency;
   const Window v = window(current_velocity.linear, config_.acc_lim_x, dt, config_.min_vel_x, config_.max_vel_x);
-  const Window w = window(current_velocity.angular, config_.acc_lim_theta, dt, -config_.max_vel_theta,
-                          config_.max_vel_theta);
+  const Window w =
+      window(current_velocity.angular, config_.acc_lim_theta, dt, -config_.max_vel_theta, config_.max_vel_theta);
   std::vector<double> turns;
   for (int j = 0; j < config_.vtheta_samples; ++j) turns.push_back(sample(w, j, config_.vtheta_samples));
   if (w.lo < 0.0 && w.hi > 0.0) turns.push_back(0.0);  // straight ahead, always worth a try
@@ -538,8 +547,9 @@ Command TrajectoryRollout::compute(const costmap::CostmapGrid& costs, const cost
   if (align && walker_in_the_way && result.status == Command::Status::kFollowing &&
       std::abs(result.velocity.linear) < 1e-9) {
     if (still_clearance >= config_.walker_clearance &&
-        endPoseScore(pose) + alignment(pose) + config_.occdist_scale * std::max(0.0, trajectoryCost(costs, footprint, {pose})) +
-                laneCost(pose) <= best_turn_score) {
+        endPoseScore(pose) + alignment(pose) +
+                config_.occdist_scale * std::max(0.0, trajectoryCost(costs, footprint, {pose})) + laneCost(pose) <=
+            best_turn_score) {
       result = Command{};
       result.status = Command::Status::kYielding;
       result.trajectory = {pose};

@@ -53,11 +53,12 @@ class ZeroCopyProbeNodelet : public nodelet::Nodelet {
         delete p;
       });
     };
-    boost::function<void(const boost::shared_ptr<const M>&)> callback = [this, resolved](const boost::shared_ptr<const M>& msg) {
-      std::lock_guard<std::mutex> lock(mutex_);
-      auto& c = counts_[resolved];
-      (built_.count(msg.get()) ? c.second : c.first)++;
-    };
+    boost::function<void(const boost::shared_ptr<const M>&)> callback =
+        [this, resolved](const boost::shared_ptr<const M>& msg) {
+          std::lock_guard<std::mutex> lock(mutex_);
+          auto& c = counts_[resolved];
+          (built_.count(msg.get()) ? c.second : c.first)++;
+        };
     ros::SubscribeOptions options;
     options.initByFullCallbackType<const boost::shared_ptr<const M>&>(resolved, 10, callback, factory);
     subs_.push_back(getNodeHandle().subscribe(options));

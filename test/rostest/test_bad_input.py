@@ -78,8 +78,10 @@ class BadInput(unittest.TestCase):
             tools.wait_for(lambda: self.errors(text), 15, 'an error containing "%s"' % text)
             self.assertIn('Segmentation disabled', self.errors(text)[0].msg)
         # The other perception nodelets name the param and say that nothing will come out.
-        for text, disabled in (("/zero_fill_range/mask_to_cloud/fill_range: must be > 0 m", 'nothing will be published'),
-                               ("/zero_seam_depth/mask_to_cloud/seam_max_depth (0.000000)", 'nothing will be published'),
+        for text, disabled in (("/zero_fill_range/mask_to_cloud/fill_range: must be > 0 m",
+                                'nothing will be published'),
+                               ("/zero_seam_depth/mask_to_cloud/seam_max_depth (0.000000)",
+                                'nothing will be published'),
                                ('angle_increment must be > 0 (in /zero_increment/cloud_to_scan)',
                                 'no scan will be published')):
             tools.wait_for(lambda: self.errors(text), 15, 'an error containing "%s"' % text)

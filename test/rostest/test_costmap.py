@@ -90,6 +90,29 @@ class CostmapTest(unittest.TestCase):
         my = int(math.floor((y - grid.info.origin.position.y) / grid.info.resolution))
         return grid.data[my * grid.info.width + mx]
 
+    def test_a2_inflation_changes_at_run_time(self):
+        """inflation_radius lowered in rqt_reconfigure shrinks the inflated ring from the next update."""
+        from dynamic_reconfigure.client import Client
+        client = Client('costmap/inflation', timeout=30)
+        described = {p['name']: p['default'] for p in client.get_parameter_descriptions()}
+        recorded = rospy.get_param('costmap/inflation/defaults')
+        for name, value in described.items():       # one default: the .cfg's is the nodelet's
+            self.assertEqual(recorded[name], value, name)
+
+        def inflated(grid):  # above the unseen footpath's 39 (fused), below inscribed (99)
+            return sum(1 for v in grid.data if 39 < v < 99)
+        before = inflated(self.feed())
+        try:
+            kept = client.update_configuration({'inflation_radius': 0.25})
+            self.assertAlmostEqual(kept['inflation_radius'], 0.25)
+            self.feed(0.5)
+            after = inflated(self.feed())
+            self.assertGreater(before, 0)
+            self.assertLess(after, 0.7 * before)
+        finally:
+            client.update_configuration({'inflation_radius': 0.5})
+            self.feed(0.5)
+
     def test_a_lethal_cells_where_the_geometry_puts_them(self):
         grid = self.feed()
         self.assertEqual((grid.header.frame_id, grid.info.width, grid.info.height), ('odom', 200, 200))
@@ -224,6 +247,7 @@ class CostmapTest(unittest.TestCase):
         def pacer_y(t):
             u = (0.8 * (t - t0).to_sec()) % 3.2
             return -0.8 + u if u < 1.6 else 0.8 - (u - 1.6)
+
         def turns():
             if not self.moving.count():
                 return None
@@ -249,7 +273,6 @@ class CostmapTest(unittest.TestCase):
         self.assertAlmostEqual(ends[1], 0.8, delta=0.25)
         for p in spheres[0].points:
             self.assertAlmostEqual(p.x, 2.5, delta=0.2)
-
 
     def test_h_a_walker_that_stood_before_is_expected_to_stand_as_long(self):
         if MODE == 'ss_only':
@@ -304,14 +327,17 @@ class CostmapTest(unittest.TestCase):
         for t, w in waits:
             self.assertGreater(t, 8.0, 'none in its first stand (not yet seen to stand)')
             end = 6.0 * math.ceil((t - 0.5) / 6.0)  # the stand it is in (the fit sees it late)
-            self.assertLessEqual(t + w, end + 0.2, 'expected to stand past when it sets off (stand ending %.0f s)' % end)
+            self.assertLessEqual(t + w, end + 0.2,
+                                 'expected to stand past when it sets off (stand ending %.0f s)' % end)
             ends[end] = max(ends.get(end, 0.0), t + w)
         for end, latest in ends.items():
             self.assertGreater(latest, end - 2.0, 'expected to stand most of its 4 s (stand ending %.0f s)' % end)
         self.assertTrue(turn_waits, 'no walker_turn_wait marker after its first stand; arrows seen: ' + tracks)
         for t, w in turn_waits:
             self.assertGreater(t, 6.0, 'none before its first stand ended')
-            self.assertLess(abs(w - 3.0), 0.6, 'its 4 s stands, less the fit 1 s, at each end (at %.1f s: %.2f s)' % (t, w))
+            self.assertLess(abs(w - 3.0), 0.6,
+                            'its 4 s stands, less the fit 1 s, at each end (at %.1f s: %.2f s)' % (t, w))
+
 
 if __name__ == '__main__':
     rostest.rosrun('footpath_nav', 'costmap_' + MODE, CostmapTest)

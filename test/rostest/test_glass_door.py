@@ -28,8 +28,10 @@ class GlassDoor(unittest.TestCase):
         rospy.init_node('glass_door_test')
         grids = tools.Collector('/costmap/costmap', OccupancyGrid)
         scans = tools.Collector('/footpath/scan', LaserScan)
-        # 2.5 s of sim time played at quarter speed after a 4 s delay (so that the segmentation keeps up with every camera frame: MaskToCloud pairs a cloud only with the mask of its own image); clouds at t = 0, 1, 2 s. The
-        # costmap updates at 5 Hz, so its last update comes in [2.3, 2.5) s, after the last cloud.
+        # 2.5 s of sim time played at quarter speed after a 4 s delay (so that the segmentation
+        # keeps up with every camera frame: MaskToCloud pairs a cloud only with the mask of its own
+        # image); clouds at t = 0, 1, 2 s. The costmap updates at 5 Hz, so its last update comes in
+        # [2.3, 2.5) s, after the last cloud.
         tools.wait_for(lambda: grids.count() > 0 and grids.messages[-1].header.stamp.to_sec() >= 2.25, 90,
                        'a costmap from the end of the bag')
         grid = tools.Grid(grids.messages[-1])

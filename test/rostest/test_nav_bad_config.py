@@ -9,7 +9,6 @@ import rospy
 import rostest
 from nav_msgs.msg import OccupancyGrid
 from nodelet.srv import NodeletList
-from rosgraph_msgs.msg import Log
 
 sys.path.insert(0, os.path.join(sys.argv[sys.argv.index('--source-dir') + 1], 'test', 'rostest'))
 import perception_test_tools as tools  # noqa: E402

@@ -143,7 +143,6 @@ class PlannerTest(unittest.TestCase):
         tools.wait_for(lambda: math.hypot(self.pose()[0] - x0 - 1.0, self.pose()[1] - y0) < 0.3, 30,
                        'the robot at the move_base_simple goal')
 
-
     def test_9_recovery_resets_the_costmap_and_the_robot_drives_on(self):
         x0, y0, _ = self.pose()
         self.stuck.publish(Bool(True))

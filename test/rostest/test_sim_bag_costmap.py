@@ -24,16 +24,19 @@ class SimBagCostmap(unittest.TestCase):
         grids = tools.Collector('/costmap/costmap', OccupancyGrid)
         scans = tools.Collector('/footpath/scan', LaserScan)
         obstacles = tools.Collector('/footpath/obstacle_points', PointCloud2)
-        # The bag is sim time 4.0-6.5 s played at quarter speed after a 4 s delay (so that the segmentation keeps up with every camera frame: MaskToCloud pairs a cloud only with the mask of its own image); its clouds come at
-        # 4, 5 and 6 s. The costmap updates at 5 Hz (published at each update here), so its last
-        # update falls in [6.3, 6.5) s, after the last cloud. (A costmap from before the 6 s cloud
-        # would lack marks whenever the 4 s one came too early.)
+        # The bag is sim time 4.0-6.5 s played at quarter speed after a 4 s delay (so that the
+        # segmentation keeps up with every camera frame: MaskToCloud pairs a cloud only with the
+        # mask of its own image); its clouds come at 4, 5 and 6 s. The costmap updates at 5 Hz
+        # (published at each update here), so its last update falls in [6.3, 6.5) s, after the last
+        # cloud. (A costmap from before the 6 s cloud would lack marks whenever the 4 s one came too
+        # early.)
         tools.wait_for(lambda: grids.count() > 0 and grids.messages[-1].header.stamp.to_sec() >= 6.25, 90,
                        'a costmap from the end of the bag')
         g = grids.messages[-1]
         print('costmap at %.2f; obstacle clouds at %s (points %s); footpath scans at %s' % (
             g.header.stamp.to_sec(), [round(m.header.stamp.to_sec(), 2) for m in obstacles.messages],
-            [m.width * m.height for m in obstacles.messages], [round(m.header.stamp.to_sec(), 2) for m in scans.messages]),
+            [m.width * m.height for m in obstacles.messages],
+            [round(m.header.stamp.to_sec(), 2) for m in scans.messages]),
             flush=True)
         self.assertEqual(g.header.frame_id, 'odom')
         grid = tools.Grid(g)

@@ -5,7 +5,6 @@ wall lethal, and say once why it cleared."""
 import math
 import os
 import sys
-import threading
 import time
 import unittest
 

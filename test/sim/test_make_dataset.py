@@ -39,10 +39,11 @@ def test_pairs_masks_splits_and_determinism(tmp_path):
     names = sorted(os.listdir(tmp_path / "a" / "images"))
     assert len(names) == 4 and names == sorted(os.listdir(tmp_path / "a" / "masks"))
     lines = (tmp_path / "a" / "splits.txt").read_text().split("\n")[:-1]
-    assert sorted(l.split()[1] + ".png" for l in lines) == names and all(l.split()[0] in ("train", "val") for l in lines)
+    assert (sorted(line.split()[1] + ".png" for line in lines) == names and
+            all(line.split()[0] in ("train", "val") for line in lines))
     sources = (tmp_path / "a" / "sources.txt").read_text().split("\n")[:-1]
-    assert sorted(l.split()[0] + ".png" for l in sources) == names
-    assert {l.split()[1] for l in sources} == {"outdoor_grass"}
+    assert sorted(line.split()[0] + ".png" for line in sources) == names
+    assert {line.split()[1] for line in sources} == {"outdoor_grass"}
     for n in names:
         img = cv2.imread(str(tmp_path / "a" / "images" / n))
         mask = cv2.imread(str(tmp_path / "a" / "masks" / n), cv2.IMREAD_UNCHANGED)

@@ -119,7 +119,8 @@ obstacles:
     behind = f["points"][seen]
     behind = behind[np.isfinite(behind[:, 2])] @ R.T + pos
     assert len(behind) > 100 and behind[:, 0].min() > 2.0
-    sim.close(); sim2.close()
+    sim.close()
+    sim2.close()
 
 
 def test_pixel_label_matches_surface(grass_sim):
@@ -284,7 +285,6 @@ def test_goal_success_and_assist():
     assert abs(math.remainder(o.yaw - sim.robot.yaw, 2 * math.pi)) < 0.1, (o.yaw, sim.robot.yaw)
 
 
-
 def test_no_assist_into_a_walkers_way():
     # Stuck just short of indoor_glass's pacer (across x = 22 m between y = -0.9 and 0.9): the
     # assist 0.5 m on would set the robot down in its way, so the operator waits; without the
@@ -340,9 +340,11 @@ def test_pedestrian_pauses_at_its_waypoints():
 
 BAD = [
     ("name: x\nstart: {x: 0, y: 0}\ngoal: forward: 1\n", 3, "YAML syntax error: mapping values are not allowed"),
-    ("name: x\nstart: {x: 0, y: 0}\ngoal: {forward: 1}\nsurfaces:\n  - {material: lava, polygon: [[0,0],[1,0],[1,1]]}\n",
+    ("name: x\nstart: {x: 0, y: 0}\ngoal: {forward: 1}\n"
+     "surfaces:\n  - {material: lava, polygon: [[0,0],[1,0],[1,1]]}\n",
      5, "unknown material 'lava'"),
-    ("name: x\nstart: {x: 0, y: 0}\ngoal: {forward: 1}\nobstacles:\n  - type: wall\n    from: [0, 0]\n    to: [1, 0]\n    height: tall\n",
+    ("name: x\nstart: {x: 0, y: 0}\ngoal: {forward: 1}\n"
+     "obstacles:\n  - type: wall\n    from: [0, 0]\n    to: [1, 0]\n    height: tall\n",
      8, "'height' must be a number"),
     ("name: x\nstart: {x: 0, y: 0}\n", 1, "missing required key 'goal'"),
     ("name: x\nstart: {x: 0, y: 0}\ngoal: {forward: 1}\ncolour: red\n", 4, "unknown key 'colour'"),
@@ -370,7 +372,8 @@ def test_unknown_scenario_lists_known():
 
 
 def test_randomisation_is_deterministic():
-    a, b, c = load_world("outdoor_grass", seed=5), load_world("outdoor_grass", seed=5), load_world("outdoor_grass", seed=6)
+    a, b, c = (load_world("outdoor_grass", seed=5), load_world("outdoor_grass", seed=5),
+               load_world("outdoor_grass", seed=6))
     assert a["materials"] == b["materials"] and a["sun"] == b["sun"]
     assert a["materials"] != c["materials"]
 
@@ -410,7 +413,8 @@ def test_random_indoor_furniture_stands_on_a_wider_floor_with_a_rug():
             break
     sim.set_robot_pose(x - 2.0 * math.cos(look), y - 2.0 * math.sin(look), look)
     f = sim.camera_frame()
-    table_px = np.isin(f["geom"], [i for i, n in enumerate(sim.geom_names) if n and n.rstrip("0123456789") in ("table", "leg")])
+    table_px = np.isin(f["geom"], [i for i, n in enumerate(sim.geom_names)
+                                   if n and n.rstrip("0123456789") in ("table", "leg")])
     assert table_px.mean() > 0.01
     assert np.all(f["label"][table_px] != LABEL_FOOTPATH)
     assert (f["label"] == LABEL_FOOTPATH).mean() > 0.2

@@ -42,5 +42,3 @@ def write_dataset(root, n=6, w=96, h=72, jpg_every=3, splits=True):
         with open(os.path.join(root, "splits.txt"), "w") as f:
             f.write("\n".join(lines) + "\n")
     return root
-
-

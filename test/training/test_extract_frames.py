@@ -61,7 +61,7 @@ def test_every_second_skips_the_standing_frames(bag_path, tmp_path):
     assert X.main([bag_path, "--out", out, "--every", "0.5"]) == 0
     # due from 0.5 s on, but the standing picture (up to 1.0 s) is skipped: the next kept frame is
     # the first that moved (1.1 s), then one every 0.5 s after it
-    stamps = [float(l.split(",")[1]) for l in open(os.path.join(out, "frames.csv")).read().split()[1:]]
+    stamps = [float(line.split(",")[1]) for line in open(os.path.join(out, "frames.csv")).read().split()[1:]]
     assert np.allclose(stamps, [100.0, 101.1, 101.6, 102.1, 102.6])
     img = cv2.imread(os.path.join(out, "images", kept(out)[1]))
     assert img.shape == (48, 64, 3) and tuple(img[0, 30]) == (20, 20, 20)

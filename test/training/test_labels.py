@@ -13,7 +13,7 @@ import pytest
 from seg_fixtures import REPO, scene
 from segmentation_tools import IGNORE
 from segmentation_tools import data as D
-from segmentation_tools import import_labels as I
+from segmentation_tools import import_labels as IL
 from segmentation_tools import labels as L
 from segmentation_tools import prelabel as P
 
@@ -47,7 +47,7 @@ def write_labelme(path, rgb, shapes, embed=True, image_path=None):
 
 def expect_error(argv, message, capsys):
     """import_labels refuses (exit 2) and its one error line matches message."""
-    assert I.main(argv) == 2
+    assert IL.main(argv) == 2
     err = capsys.readouterr().err
     assert re.search(message, err), err
 
@@ -68,7 +68,7 @@ def labelme_dir(tmp_path):
 
 def test_labelme_import_draws_in_order(labelme_dir, tmp_path):
     out = tmp_path / "ds"
-    assert I.main(["--labelme", str(labelme_dir), "--out", str(out), "--labels", INDOOR_MAP]) == 0
+    assert IL.main(["--labelme", str(labelme_dir), "--out", str(out), "--labels", INDOOR_MAP]) == 0
     samples = D.parse_spec(str(out)).scan()          # label_map.txt: no labels= needed
     assert [s.stem for s in samples] == ["a", "b"]
     a = D.read_target(samples[0].mask, D.LabelMap(D.default_label_map(str(out))))
@@ -77,8 +77,8 @@ def test_labelme_import_draws_in_order(labelme_dir, tmp_path):
     assert b[40, 90] == 1 and b[65, 5] == IGNORE                         # the triangle's two sides
     assert (out / "splits.txt").read_text().split() == ["train", "a", "train", "b"]
     # unlabelled pixels as background when asked
-    assert I.main(["--labelme", str(labelme_dir / "a.json"), "--out", str(tmp_path / "bg"), "--labels", INDOOR_MAP,
-                   "--unlabelled", "background"]) == 0
+    assert IL.main(["--labelme", str(labelme_dir / "a.json"), "--out", str(tmp_path / "bg"), "--labels", INDOOR_MAP,
+                    "--unlabelled", "background"]) == 0
     assert cv2.imread(str(tmp_path / "bg" / "masks" / "a.png"), cv2.IMREAD_UNCHANGED)[10, 50] == 0
 
 
@@ -108,7 +108,8 @@ def test_points_just_outside_are_clipped(labelme_dir, tmp_path):
     a = json.loads((labelme_dir / "a.json").read_text())
     a["shapes"][0]["points"][1] = [96.8, 40]     # LabelMe puts border vertices past the last pixel
     (labelme_dir / "a.json").write_text(json.dumps(a))
-    assert I.main(["--labelme", str(labelme_dir / "a.json"), "--out", str(tmp_path / "ds"), "--labels", INDOOR_MAP]) == 0
+    assert IL.main(["--labelme", str(labelme_dir / "a.json"), "--out", str(tmp_path / "ds"),
+                    "--labels", INDOOR_MAP]) == 0
 
 
 CVAT_XML = """<?xml version="1.0" encoding="utf-8"?>
@@ -143,8 +144,8 @@ def cvat_task(tmp_path):
 
 def test_cvat_import_by_z_order(cvat_task, tmp_path):
     out = tmp_path / "ds"
-    assert I.main(["--cvat", str(cvat_task / "annotations.xml"), "--images", str(cvat_task), "--out", str(out),
-                   "--labels", "sidewalk=footpath,*=background"]) == 0
+    assert IL.main(["--cvat", str(cvat_task / "annotations.xml"), "--images", str(cvat_task), "--out", str(out),
+                    "--labels", "sidewalk=footpath,*=background"]) == 0
     m0 = cv2.imread(str(out / "masks" / "frames_f0.png"), cv2.IMREAD_UNCHANGED)
     assert m0[60, 30] == 0 and m0[60, 60] == 1 and m0[10, 10] == IGNORE   # the bike is drawn over (z_order 1)
     m1 = cv2.imread(str(out / "masks" / "frames_f1.png"), cv2.IMREAD_UNCHANGED)
@@ -196,7 +197,7 @@ def test_mask_polygon_round_trip(seed):
     holes = bool((hierarchy[0][:, 3] >= 0).any())
     assert {s["label"] for s in shapes} == ({"ground", "not ground"} if holes else {"ground"})
     item = L.LabelledImage("x", "x", m.shape[1], m.shape[0], [L.Shape(s["label"], "polygon", s["points"])
-                                                             for s in shapes])
+                                                              for s in shapes])
     back = L.rasterise(item, L.ShapeLabelMap(INDOOR_MAP), unlabelled=0)
     assert iou(back, m) >= 0.98
 
@@ -215,8 +216,8 @@ def test_prelabel_round_trip_through_labelme(tmp_path):
     doc = json.loads((images / "f0.json").read_text())
     assert doc["imagePath"] == "f0.png" and doc["shapes"] and doc["shapes"][0]["label"] == "ground"
     out = tmp_path / "ds"
-    assert I.main(["--labelme", str(images), "--out", str(out), "--labels", INDOOR_MAP,
-                   "--unlabelled", "background"]) == 0
+    assert IL.main(["--labelme", str(images), "--out", str(out), "--labels", INDOOR_MAP,
+                    "--unlabelled", "background"]) == 0
     size = onnx_input_size(model)
     seg = CvSegmenter(model, size[0], size[1], 1)
     for i in range(3):
@@ -230,7 +231,7 @@ def test_real_labelme_files(tmp_path):
     """The ten real corridor frames: every file imports; floors and walls where a camera sees them."""
     src = shared_labelme()
     out = tmp_path / "real"
-    assert I.main(["--labelme", src, "--out", str(out), "--labels", INDOOR_MAP]) == 0
+    assert IL.main(["--labelme", src, "--out", str(out), "--labels", INDOOR_MAP]) == 0
     samples = D.parse_spec(str(out)).scan()
     assert len(samples) == 10
     for s in samples:

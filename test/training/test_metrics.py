@@ -1,7 +1,6 @@
 """Metrics on hand-made masks with answers worked out by hand."""
 
 import json
-import os
 
 import cv2
 import numpy as np

@@ -4,7 +4,6 @@ result with the parity check (OpenCV DNN vs PyTorch), then evaluation of the exp
 import json
 import os
 import subprocess
-import sys
 
 import onnx
 import pytest
@@ -191,9 +190,12 @@ def test_init_from_an_exported_onnx(smoke, tmp_path, capsys):
     assert parity_check(resplit, str(onnx_path), images, 96, 64)["max_abs_logit_diff"] <= 1e-4
     assert parity_check(identity, str(onnx_path), images, 96, 64)["max_abs_logit_diff"] <= 1e-4
     with torch.no_grad():
-        resplit.eval(); want = resplit(x)       # the exported function
-        resplit.train(); got = resplit(x)       # batch statistics: on the calibration batch itself
-        identity.train(); bad = identity(x)     # they are the re-split's running statistics exactly
+        resplit.eval()
+        want = resplit(x)       # the exported function
+        resplit.train()
+        got = resplit(x)        # batch statistics: on the calibration batch itself
+        identity.train()
+        bad = identity(x)       # they are the re-split's running statistics exactly
     assert float((got - want).abs().max()) < 1e-3
     assert float((bad - want).abs().max()) > 0.05
 

@@ -15,7 +15,7 @@ TEST(CostmapGrid, WorldAndMapCoordinatesRoundTrip) {
   g.mapToWorld(mx, my, wx, wy);
   EXPECT_NEAR(wx, 0.025, 1e-9);  // cell centre
   EXPECT_NEAR(wy, 0.025, 1e-9);
-  EXPECT_FALSE(g.worldToMap(5.0, 0.0, mx, my));    // the far edge is outside
+  EXPECT_FALSE(g.worldToMap(5.0, 0.0, mx, my));  // the far edge is outside
   EXPECT_FALSE(g.worldToMap(-5.01, 0.0, mx, my));
   EXPECT_TRUE(g.worldToMap(-5.0, -2.5, mx, my));
   EXPECT_EQ(mx, 0u);

@@ -10,7 +10,8 @@ TEST(FootpathPrior, FreeCellsNotSeenAsFootpathCostMore) {
   // A camera 0.4 m up sees footpath at x = 1..2 m; a LiDAR ray to a tree crosses the lawn on the left.
   ObstacleLayer layer(80, 80, 0.05, -2.0, -2.0);
   ObservationSourceConfig footpath, lidar;
-  footpath.name = "footpath_points", footpath.marking = false, footpath.clearing = true, footpath.clear_endpoints = true;
+  footpath.name = "footpath_points", footpath.marking = false, footpath.clearing = true,
+  footpath.clear_endpoints = true;
   footpath.raytrace_range = 5.0, footpath.min_obstacle_height = -1.0;
   lidar.name = "velodyne", lidar.clearing = true, lidar.raytrace_range = 5.0, lidar.obstacle_range = 5.0;
   lidar.min_obstacle_height = 0.1;

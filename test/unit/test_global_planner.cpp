@@ -25,7 +25,9 @@ namespace {
 constexpr double kRes = 0.05;
 
 // A free grid with its lower-left corner at the world origin.
-CostmapGrid freeGrid(unsigned size_x, unsigned size_y) { return CostmapGrid(size_x, size_y, kRes, 0.0, 0.0, cv::FREE_SPACE); }
+CostmapGrid freeGrid(unsigned size_x, unsigned size_y) {
+  return CostmapGrid(size_x, size_y, kRes, 0.0, 0.0, cv::FREE_SPACE);
+}
 
 Pose2 centreOf(const CostmapGrid& g, unsigned mx, unsigned my, double yaw = 0.0) {
   Pose2 p;
@@ -54,10 +56,12 @@ double pathLength(const Plan& plan) {
 
 // Every pose on a cell below `impassable`, every step to a neighbouring cell, and no diagonal step
 // squeezing between two impassable cells.
-void expectRespectsCosts(const CostmapGrid& g, const Plan& plan, unsigned impassable = cv::INSCRIBED_INFLATED_OBSTACLE) {
+void expectRespectsCosts(const CostmapGrid& g, const Plan& plan,
+                         unsigned impassable = cv::INSCRIBED_INFLATED_OBSTACLE) {
   for (std::size_t i = 0; i < plan.poses.size(); ++i) {
     const auto c = cellOf(g, plan.poses[i]);
-    EXPECT_LT(g.cost(c.first, c.second), impassable) << "pose " << i << " on cell (" << c.first << ", " << c.second << ")";
+    EXPECT_LT(g.cost(c.first, c.second), impassable)
+        << "pose " << i << " on cell (" << c.first << ", " << c.second << ")";
     if (i == 0) continue;
     const auto b = cellOf(g, plan.poses[i - 1]);
     const int dx = int(c.first) - int(b.first), dy = int(c.second) - int(b.second);
@@ -90,9 +94,7 @@ TEST(GlobalPlanner, StraightPathInFreeSpaceIsEuclideanAndMonotone) {
   for (std::size_t i = 1; i < plan.poses.size(); ++i) {
     EXPECT_GT(plan.poses[i].x, plan.poses[i - 1].x) << "pose " << i;
     EXPECT_NEAR(plan.poses[i].y, start.y, 1e-9) << "pose " << i;
-    if (i + 1 < plan.poses.size()) {
-      EXPECT_NEAR(plan.poses[i].yaw, 0.0, 1e-9) << "yaw along the path";
-    }
+    if (i + 1 < plan.poses.size()) { EXPECT_NEAR(plan.poses[i].yaw, 0.0, 1e-9) << "yaw along the path"; }
   }
 }
 
@@ -114,8 +116,8 @@ TEST(GlobalPlanner, DiagonalPathIsNearlyEuclidean) {
 
 TEST(GlobalPlanner, GoesAroundAWallWithoutEnteringInscribedCells) {
   CostmapGrid g = freeGrid(100, 100);
-  fill(g, 50, 0, 50, 79, cv::LETHAL_OBSTACLE);                  // a wall from the bottom edge up
-  fill(g, 47, 0, 49, 82, cv::INSCRIBED_INFLATED_OBSTACLE);      // its inscribed band either side
+  fill(g, 50, 0, 50, 79, cv::LETHAL_OBSTACLE);  // a wall from the bottom edge up
+  fill(g, 47, 0, 49, 82, cv::INSCRIBED_INFLATED_OBSTACLE);  // its inscribed band either side
   fill(g, 51, 0, 53, 82, cv::INSCRIBED_INFLATED_OBSTACLE);
   fill(g, 50, 80, 50, 82, cv::INSCRIBED_INFLATED_OBSTACLE);
   GlobalPlanner planner;
@@ -132,7 +134,7 @@ TEST(GlobalPlanner, EnclosedGoalPlansToTheNearestReachableCell) {
   CostmapGrid g = freeGrid(100, 100);
   const unsigned gx = 70, gy = 50;
   fill(g, gx - 5, gy - 5, gx + 5, gy + 5, cv::LETHAL_OBSTACLE);  // a solid block ...
-  fill(g, gx - 4, gy - 4, gx + 4, gy + 4, cv::FREE_SPACE);       // ... hollowed: a closed ring
+  fill(g, gx - 4, gy - 4, gx + 4, gy + 4, cv::FREE_SPACE);  // ... hollowed: a closed ring
   GlobalPlanner planner;
   const Plan plan = planner.plan(g, centreOf(g, 10, 50), centreOf(g, gx, gy));
 
@@ -167,8 +169,10 @@ TEST(GlobalPlanner, GoalOutsideTheWindowPlansToTheEdgeTowardsIt) {
   EXPECT_EQ(end.first, 99u);
   EXPECT_GE(end.second, 40u);
   EXPECT_LE(end.second, 49u);
-  EXPECT_NEAR(plan.poses.back().yaw, std::atan2(plan.poses.back().y - plan.poses[plan.poses.size() - 2].y,
-                                                plan.poses.back().x - plan.poses[plan.poses.size() - 2].x), 1e-9);
+  EXPECT_NEAR(plan.poses.back().yaw,
+              std::atan2(plan.poses.back().y - plan.poses[plan.poses.size() - 2].y,
+                         plan.poses.back().x - plan.poses[plan.poses.size() - 2].x),
+              1e-9);
 
   plan = planner.plan(g, start, {-3.0, 9.0, 0.0});  // beyond the north-west corner
   ASSERT_EQ(plan.status, Plan::Status::kGoalOutsideGrid);
@@ -194,7 +198,7 @@ TEST(GlobalPlanner, GoalOutsideBehindAWallPlansToTheNearestReachableEdgeCell) {
 // nearer the goal, but the way there is 7x dearer per cell: the plan must stay on the footpath.
 TEST(GlobalPlanner, GoalOutsideTakesNoDearDetourForALittleDistance) {
   CostmapGrid g = freeGrid(200, 200);  // 10 m x 10 m
-  fill(g, 0, 0, 199, 199, 100);        // unseen lawn
+  fill(g, 0, 0, 199, 199, 100);  // unseen lawn
   fill(g, 40, 90, 199, 110, cv::FREE_SPACE);  // the footpath, y 4.5..5.5 m, from x = 2 m east
   fill(g, 50, 111, 199, 116, cv::LETHAL_OBSTACLE);  // its edges, open at the western end
   fill(g, 50, 84, 199, 89, cv::LETHAL_OBSTACLE);
@@ -267,8 +271,8 @@ TEST(GlobalPlanner, GoalOutsideDownANarrowingCorridorGoesThroughIt) {
     GlobalPlanner planner(config);
     const Plan plan = planner.plan(g, start, {start.x + 21.0, start.y, 0.0});
     ASSERT_EQ(plan.status, Plan::Status::kGoalOutsideGrid) << statusName(plan.status);
-    EXPECT_GE(plan.poses.back().x, start.x + 4.0) << "the plan stops at the narrowing, "
-                                                  << plan.poses.back().x - start.x << " m ahead";
+    EXPECT_GE(plan.poses.back().x, start.x + 4.0)
+        << "the plan stops at the narrowing, " << plan.poses.back().x - start.x << " m ahead";
     expectRespectsCosts(g, plan);
   }
 }
@@ -437,9 +441,7 @@ TEST(GlobalPlanner, RejectsBadConfigNamingTheParameter) {
   auto message = [](GlobalPlannerConfig c) {
     try {
       GlobalPlanner p(c);
-    } catch (const std::invalid_argument& e) {
-      return std::string(e.what());
-    }
+    } catch (const std::invalid_argument& e) { return std::string(e.what()); }
     return std::string("no exception");
   };
   GlobalPlannerConfig c;

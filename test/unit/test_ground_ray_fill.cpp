@@ -85,16 +85,15 @@ TEST(GroundRayFill, RaysAtOrAboveTheHorizonAndBeyondRangeGiveNothing) {
   EXPECT_FALSE(fill.groundPoint(80, 20, xyz));
   // The image's bottom row reaches the floor ~0.6 m ahead.
   ASSERT_TRUE(fill.groundPoint(80, kH - 1, xyz));
-  EXPECT_NEAR(ahead({xyz[0], xyz[1], xyz[2]}), 0.4f / std::tan(kPitch + std::atan(float((kH - 1 - kCy) / kFy))),
-              1e-3);
+  EXPECT_NEAR(ahead({xyz[0], xyz[1], xyz[2]}), 0.4f / std::tan(kPitch + std::atan(float((kH - 1 - kCy) / kFy))), 1e-3);
 }
 
 TEST(GroundRayFill, ScaledGridKeepsTheRaysOfPixelCentres) {
   // Intrinsics of a 320x180 image used on this 160x90 cloud: cloud pixel (u, v) covers image
   // pixels (2u, 2v)-(2u+1, 2v+1), so its ray is the one through image point (2u + 0.5, 2v + 0.5).
   const Eigen::Vector3f n = baseFromOptical().transpose() * Eigen::Vector3f::UnitZ();
-  const GroundRayFill half = GroundRayFill::forGrid(2 * kFx, 2 * kFy, 2 * kCx + 0.5, 2 * kCy + 0.5, 2 * kW, 2 * kH,
-                                                    kW, kH, n, -kCamHeight, 5.f);
+  const GroundRayFill half = GroundRayFill::forGrid(2 * kFx, 2 * kFy, 2 * kCx + 0.5, 2 * kCy + 0.5, 2 * kW, 2 * kH, kW,
+                                                    kH, n, -kCamHeight, 5.f);
   const GroundRayFill full = floorFill();
   float a[3], b[3];
   ASSERT_TRUE(half.groundPoint(40, 80, a));
@@ -108,9 +107,7 @@ TEST(GroundRayFill, ConfigErrorsNameTheProblem) {
   try {
     GroundRayFill(kFx, kFy, kCx, kCy, up, 0.3f, 5.f);  // the camera below the ground
     FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("ground_frame"), std::string::npos);
-  }
+  } catch (const std::invalid_argument& e) { EXPECT_NE(std::string(e.what()).find("ground_frame"), std::string::npos); }
 }
 
 TEST(MaskCloudSplitter, GlassWithoutDepthIsMarkedAtItsFoot) {

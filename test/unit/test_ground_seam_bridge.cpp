@@ -27,9 +27,7 @@ namespace {
 
 constexpr float kBandStart = 3.0f;
 
-GroundSeamBridge floorBridge() {
-  return GroundSeamBridge(floorNormal(), -kCamHeight, 0.06f, 0.5f, 1.0f);
-}
+GroundSeamBridge floorBridge() { return GroundSeamBridge(floorNormal(), -kCamHeight, 0.06f, 0.5f, 1.0f); }
 
 enum class Band { kSeam, kNarrow, kSplit, kNoDepth, kBox, kPathEnds };
 

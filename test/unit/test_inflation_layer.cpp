@@ -39,7 +39,7 @@ TEST(InflationLayer, UnknownCellsOnlyTakeInscribedAndLethalCosts) {
   CostmapGrid master;
   InflationLayer(c).apply(obstacles, master);
   EXPECT_EQ(master.cost(2, 0), INSCRIBED_INFLATED_OBSTACLE);  // 0.10 m
-  EXPECT_EQ(master.cost(6, 0), NO_INFORMATION);               // 0.30 m: would be 252 exp(..) on known cells
+  EXPECT_EQ(master.cost(6, 0), NO_INFORMATION);  // 0.30 m: would be 252 exp(..) on known cells
   c.inflate_unknown = true;
   InflationLayer(c).apply(obstacles, master);
   EXPECT_GT(master.cost(6, 0), FREE_SPACE);

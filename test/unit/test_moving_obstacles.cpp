@@ -97,8 +97,8 @@ TEST(MovingObstacleTracker, ClusterIsTheWalkerItselfNotTheSideItSees) {
         const Vector2f eye(0.3f, -0.2f), c = eye + range * Vector2f(std::cos(bearing), std::sin(bearing));
         const auto clusters = tracker.cluster(visibleArc(c, 0.25f, eye, &rng, n), eye, 5.0);
         ASSERT_EQ(clusters.size(), 1u) << "bearing " << bearing << " range " << range;
-        EXPECT_LT((clusters[0].centre - c).norm(), 0.05f) << "bearing " << bearing << " range " << range << " n " << n
-                                                          << ": " << clusters[0].centre.transpose();
+        EXPECT_LT((clusters[0].centre - c).norm(), 0.05f)
+            << "bearing " << bearing << " range " << range << " n " << n << ": " << clusters[0].centre.transpose();
         EXPECT_NEAR(clusters[0].radius, 0.25, 0.05) << "bearing " << bearing << " range " << range << " n " << n;
       }
   const auto side = tracker.cluster(wall({2.f, 0.f}, {2.8f, 0.f}), {0, 0}, 5.0);
@@ -170,7 +170,8 @@ TEST(MovingObstacleTracker, RemembersWhereAPacerTurnsBack) {
   }
   const auto& track = tracker.tracks()[0];
   ASSERT_EQ(track.turns.size(), 2u);
-  const float lo = std::min(track.turns[0].y(), track.turns[1].y()), hi = std::max(track.turns[0].y(), track.turns[1].y());
+  const float lo = std::min(track.turns[0].y(), track.turns[1].y()),
+              hi = std::max(track.turns[0].y(), track.turns[1].y());
   EXPECT_NEAR(lo, -0.9, 0.15);
   EXPECT_NEAR(hi, 0.9, 0.15);
   // 0.75 s after the turn at 6.75 s it is moving -y again at about its speed.
@@ -294,7 +295,8 @@ TEST(MovingObstacleTracker, AWalkerBehindAPoleIsOneClusterNotTwo) {
     for (const auto& c : clusters)
       if (c.centre.x() > 2.2f) walkers.push_back(c);
     ASSERT_EQ(walkers.size(), 1u) << "walker at y " << y;
-    EXPECT_LT((walkers[0].centre - Vector2f(2.5f, y)).norm(), 0.08f) << "y " << y << ": " << walkers[0].centre.transpose();
+    EXPECT_LT((walkers[0].centre - Vector2f(2.5f, y)).norm(), 0.08f)
+        << "y " << y << ": " << walkers[0].centre.transpose();
   }
   // Two children side by side 0.65 m apart (together walker-sized), nothing seen between them.
   auto two = visibleArc({3, 0}, 0.2f, eye, nullptr, 12);
@@ -444,11 +446,11 @@ TEST(PredictedMotion, CrossingWalkerBlocksTheLaneAheadOfIt) {
   PredictedMotionConfig c;
   c.prediction_time = 2.0, c.padding = 0.1;
   EXPECT_GT(markPredictedMotion({walker(2, -1.5f, 0, 1.0f)}, c, 0.0, 0, 0, 0.34, g, g), 0u);
-  EXPECT_TRUE(sweptAt(g, 2, 0));      // crosses the robot's lane at x = 2 within 1.5 s
-  EXPECT_TRUE(sweptAt(g, 2, 0.45));   // at 2 s, plus radius and padding
-  EXPECT_FALSE(sweptAt(g, 2, 0.9));   // beyond the horizon
+  EXPECT_TRUE(sweptAt(g, 2, 0));  // crosses the robot's lane at x = 2 within 1.5 s
+  EXPECT_TRUE(sweptAt(g, 2, 0.45));  // at 2 s, plus radius and padding
+  EXPECT_FALSE(sweptAt(g, 2, 0.9));  // beyond the horizon
   EXPECT_FALSE(sweptAt(g, 2, -1.9));  // behind the walker
-  EXPECT_FALSE(sweptAt(g, 2.5, 0));   // not wider than the walker's disc
+  EXPECT_FALSE(sweptAt(g, 2.5, 0));  // not wider than the walker's disc
   // Seen 0.5 s ago: the sweep starts where it is now and reaches 0.5 m further.
   CostmapGrid h(200, 200, 0.05, -5, -5, FREE_SPACE);
   auto late = walker(2, -1.5f, 0, 1.0f);
@@ -468,9 +470,7 @@ TEST(PredictedMotion, SweepStopsShortOfTheRobot) {
     for (unsigned mx = 0; mx < g.sizeX(); ++mx) {
       double x, y;
       g.mapToWorld(mx, my, x, y);
-      if (std::hypot(x, y) <= 0.34) {
-        EXPECT_EQ(g.cost(mx, my), FREE_SPACE) << x << " " << y;
-      }
+      if (std::hypot(x, y) <= 0.34) { EXPECT_EQ(g.cost(mx, my), FREE_SPACE) << x << " " << y; }
     }
   // Static tracks mark nothing.
   CostmapGrid h(200, 200, 0.05, -5, -5, FREE_SPACE);

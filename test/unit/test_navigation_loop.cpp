@@ -25,7 +25,9 @@ struct Pole {
 
 // config/footprint.yaml: the Jackal's 0.508 m x 0.430 m body, and the footprint the costmap and
 // the rollout plan with: padded by footprint_padding.
-cm::Polygon body() { return cm::parseFootprint("[[-0.254, -0.215], [-0.254, 0.215], [0.254, 0.215], [0.254, -0.215]]"); }
+cm::Polygon body() {
+  return cm::parseFootprint("[[-0.254, -0.215], [-0.254, 0.215], [0.254, 0.215], [0.254, -0.215]]");
+}
 cm::Polygon jackal() { return cm::padFootprint(body(), 0.05); }
 
 // A 10 m window at 0.05 m; each pole's surface marked lethal, then config/costmap.yaml's

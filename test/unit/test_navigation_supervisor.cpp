@@ -87,9 +87,8 @@ TEST(NavigationSupervisor, RecoversInMoveBaseOrderThenAborts) {
     }
   }
   // As move_base, it keeps following the last path while the planner has patience left.
-  const std::vector<Action> want = {Action::kDrive, Action::kConservativeReset, Action::kDrive,
-                                    Action::kRotate, Action::kDrive, Action::kAggressiveReset,
-                                    Action::kDrive, Action::kAborted};
+  const std::vector<Action> want = {Action::kDrive, Action::kConservativeReset, Action::kDrive, Action::kRotate,
+                                    Action::kDrive, Action::kAggressiveReset,   Action::kDrive, Action::kAborted};
   ASSERT_EQ(seen.size(), want.size());
   for (std::size_t i = 0; i < want.size(); ++i) EXPECT_EQ(seen[i], want[i]) << i << ": " << actionName(seen[i]);
   EXPECT_GT(yaw, 2 * M_PI - 0.2) << "the rotate recovery turns a full circle";
@@ -161,8 +160,9 @@ TEST(NavigationSupervisor, RotateRecoveryIsSkippedOrStoppedWhereTurningWouldHitS
         EXPECT_NE(d.reason.find("rotate recovery skipped"), std::string::npos);
       }
     }
-    const std::vector<Action> want = {Action::kDrive, Action::kConservativeReset, Action::kDrive,
-                                      Action::kAggressiveReset, Action::kDrive, Action::kAborted};
+    const std::vector<Action> want = {Action::kDrive, Action::kConservativeReset,
+                                      Action::kDrive, Action::kAggressiveReset,
+                                      Action::kDrive, Action::kAborted};
     ASSERT_EQ(seen.size(), want.size());
     for (std::size_t i = 0; i < want.size(); ++i) EXPECT_EQ(seen[i], want[i]) << i << ": " << actionName(seen[i]);
   }

@@ -26,7 +26,8 @@ ObservationSourceConfig lidar() {
   return s;
 }
 
-Observation reading(const ObservationSourceConfig& s, std::vector<Vector3f> pts, Vector3f origin = {0.02f, 0.02f, 0.4f}) {
+Observation reading(const ObservationSourceConfig& s, std::vector<Vector3f> pts,
+                    Vector3f origin = {0.02f, 0.02f, 0.4f}) {
   Observation o;
   o.origin = origin;
   o.points = std::move(pts);

@@ -31,17 +31,18 @@ sensor_msgs::PointCloud2 cloudWith(std::vector<std::pair<std::string, std::uint8
 std::string errorOf(const sensor_msgs::PointCloud2& c) {
   try {
     viewOf(c);
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
+  } catch (const std::invalid_argument& e) { return e.what(); }
   return "";
 }
 
 }  // namespace
 
 TEST(PointCloud2View, FindsFieldsInAnyOrder) {
-  auto c = cloudWith({{"rgb", PointField::FLOAT32}, {"z", PointField::FLOAT32}, {"x", PointField::FLOAT32},
-                      {"intensity", PointField::FLOAT32}, {"y", PointField::FLOAT32}});
+  auto c = cloudWith({{"rgb", PointField::FLOAT32},
+                      {"z", PointField::FLOAT32},
+                      {"x", PointField::FLOAT32},
+                      {"intensity", PointField::FLOAT32},
+                      {"y", PointField::FLOAT32}});
   const PointCloudView v = viewOf(c);
   EXPECT_EQ(v.x_offset, 8u);
   EXPECT_EQ(v.y_offset, 16u);

@@ -207,7 +207,8 @@ TEST(ScanFlattener, NanPointsAreSkipped) {
 TEST(ScanFlattener, TransformsPointsIntoTheScanFrameOnTheFly) {
   // A camera optical frame (z forward, x right, y down) 0.5 m up and pitched down 20 deg, as on the
   // robot: points made in base_link, expressed in the optical frame, must flatten as in base_link.
-  Eigen::Isometry3d base_T_link = Eigen::Translation3d(0.2, 0.0, 0.5) * Eigen::AngleAxisd(0.349, Eigen::Vector3d::UnitY());
+  Eigen::Isometry3d base_T_link =
+      Eigen::Translation3d(0.2, 0.0, 0.5) * Eigen::AngleAxisd(0.349, Eigen::Vector3d::UnitY());
   Eigen::Isometry3d link_T_optical(Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitZ()) *
                                    Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitX()));
   const Eigen::Isometry3d base_T_optical = base_T_link * link_T_optical;

@@ -73,7 +73,7 @@ TEST(MakeInputBlob, ResizesToTheNetworkInputAndUsesCustomNormalisation) {
   makeInputBlob(img, PixelOrder::RGB, cv::Size(320, 256), n, blob);
   EXPECT_EQ(blob.size[2], 256);
   EXPECT_EQ(blob.size[3], 320);
-  EXPECT_NEAR(at(blob, 0, 100, 10), 1.0, 1e-5);    // white -> (1 - .5) / .5
+  EXPECT_NEAR(at(blob, 0, 100, 10), 1.0, 1e-5);  // white -> (1 - .5) / .5
   EXPECT_NEAR(at(blob, 1, 100, 300), -1.0, 1e-5);  // black -> -1
 }
 
@@ -89,9 +89,9 @@ TEST(MakeInputBlob, RejectsImagesThatDoNotMatchTheOrder) {
 
 TEST(ScoresToMask, TwoChannelSoftmaxWithThreshold) {
   cv::Mat s = scores(2, 1, 3);
-  score(s, 1, 0, 0) = 3.f;           // P(footpath) = 0.95
-  score(s, 1, 0, 1) = 1.386f;        // P = 0.80
-  score(s, 0, 0, 2) = 2.f;           // P = 0.12
+  score(s, 1, 0, 0) = 3.f;  // P(footpath) = 0.95
+  score(s, 1, 0, 1) = 1.386f;  // P = 0.80
+  score(s, 0, 0, 2) = 2.f;  // P = 0.12
   cv::Mat mask;
   scoresToMask(s, MaskRule{1, 0.5f}, cv::Size(3, 1), mask);
   ASSERT_EQ(mask.type(), CV_8UC1);
@@ -122,7 +122,7 @@ TEST(ScoresToMask, ManyClassesUseTheFootpathProbability) {
 
 TEST(ScoresToMask, OneChannelUsesSigmoid) {
   cv::Mat s = scores(1, 1, 3);
-  score(s, 0, 0, 0) = 0.f;   // 0.5
+  score(s, 0, 0, 0) = 0.f;  // 0.5
   score(s, 0, 0, 1) = 0.3f;  // 0.574
   score(s, 0, 0, 2) = -0.1f;
   cv::Mat mask;
@@ -148,12 +148,8 @@ TEST(ScoresToMask, ResizesToTheImageAndWritesInPlace) {
     for (int x = 0; x < 16; ++x) {
       const std::uint8_t v = buffer[y * 16 + x];
       ASSERT_TRUE(v == 0 || v == 255);
-      if (x < 7) {
-        EXPECT_EQ(v, 255) << x;
-      }
-      if (x > 8) {
-        EXPECT_EQ(v, 0) << x;
-      }
+      if (x < 7) { EXPECT_EQ(v, 255) << x; }
+      if (x > 8) { EXPECT_EQ(v, 0) << x; }
     }
 }
 

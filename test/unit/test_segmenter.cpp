@@ -31,9 +31,7 @@ cv::Mat pavementBetweenGrass(int w, int h) {
 std::string errorOf(const SegmenterConfig& c) {
   try {
     Segmenter s(c);
-  } catch (const std::exception& e) {
-    return e.what();
-  }
+  } catch (const std::exception& e) { return e.what(); }
   return "";
 }
 
@@ -98,7 +96,8 @@ TEST(Segmenter, ConfigErrorsNameTheProblem) {
   c = configFor("grey_vs_green.onnx");
   c.input_width = 256, c.input_height = 320;  // divisible by 32, runs in OpenCV, not the export's size
   EXPECT_NE(errorOf(c).find("was exported for a 320x256 input, not 256x320: set input_width:=320 input_height:=256"),
-            std::string::npos) << errorOf(c);
+            std::string::npos)
+      << errorOf(c);
   c = configFor("grey_vs_green.onnx");
   c.rule.threshold = 1.5f;
   EXPECT_NE(errorOf(c).find("threshold"), std::string::npos);
@@ -111,8 +110,7 @@ TEST(Segmenter, ConfigErrorsNameTheProblem) {
 }
 
 TEST(OnnxInputShape, ReadsTheExportedInputShape) {
-  EXPECT_EQ(onnxInputShape((kModels + "grey_vs_green.onnx")),
-            (std::vector<std::int64_t>{1, 3, 256, 320}));
+  EXPECT_EQ(onnxInputShape((kModels + "grey_vs_green.onnx")), (std::vector<std::int64_t>{1, 3, 256, 320}));
   EXPECT_TRUE(onnxInputShape((kModels + "corrupt.onnx")).empty());
   EXPECT_THROW(onnxInputShape((kModels + "does_not_exist.onnx")), std::runtime_error);
 }

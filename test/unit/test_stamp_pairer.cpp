@@ -62,9 +62,8 @@ TEST(StampPairer, ARepeatedStampReplacesTheWaitingOne) {
 TEST(StampPairer, EveryLoopOfABagPairsItsClouds) {
   StampPairer<int, int> p(5);
   for (int loop = 0; loop < 10; ++loop) {
-    const int pairs = playLoop([&](bool mask, int t) {
-      return int(mask ? bool(p.addFirst(ms(t), t)) : bool(p.addSecond(ms(t), t)));
-    });
+    const int pairs = playLoop(
+        [&](bool mask, int t) { return int(mask ? bool(p.addFirst(ms(t), t)) : bool(p.addSecond(ms(t), t))); });
     EXPECT_EQ(pairs, 3) << "loop " << loop;
   }
 }

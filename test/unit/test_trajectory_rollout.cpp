@@ -30,7 +30,9 @@ namespace {
 constexpr double kRes = 0.05;
 
 // Jackal's footprint from jackal_navigation's costmap_common_params.yaml.
-Polygon jackalFootprint() { return cv::parseFootprint("[[-0.21, -0.165], [-0.21, 0.165], [0.21, 0.165], [0.21, -0.165]]"); }
+Polygon jackalFootprint() {
+  return cv::parseFootprint("[[-0.21, -0.165], [-0.21, 0.165], [0.21, 0.165], [0.21, -0.165]]");
+}
 
 // 6 m x 6 m around the robot at the world origin, as the rolling window puts it.
 CostmapGrid freeWindow() { return CostmapGrid(120, 120, kRes, -3.0, -3.0, cv::FREE_SPACE); }
@@ -88,7 +90,8 @@ bool collides(const CostmapGrid& g, const Polygon& footprint, const Path& trajec
 // One control period of the commanded velocity, as the base would drive it.
 Pose2 drive(const Pose2& p, const Twist2& v, double dt) {
   const double yaw = p.yaw + v.angular * dt;
-  if (std::abs(v.angular) < 1e-9) return {p.x + v.linear * dt * std::cos(p.yaw), p.y + v.linear * dt * std::sin(p.yaw), yaw};
+  if (std::abs(v.angular) < 1e-9)
+    return {p.x + v.linear * dt * std::cos(p.yaw), p.y + v.linear * dt * std::sin(p.yaw), yaw};
   return {p.x + v.linear / v.angular * (std::sin(yaw) - std::sin(p.yaw)),
           p.y - v.linear / v.angular * (std::cos(yaw) - std::cos(p.yaw)), std::atan2(std::sin(yaw), std::cos(yaw))};
 }
@@ -227,7 +230,7 @@ TEST(TrajectoryRollout, ClosedLoopTurnsAroundThenFollowsAPathBehind) {
 
 TEST(TrajectoryRollout, RespectsVelocityAndAccelerationLimits) {
   TrajectoryRolloutConfig config;
-  config.acc_lim_x = 1.0;      // 0.1 m/s per 10 Hz period
+  config.acc_lim_x = 1.0;  // 0.1 m/s per 10 Hz period
   config.acc_lim_theta = 2.0;  // 0.2 rad/s per period
   TrajectoryRollout rollout(config);
   const double dv = config.acc_lim_x / config.controller_frequency;
@@ -394,9 +397,7 @@ TEST(TrajectoryRollout, RejectsBadConfigNamingTheParameter) {
   auto message = [](TrajectoryRolloutConfig c) {
     try {
       TrajectoryRollout r(c);
-    } catch (const std::invalid_argument& e) {
-      return std::string(e.what());
-    }
+    } catch (const std::invalid_argument& e) { return std::string(e.what()); }
     return std::string("no exception");
   };
   TrajectoryRolloutConfig c;
@@ -676,7 +677,7 @@ TEST(TrajectoryRollout, CrossesAPacersWayWhileItStands) {
   addObstacle(g, [](double, double y) { return std::abs(y) >= 1.4; });
   const Path path = polyline({{0, 0}, {5, 0}});
   const std::vector<Eigen::Vector2d> ends = {{3.0, -0.9}, {3.0, 0.9}};
-    for (bool learnt : {true, false}) {
+  for (bool learnt : {true, false}) {
     TrajectoryRollout rollout;
     Pose2 pose{0, 0, 0};
     Twist2 velocity;
@@ -826,7 +827,8 @@ TEST(TrajectoryRollout, ThePaddingIsAPreferenceTheBodyTheLimit) {
   // padded front, within the sweep of its corners either way): it stops, where the body alone
   // would still turn.
   CostmapGrid narrowing = freeWindow();
-  addObstacle(narrowing, [](double x, double y) { return std::abs(x - 0.375) < 0.01 && std::abs(std::abs(y) - 0.125) < 0.01; });
+  addObstacle(narrowing,
+              [](double x, double y) { return std::abs(x - 0.375) < 0.01 && std::abs(std::abs(y) - 0.125) < 0.01; });
   const Command ahead = rollout.computePreferringPadding(narrowing, padded, body, {0, 0, 0}, {0, 0}, path);
   ASSERT_GE(rollout.trajectoryCost(narrowing, padded, {{0, 0, 0}}), 0.0) << "the padding must be clear where it stands";
   EXPECT_EQ(ahead.status, Command::Status::kNoValidTrajectory) << statusName(ahead.status);
@@ -855,8 +857,8 @@ TEST(TrajectoryRollout, DoesNotStandForAWalkerThatIsNotInTheWay) {
   };
   const auto chair = box(9.9, 10.4, 7.1, 7.6), table = box(10.55, 11.4, 6.95, 7.8), chair2 = box(10.85, 11.4, 6.3, 6.8);
   addObstacle(g, [&](double x, double y) { return chair(x, y) || table(x, y) || chair2(x, y); });
-  const Polygon padded = cv::padFootprint(
-      cv::parseFootprint("[[-0.254, -0.215], [-0.254, 0.215], [0.254, 0.215], [0.254, -0.215]]"), 0.1);
+  const Polygon padded =
+      cv::padFootprint(cv::parseFootprint("[[-0.254, -0.215], [-0.254, 0.215], [0.254, 0.215], [0.254, -0.215]]"), 0.1);
   const Path path = polyline({{9.63, 6.71}, {9.38, 7.43}, {9.73, 8.13}, {10.48, 8.38}, {11.23, 8.38}, {11.98, 8.38}});
   const Pose2 pose{9.63, 6.71, 1.14};
   TrajectoryRollout rollout;
@@ -916,9 +918,7 @@ TEST(TrajectoryRollout, DoesNotCrossBehindAWalkerThatMayTurnBack) {
       least = std::min(least, gap(jackalFootprint(), pose, truth.position.x(), truth.position.y(), 0.25));
     }
     std::printf("may turn back %d: least gap %.3f m, at x %.2f\n", int(may_turn_back), least, pose.x);
-    if (may_turn_back) {
-      EXPECT_GT(pose.x, 5.5) << "it went on once the walker was back past it";
-    }
+    if (may_turn_back) { EXPECT_GT(pose.x, 5.5) << "it went on once the walker was back past it"; }
     return least;
   };
   const double careful = run(true), blind = run(false);
@@ -960,7 +960,9 @@ static std::string shippedText(const std::string& name, const std::string& key) 
   }
   throw std::runtime_error("config/" + name + ".yaml has no " + key);
 }
-static double shippedValue(const std::string& name, const std::string& key) { return std::stod(shippedText(name, key)); }
+static double shippedValue(const std::string& name, const std::string& key) {
+  return std::stod(shippedText(name, key));
+}
 // The robot's body as config/footprint.yaml gives it.
 static Polygon shippedBody() { return cv::parseFootprint(shippedText("footprint", "footprint")); }
 
@@ -975,7 +977,8 @@ TEST(TrajectoryRollout, CrossesAPacersBeatWithTheShippedFootprint) {
   CostmapGrid g(300, 120, kRes, -3.0, -3.0, cv::FREE_SPACE);
   const Polygon body = shippedBody();
   const Polygon padded = cv::padFootprint(body, shippedValue("footprint", "footprint_padding"));
-  addObstacle(g, [](double, double y) { return std::abs(y) >= 1.4; }, cv::inscribedRadius(padded));
+  addObstacle(
+      g, [](double, double y) { return std::abs(y) >= 1.4; }, cv::inscribedRadius(padded));
   const Path path = polyline({{0, 0}, {5, 0}});
   const std::vector<Eigen::Vector2d> ends = {{3.0, -0.9}, {3.0, 0.9}};
   auto run = [&](bool new_rules, double* worst) {
@@ -1027,7 +1030,8 @@ TEST(TrajectoryRollout, TurnsAroundBesideAWallItCannotTurnAgainst) {
   CostmapGrid g(200, 120, kRes, -4.0, -3.0, cv::FREE_SPACE);
   const Polygon body = shippedBody();
   const Polygon padded = cv::padFootprint(body, shippedValue("footprint", "footprint_padding"));
-  addObstacle(g, [](double, double y) { return std::abs(y) >= 1.3; }, cv::inscribedRadius(padded));
+  addObstacle(
+      g, [](double, double y) { return std::abs(y) >= 1.3; }, cv::inscribedRadius(padded));
   TrajectoryRolloutConfig c;
   c.xy_goal_tolerance = shippedValue("planner", "xy_goal_tolerance");
   TrajectoryRollout rollout(c);
@@ -1040,9 +1044,7 @@ TEST(TrajectoryRollout, TurnsAroundBesideAWallItCannotTurnAgainst) {
     const Path path = polyline({{pose.x, pose.y}, {3.1, 0.0}});  // replanned as the planner does
     const Command cmd = rollout.computePreferringPadding(g, padded, body, pose, velocity, path);
     ASSERT_TRUE(cmd.moving()) << statusName(cmd.status) << " at (" << pose.x << ", " << pose.y << ")";
-    if (step == 0) {
-      EXPECT_EQ(cmd.status, Command::Status::kArcingToPath) << statusName(cmd.status);
-    }
+    if (step == 0) { EXPECT_EQ(cmd.status, Command::Status::kArcingToPath) << statusName(cmd.status); }
     velocity = cmd.velocity;
     pose = drive(pose, velocity, 0.1);
     least_x = std::min(least_x, pose.x);
@@ -1052,7 +1054,8 @@ TEST(TrajectoryRollout, TurnsAroundBesideAWallItCannotTurnAgainst) {
   }
   std::printf("beside the wall: facing the goal after %.1f s, at most %.2f m further back, body %.3f m from the wall\n",
               facing_at, -least_x, least_gap);
-  EXPECT_GT(facing_at, 0.0) << "still facing away after 10 s, at (" << pose.x << ", " << pose.y << ", " << pose.yaw << ")";
+  EXPECT_GT(facing_at, 0.0) << "still facing away after 10 s, at (" << pose.x << ", " << pose.y << ", " << pose.yaw
+                            << ")";
   EXPECT_GT(least_x, -0.5) << "it drove away from the goal";
   EXPECT_GT(least_gap, 0.1) << "the body came within " << least_gap << " m of the wall";
 }

@@ -12,8 +12,7 @@ namespace costmap {
 class CostmapGrid {
  public:
   CostmapGrid() = default;
-  CostmapGrid(unsigned size_x, unsigned size_y, double resolution, double origin_x, double origin_y,
-              std::uint8_t fill);
+  CostmapGrid(unsigned size_x, unsigned size_y, double resolution, double origin_x, double origin_y, std::uint8_t fill);
 
   unsigned sizeX() const { return size_x_; }
   unsigned sizeY() const { return size_y_; }

@@ -12,9 +12,9 @@ namespace footpath_nav {
 namespace costmap {
 
 struct InflationConfig {
-  double inflation_radius = 0.5;   // m
+  double inflation_radius = 0.5;  // m
   double cost_scaling_factor = 5.0;
-  double inscribed_radius = 0.2;   // m, from the footprint
+  double inscribed_radius = 0.2;  // m, from the footprint
   // Unknown cells take inflated costs too (costmap_2d's false lets them take only inscribed and
   // lethal): with no map most of the window is unknown, and planners need the gradient there.
   bool inflate_unknown = true;

@@ -13,15 +13,15 @@ namespace footpath_nav {
 namespace costmap {
 
 struct MovingObstacleConfig {
-  double cluster_cell = 0.1;     // m: points in 8-connected cells of this size are one cluster
-  int min_points = 4;            // fewer points: noise, not tracked
-  double max_radius = 0.6;       // m from the centre; larger clusters (walls, hedges) are static
-  double max_speed = 2.5;        // m/s: the association gate grows with it
-  double min_speed = 0.35;       // m/s: slower tracks are static (centres drift as views change)
-  double history = 1.0;          // s of centres the velocity is fitted over
-  double min_history = 0.4;      // s: a track younger than this has no velocity yet
-  double track_timeout = 0.6;    // s unseen before a track is dropped
-  double turn_memory = 30.0;     // s a place where a track turned back is remembered (pacing walkers)
+  double cluster_cell = 0.1;  // m: points in 8-connected cells of this size are one cluster
+  int min_points = 4;  // fewer points: noise, not tracked
+  double max_radius = 0.6;  // m from the centre; larger clusters (walls, hedges) are static
+  double max_speed = 2.5;  // m/s: the association gate grows with it
+  double min_speed = 0.35;  // m/s: slower tracks are static (centres drift as views change)
+  double history = 1.0;  // s of centres the velocity is fitted over
+  double min_history = 0.4;  // s: a track younger than this has no velocity yet
+  double track_timeout = 0.6;  // s unseen before a track is dropped
+  double turn_memory = 30.0;  // s a place where a track turned back is remembered (pacing walkers)
   // s a walker that stopped is still expected to set off back the way it came (then it is
   // static); one seen to stand longer before, twice that + 1 s.
   double first_stand = 6.0;
@@ -35,9 +35,9 @@ struct MovingObstacle {
   int id = 0;
   Eigen::Vector2f position = Eigen::Vector2f::Zero();  // centre now, global frame (cluster())
   Eigen::Vector2f velocity = Eigen::Vector2f::Zero();  // m/s, zero until min_history
-  float radius = 0.f;                                  // m about the centre, covering its points
+  float radius = 0.f;  // m about the centre, covering its points
   double last_seen = 0.0;
-  bool moving = false;                                 // speed >= min_speed over >= min_history
+  bool moving = false;  // speed >= min_speed over >= min_history
   // Where it turned back within turn_memory (at most two: a pacing walker's ends). Constant
   // velocity cannot foresee a pacer's turns; these let walker_motion.h predict them.
   std::vector<Eigen::Vector2f> turns;
@@ -78,15 +78,15 @@ class MovingObstacleTracker {
   struct Track {
     MovingObstacle state;
     std::vector<std::pair<double, Eigen::Vector2f>> history;
-    Eigen::Vector2f heading = Eigen::Vector2f::Zero();      // unit direction while last moving
-    float speed = 0.f;                                      // m/s, the top speed of this leg
-    double moving_stamp = -1e18;                            // when it last was
+    Eigen::Vector2f heading = Eigen::Vector2f::Zero();  // unit direction while last moving
+    float speed = 0.f;  // m/s, the top speed of this leg
+    double moving_stamp = -1e18;  // when it last was
     std::vector<std::pair<double, Eigen::Vector2f>> turns;  // (stamp, place) it turned back
-    int moving_fits = 0;                                    // 2 after a moving fit, less 1 each slow one
-    double leg_start = 0.0;                                 // when it set off on this leg
-    bool standing = false;                                  // stopped after walking
-    double stand = 0.0;                                     // s it stood the longest
-    double shortest_stand = -1.0;                           // s, of stands >= history; < 0: none yet
+    int moving_fits = 0;  // 2 after a moving fit, less 1 each slow one
+    double leg_start = 0.0;  // when it set off on this leg
+    bool standing = false;  // stopped after walking
+    double stand = 0.0;  // s it stood the longest
+    double shortest_stand = -1.0;  // s, of stands >= history; < 0: none yet
   };
   // For each part (a component's point indices), the part it is joined with (group ids): parts
   // of one thing seen past a nearer one, side by side, together no larger than a walker, facing

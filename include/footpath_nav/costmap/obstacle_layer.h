@@ -22,12 +22,12 @@ struct ObservationSourceConfig {
   std::string name;
   bool marking = true;
   bool clearing = false;
-  double obstacle_range = 2.5;   // m from the sensor; farther points do not mark
-  double raytrace_range = 3.0;   // m; clearing rays stop here
+  double obstacle_range = 2.5;  // m from the sensor; farther points do not mark
+  double raytrace_range = 3.0;  // m; clearing rays stop here
   double min_obstacle_height = 0.0;  // m in the global frame; points outside neither mark nor clear
   double max_obstacle_height = 2.0;
   bool clear_endpoints = false;  // extension: the cell a point lands on is cleared, not only the ray
-  double decay_time = 0.0;       // extension: s after which this source's marks expire; 0 = never
+  double decay_time = 0.0;  // extension: s after which this source's marks expire; 0 = never
   // Extension: `bit` is this source's own bit (1 << its index; 0 = marks not tracked), and
   // `clears` the bits of the sources whose marks this source's rays may clear (default: all, as
   // costmap_2d). A cell stays lethal while a mark its clearing ray may not clear remains.
@@ -38,8 +38,8 @@ struct ObservationSourceConfig {
 // One sensor reading in the global frame.
 struct Observation {
   Eigen::Vector3f origin = Eigen::Vector3f::Zero();  // the sensor
-  std::vector<Eigen::Vector3f> points;               // mark (and clear up to) these
-  std::vector<Eigen::Vector3f> clear_only;           // e.g. no-return rays with inf_is_valid: clear, never mark
+  std::vector<Eigen::Vector3f> points;  // mark (and clear up to) these
+  std::vector<Eigen::Vector3f> clear_only;  // e.g. no-return rays with inf_is_valid: clear, never mark
   const ObservationSourceConfig* source = nullptr;
 };
 
@@ -53,7 +53,7 @@ class ObstacleLayer {
   // Marks older than their source's decay_time become free.
   void decay(double now);
   void roll(double origin_x, double origin_y);  // rolling window: follow the robot
-  void clear();                                 // everything unknown again (the ~clear service)
+  void clear();  // everything unknown again (the ~clear service)
   // Clears every cell farther than `distance` from (x, y), as move_base's conservative reset.
   void clearBeyond(double x, double y, double distance);
   // Frees the cells within `radius` of (x, y) of the marks whose source bits are in `clears`
@@ -73,14 +73,14 @@ class ObstacleLayer {
                 std::uint32_t clears);
   void clearCell(std::size_t i, std::uint32_t clears);
 
-  CostmapGrid grid_;             // FREE_SPACE, LETHAL_OBSTACLE or NO_INFORMATION
-  std::vector<float> mark_time_; // per cell, when it was last marked
+  CostmapGrid grid_;  // FREE_SPACE, LETHAL_OBSTACLE or NO_INFORMATION
+  std::vector<float> mark_time_;  // per cell, when it was last marked
   std::vector<float> mark_decay_;  // per cell, the decay_time of the source that marked it
   std::vector<std::uint8_t> footpath_seen_;
   std::vector<std::uint32_t> marked_by_;  // per cell, the bits of the sources whose marks it holds
-  std::vector<unsigned> seen_;   // per cell, the pass that last raytraced to it (dedups rays)
+  std::vector<unsigned> seen_;  // per cell, the pass that last raytraced to it (dedups rays)
   unsigned pass_ = 0;
-  double time_base_ = 0.0;       // mark times are stored as float seconds since this
+  double time_base_ = 0.0;  // mark times are stored as float seconds since this
 };
 
 }  // namespace costmap

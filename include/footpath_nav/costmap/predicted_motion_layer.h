@@ -16,9 +16,9 @@ namespace costmap {
 
 struct PredictedMotionConfig {
   double prediction_time = 3.0;  // s ahead
-  double time_step = 0.1;        // s between swept discs (at 2.5 m/s: 0.25 m, under one disc)
-  double padding = 0.2;          // m added to each obstacle's radius
-  std::uint8_t cost = 200;       // of a swept cell (below inscribed, 253); never lowers a cell
+  double time_step = 0.1;  // s between swept discs (at 2.5 m/s: 0.25 m, under one disc)
+  double padding = 0.2;  // m added to each obstacle's radius
+  std::uint8_t cost = 200;  // of a swept cell (below inscribed, 253); never lowers a cell
 };
 
 // Raises the cells of `grid` (the inflated costmap) under the swept discs (walker_motion.h: straight

@@ -17,8 +17,8 @@ class GroundRayFill {
   // the cloud is decimated). ground_normal (unit, up) and ground_offset: the plane n . p = d in
   // the cloud's frame; the camera (the origin) must be above it. max_range: rays reaching the
   // ground farther than this (m, from the camera) give no point.
-  GroundRayFill(double fx, double fy, double cx, double cy, const Eigen::Vector3f& ground_normal,
-                float ground_offset, float max_range);
+  GroundRayFill(double fx, double fy, double cx, double cy, const Eigen::Vector3f& ground_normal, float ground_offset,
+                float max_range);
 
   // Intrinsics given for an image of info_width x info_height, used on a cloud grid of another
   // size (same field of view): K scaled per axis, pixel centres kept.

@@ -19,7 +19,7 @@ class MaskCloudSplitter {
     std::size_t obstacle = 0;
     std::size_t footpath = 0;
     std::size_t invalid = 0;  // NaN, inf or all-zero points (those filled included)
-    std::size_t filled = 0;   // background pixels without depth put on the ground (in obstacle)
+    std::size_t filled = 0;  // background pixels without depth put on the ground (in obstacle)
     std::size_t bridged = 0;  // background pixels taken for a seam in the footpath (in footpath)
   };
 

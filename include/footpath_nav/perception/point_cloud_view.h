@@ -10,10 +10,10 @@ namespace footpath_nav {
 
 struct PointCloudView {
   const std::uint8_t* data = nullptr;
-  std::uint32_t width = 0;       // points per row
-  std::uint32_t height = 0;      // rows; 1 for an unorganized cloud
+  std::uint32_t width = 0;  // points per row
+  std::uint32_t height = 0;  // rows; 1 for an unorganized cloud
   std::uint32_t point_step = 0;  // bytes from one point to the next in a row
-  std::uint32_t row_step = 0;    // bytes from one row to the next
+  std::uint32_t row_step = 0;  // bytes from one row to the next
   std::uint32_t x_offset = 0, y_offset = 0, z_offset = 0;  // byte offsets of float32 x, y, z
 
   std::size_t size() const { return std::size_t(width) * height; }

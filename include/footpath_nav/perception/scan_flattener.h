@@ -21,7 +21,7 @@ struct ScanConfig {
   double angle_increment = M_PI / 180.0;
   double range_min = 0.0;  // planar range sqrt(x^2 + y^2), as pointcloud_to_laserscan
   double range_max = std::numeric_limits<double>::max();
-  bool use_inf = true;       // no return = +inf (REP-117); else range_max + inf_epsilon
+  bool use_inf = true;  // no return = +inf (REP-117); else range_max + inf_epsilon
   double inf_epsilon = 1.0;
 };
 

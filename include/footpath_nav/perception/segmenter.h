@@ -18,8 +18,8 @@ struct SegmenterConfig {
   Normalisation normalisation;
   MaskRule rule;
   std::string backend = "default";  // default | opencv | cuda | openvino | vkcom | halide
-  std::string target = "cpu";       // cpu | opencl | opencl_fp16 | cuda | cuda_fp16 | myriad | vulkan
-  int threads = 0;                  // OpenCV threads (process-wide); 0 keeps OpenCV's default
+  std::string target = "cpu";  // cpu | opencl | opencl_fp16 | cuda | cuda_fp16 | myriad | vulkan
+  int threads = 0;  // OpenCV threads (process-wide); 0 keeps OpenCV's default
 };
 
 class Segmenter {

@@ -24,8 +24,7 @@ namespace footpath_nav {
 template <class First, class Second>
 class StampPairer {
  public:
-  explicit StampPairer(std::size_t queue_size, bool in_order = false)
-      : queue_size_(queue_size), in_order_(in_order) {
+  explicit StampPairer(std::size_t queue_size, bool in_order = false) : queue_size_(queue_size), in_order_(in_order) {
     if (queue_size == 0) throw std::invalid_argument("StampPairer: queue_size must be >= 1");
   }
 

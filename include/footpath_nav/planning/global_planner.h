@@ -20,13 +20,13 @@ struct Pose2 {
 using Path = std::vector<Pose2>;
 
 struct GlobalPlannerConfig {
-  bool allow_unknown = true;     // unknown (255) cells are traversable, as cells of `unknown_cost`
-  double unknown_cost = 20.0;    // the cell cost an unknown cell counts as (0..252): a step in it
-                                 // costs 2.2x a free step by default, so seen footpath wins; the way
-                                 // on beyond the window (goal outside) is priced so too
-  unsigned lethal_cost = 253;    // cells of this cost or more (inscribed, lethal) are impassable
-  double neutral_cost = 50.0;    // cost of a step into a free cell (navfn, global_planner)
-  double cost_factor = 3.0;      // a step into a cell of cost c costs neutral_cost + cost_factor * c
+  bool allow_unknown = true;  // unknown (255) cells are traversable, as cells of `unknown_cost`
+  double unknown_cost = 20.0;  // the cell cost an unknown cell counts as (0..252): a step in it
+                               // costs 2.2x a free step by default, so seen footpath wins; the way
+                               // on beyond the window (goal outside) is priced so too
+  unsigned lethal_cost = 253;  // cells of this cost or more (inscribed, lethal) are impassable
+  double neutral_cost = 50.0;  // cost of a step into a free cell (navfn, global_planner)
+  double cost_factor = 3.0;  // a step into a cell of cost c costs neutral_cost + cost_factor * c
   // m: goal outside, an end cell this near the start would stop the robot short of a goal it has
   // not reached (the local planner takes the path's end for the goal): the nearest cell instead
   double min_exit_distance = 0.5;
@@ -34,12 +34,12 @@ struct GlobalPlannerConfig {
 
 struct Plan {
   enum class Status {
-    kReachedGoal,       // the path ends at the goal
-    kGoalOutsideGrid,   // the goal is outside the window: the path ends where leaving towards it is cheapest
-    kGoalUnreachable,   // the goal is in the window but impassable or enclosed: at the reachable cell nearest it
+    kReachedGoal,  // the path ends at the goal
+    kGoalOutsideGrid,  // the goal is outside the window: the path ends where leaving towards it is cheapest
+    kGoalUnreachable,  // the goal is in the window but impassable or enclosed: at the reachable cell nearest it
     kStartInCollision,  // the start cell is inscribed or lethal (the robot touches an obstacle)
     kStartOutsideGrid,  // the start is not in the window
-    kNoPath,            // no reachable cell is nearer the goal than the start cell
+    kNoPath,  // no reachable cell is nearer the goal than the start cell
   };
   Status status = Status::kNoPath;
   // Start to end: the start pose itself, then cell centres (the goal pose itself when reached),
@@ -50,8 +50,7 @@ struct Plan {
 
   // True when the path leads somewhere, the goal or nearer it.
   bool usable() const {
-    return status == Status::kReachedGoal || status == Status::kGoalOutsideGrid ||
-           status == Status::kGoalUnreachable;
+    return status == Status::kReachedGoal || status == Status::kGoalOutsideGrid || status == Status::kGoalUnreachable;
   }
 };
 

@@ -26,27 +26,27 @@ struct Twist2 {
 struct MovingDisc {
   double x = 0.0, y = 0.0, vx = 0.0, vy = 0.0, radius = 0.25;
   std::vector<Eigen::Vector2d> turns;  // where it turned back before (costmap/walker_motion.h)
-  double wait = 0.0;                   // s it stands before setting off at (vx, vy)
-  double turn_wait = 0.0;              // s it stands at each of its turns (walker_motion.h)
+  double wait = 0.0;  // s it stands before setting off at (vx, vy)
+  double turn_wait = 0.0;  // s it stands at each of its turns (walker_motion.h)
 };
 
 // base_local_planner's parameter names. Limits after jackal_navigation's
 // base_local_planner_params.yaml, except where footpath following asks for less: no reversing
 // (the camera looks forward) and turns capped at 1 rad/s so the segmentation keeps up.
 struct TrajectoryRolloutConfig {
-  double max_vel_x = 0.5;                 // m/s (Jackal)
-  double min_vel_x = 0.0;                 // m/s; 0 = never reverse (Jackal: 0.1)
-  double max_vel_theta = 1.0;             // rad/s, either way (Jackal: 1.57)
+  double max_vel_x = 0.5;  // m/s (Jackal)
+  double min_vel_x = 0.0;  // m/s; 0 = never reverse (Jackal: 0.1)
+  double max_vel_theta = 1.0;  // rad/s, either way (Jackal: 1.57)
   double min_in_place_vel_theta = 0.314;  // rad/s: slower turns in place stall the skid-steer (Jackal)
-  double acc_lim_x = 10.0;                // m/s^2 (Jackal; its base controller ramps the rest)
-  double acc_lim_theta = 20.0;            // rad/s^2 (Jackal)
-  double sim_time = 1.5;                  // s simulated per sample: 0.75 m at full speed, well
-                                          // inside what the camera has seen (Jackal: 2.0)
-  double sim_granularity = 0.05;          // m between checked poses: one cell
-  double angular_sim_granularity = 0.1;   // rad between checked poses while turning
+  double acc_lim_x = 10.0;  // m/s^2 (Jackal; its base controller ramps the rest)
+  double acc_lim_theta = 20.0;  // rad/s^2 (Jackal)
+  double sim_time = 1.5;  // s simulated per sample: 0.75 m at full speed, well
+                          // inside what the camera has seen (Jackal: 2.0)
+  double sim_granularity = 0.05;  // m between checked poses: one cell
+  double angular_sim_granularity = 0.1;  // rad between checked poses while turning
   int vx_samples = 8;
   int vtheta_samples = 20;
-  double controller_frequency = 10.0;     // Hz: one period is the dynamic window's reach
+  double controller_frequency = 10.0;  // Hz: one period is the dynamic window's reach
   // cost = path_distance_bias * (m from the trajectory's end to the path)
   //      + goal_distance_bias * (m from its end to the local goal)
   //      + occdist_scale * (highest cell cost under the footprint along it)
@@ -63,23 +63,23 @@ struct TrajectoryRolloutConfig {
   // (for every sample it halved the room the walker biases make). Off within that distance of the
   // goal, as in dwa_local_planner. 0 disables.
   double forward_point_distance = 0.325;  // m (dwa_local_planner's default)
-  double xy_goal_tolerance = 0.25;        // m (Jackal)
-  double yaw_goal_tolerance = M_PI;       // rad; pi (the default) or more = any yaw
-  double rotate_to_path_angle = M_PI / 3; // turn in place while the path's heading is this far off
-  double heading_lookahead = 0.5;         // m from the robot to the path point whose bearing counts
-  bool unknown_is_lethal = false;         // false: unseen cells (255) do not block a trajectory
-                                          // (the window is unseen behind the camera)
+  double xy_goal_tolerance = 0.25;  // m (Jackal)
+  double yaw_goal_tolerance = M_PI;  // rad; pi (the default) or more = any yaw
+  double rotate_to_path_angle = M_PI / 3;  // turn in place while the path's heading is this far off
+  double heading_lookahead = 0.5;  // m from the robot to the path point whose bearing counts
+  bool unknown_is_lethal = false;  // false: unseen cells (255) do not block a trajectory
+                                   // (the window is unseen behind the camera)
   // Extension, for moving obstacles: each sample is held for dynamic_sim_time against where the
   // walkers will be; one passing nearer than walker_clearance to the footprint is dropped, and
   // standing still becomes a candidate (yielding), taken only when some sample was dropped or
   // marked down for a walker and it scores no worse. When every sample, standing still included,
   // would be walked into, the one keeping the most clearance is taken (evading): a blind walker
   // heading down the robot's lane walks into a robot that stops.
-  double dynamic_sim_time = 3.0;          // s
-  double walker_clearance = 0.3;          // m between the footprint and a walker's disc
+  double dynamic_sim_time = 3.0;  // s
+  double walker_clearance = 0.3;  // m between the footprint and a walker's disc
   // cost += walker_distance_bias * (m short of walker_comfort of the trajectory's clearance)
-  double walker_comfort = 0.8;            // m
-  double walker_distance_bias = 32.0;     // as path_distance_bias: a metre off the path per metre
+  double walker_comfort = 0.8;  // m
+  double walker_distance_bias = 32.0;  // as path_distance_bias: a metre off the path per metre
   // Following a walker: it may turn back at any moment, unforeseen (indoor_corridors': its first
   // turn came head-on at the robot following it, and at 0.5 m/s and 1 rad/s there was no time to
   // get out of its way). cost += walker_lane_bias * (m short of its lane's half width: walker
@@ -87,7 +87,7 @@ struct TrajectoryRolloutConfig {
   // walking away ahead, the robot's way (within 45 degrees), within walker_lane_range: the robot
   // follows out of its lane where there is room. 0 disables.
   double walker_lane_bias = 48.0;
-  double walker_lane_range = 5.0;         // m
+  double walker_lane_range = 5.0;  // m
   // Crossing behind a walker: one walking away across the robot's way (more than 45 degrees off
   // its heading), within walker_lane_range, with no turn known ahead of it, may turn back at any
   // moment (outdoor_shadows' pacer at its beat's unseen end walked into the robot crossing its
@@ -95,7 +95,7 @@ struct TrajectoryRolloutConfig {
   // robot waits clear of its lane until it could not be back that soon. Held for all of
   // dynamic_sim_time, the robot waited out 30 s of outdoor_materials' pacer, whose ends lie beyond
   // the tracker's reach (so each leg looked like one that might turn back). 0 disables.
-  double walker_turn_back_time = 1.5;     // s
+  double walker_turn_back_time = 1.5;  // s
   // Pacers (walkers seen to turn back, whose beat the robot must cross): a sample is held against
   // them for pacer_sim_time, and kept if either the robot stopping where it ends or it driving on
   // through stays walker_clearance clear that long. Stopping alone, over dynamic_sim_time, let
@@ -106,31 +106,32 @@ struct TrajectoryRolloutConfig {
   // going. This decides whether a sample may be driven, not its comfort (costed, the pacer 6 s
   // ahead drew the robot aside 4 m short of its lane, past indoor_glass's door leaf at 0.085 m).
   // 0: stopping only, over dynamic_sim_time, costed too (the rule before).
-  double pacer_sim_time = 6.0;            // s
+  double pacer_sim_time = 6.0;  // s
 };
 
 struct Command {
   enum class Status {
-    kFollowing,          // driving along the path
-    kYielding,           // standing still while a walker crosses ahead
-    kEvading,            // leaving a walker's way (every sample would meet it; this one least)
-    kRotatingToPath,     // turning in place towards the path's heading
-    kArcingToPath,       // the path far aside and no room to turn in place: arcing towards it
+    kFollowing,  // driving along the path
+    kYielding,  // standing still while a walker crosses ahead
+    kEvading,  // leaving a walker's way (every sample would meet it; this one least)
+    kRotatingToPath,  // turning in place towards the path's heading
+    kArcingToPath,  // the path far aside and no room to turn in place: arcing towards it
     kRotatingToGoalYaw,  // at the goal position, turning to the goal's yaw
-    kGoalReached,        // at the path's end (xy_goal_tolerance), the goal or as near it as the plan got: zero velocity
+    kGoalReached,  // at the path's end (xy_goal_tolerance), the goal or as near it as the plan got: zero velocity
     kNoValidTrajectory,  // every sample collides or leaves the costmap: the velocity is zero
-    kEmptyPath,          // nothing to follow: the velocity is zero
+    kEmptyPath,  // nothing to follow: the velocity is zero
   };
   Status status = Status::kEmptyPath;
   Twist2 velocity;
-  Path trajectory;     // the chosen trajectory's poses, from the current pose (for ~local_plan)
+  Path trajectory;  // the chosen trajectory's poses, from the current pose (for ~local_plan)
   double score = 0.0;  // its cost (lower is better); for turns in place, the heading error (rad) left
                        // at its end; 0 when stopped
   bool body_only = false;  // computePreferringPadding: the padding was broken, the body's footprint drove
 
-  bool moving() const { return status == Status::kFollowing || status == Status::kEvading || status == Status::kRotatingToPath ||
-                               status == Status::kArcingToPath ||
-                               status == Status::kRotatingToGoalYaw; }
+  bool moving() const {
+    return status == Status::kFollowing || status == Status::kEvading || status == Status::kRotatingToPath ||
+           status == Status::kArcingToPath || status == Status::kRotatingToGoalYaw;
+  }
 };
 
 const char* statusName(Command::Status status);
@@ -164,8 +165,7 @@ class TrajectoryRollout {
   // stop_after, standing there), the walkers moving on as walker_motion.h predicts; +inf with no
   // walkers.
   double walkerClearance(const costmap::Polygon& footprint, const Pose2& pose, const Twist2& velocity,
-                         const std::vector<MovingDisc>& walkers, bool stop_after = false,
-                         double horizon = -1.0) const;
+                         const std::vector<MovingDisc>& walkers, bool stop_after = false, double horizon = -1.0) const;
 
   // Within xy_goal_tolerance of the goal, and within yaw_goal_tolerance of its yaw.
   bool goalReached(const Pose2& pose, const Pose2& goal) const;

@@ -17,7 +17,8 @@ struct Identity {
 
 // As nh.param(name, value, fallback); the fallback converts to the value's type (0 for a double).
 template <class T>
-void readParam(const ros::NodeHandle& nh, const std::string& name, T& value, const typename Identity<T>::type& fallback) {
+void readParam(const ros::NodeHandle& nh, const std::string& name, T& value,
+               const typename Identity<T>::type& fallback) {
   nh.param(name, value, fallback);
   nh.setParam("defaults/" + name, fallback);
 }

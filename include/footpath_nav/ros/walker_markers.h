@@ -26,7 +26,7 @@ visualization_msgs::MarkerArray::Ptr encodeWalkers(const std::vector<std::pair<i
 
 struct DecodedWalkers {
   std::vector<planning::MovingDisc> walkers;
-  ros::Time stamp;            // of the arrows (the walkers' positions are at it)
+  ros::Time stamp;  // of the arrows (the walkers' positions are at it)
   std::string foreign_frame;  // a frame other than the one asked for, whose markers were ignored
 };
 
