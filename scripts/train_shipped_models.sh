@@ -2,7 +2,7 @@
 # Reproduces the shipped models/footpath_{outdoor,indoor}.onnx and every number of models/README.md:
 # the synthetic data sets, training, export (with its parity gate) and evaluation.
 #
-#   bash scripts/train_shipped_models.sh [datasets|real|recipes|indoor_levers|train|finetune|stage3|export|evaluate|sizes|all] [outdoor|indoor|both]
+#   bash scripts/train_shipped_models.sh [datasets|real|recipes|indoor_levers|indoor_real|train|finetune|stage3|export|evaluate|sizes|all] [outdoor|indoor|both]
 #
 # Work goes to $WORK (default output/shipped_models); models/ is written only by `export`.
 # Training is CPU-bound and long on 2 cores (about an hour per model): it runs at nice 10 with one
@@ -241,6 +241,26 @@ indoor_levers() {
   done | tee "$WORK/indoor_levers.txt"
 }
 
+# The indoor model with real ground: the shipped indoor model fine-tuned as indoor_levers' streets
+# run (synthetic corridors and glass + CamVid's road and pavement as floor, camera effects, the
+# viewpoint warp), longer and at a lower rate so that the synthetic sets keep their accuracy.
+indoor_real() {
+  nice -n 10 scripts/train_segmentation --init-from models/footpath_indoor.onnx --height "$H" --width "$W" \
+    --decoder-channels "$DECODER" --batch-size 8 --lr "${REAL_LR:-5e-4}" --warmup-steps 20 --dice-weight 1.0 \
+    --dice-per-image --seed 4 --threads "${REAL_THREADS:-2}" --steps "${REAL_STEPS:-600}" --camera-p 0.5 \
+    --viewpoint-p 0.5 --ckpt-every 50 --no-progress --resume auto \
+    --data "$D/indoor_train;split=train" --data "$D/indoor_glass_train;split=train" \
+    --data "$CAMVID;split=train;$CV_GROUND;horizon=0.45" --data "$CAMVID;split=val;$CV_GROUND;horizon=0.45" \
+    --output "$WORK/indoor_real" > "$WORK/indoor_real.train.out" 2>&1
+  scripts/export_onnx "$WORK/indoor_real/last.pt" --output "$WORK/indoor_real.onnx" --parity-data "$D/real_indoor" \
+    --parity-images 8 --report "$WORK/indoor_real.export.json"
+  for spec in "$D/real_indoor" "$D/indoor_test" "$D/indoor_scenarios_test"; do
+    local by=(); [ -f "$spec/sources.txt" ] && by=(--by-source)
+    echo "indoor_real $(basename "$spec"): $(scripts/evaluate_segmentation --model "$WORK/indoor_real.onnx" \
+      --data "$spec" "${by[@]}" --quiet | grep '^overall')"
+  done | tee "$WORK/indoor_real.txt"
+}
+
 # A short name for a spec's result files: the folder, and for CamVid its part.
 spec_name() {
   case $1 in
@@ -296,6 +316,7 @@ case $STAGE in
   real) real_sets;;
   recipes) recipes;;
   indoor_levers) indoor_levers;;
+  indoor_real) indoor_real;;
   all) datasets; train; finetune; stage3; export_models; evaluate;;
-  *) echo "usage: $0 [datasets|real|recipes|indoor_levers|train|finetune|stage3|export|evaluate|sizes|all] [outdoor|indoor|both]" >&2; exit 2;;
+  *) echo "usage: $0 [datasets|real|recipes|indoor_levers|indoor_real|train|finetune|stage3|export|evaluate|sizes|all] [outdoor|indoor|both]" >&2; exit 2;;
 esac
