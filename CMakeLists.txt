@@ -15,6 +15,9 @@ find_package(catkin REQUIRED COMPONENTS
 find_package(OpenCV REQUIRED COMPONENTS core imgproc dnn imgcodecs)
 find_package(Eigen3 REQUIRED)
 
+# The Python package src/footpath_nav (simulator and tools), before the generated cfg modules join it.
+catkin_python_setup()
+
 # Run-time parameters (rqt_reconfigure): the generated footpath_nav/*Config.h.
 generate_dynamic_reconfigure_options(cfg/CloudToScan.cfg cfg/Planner.cfg cfg/CostmapInflation.cfg)
 
@@ -79,28 +82,25 @@ foreach(node segmentation:Segmentation mask_to_cloud:MaskToCloud cloud_to_scan:C
   install(TARGETS ${name}_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endforeach()
 
-# Test-only nodelet (exported in test/test_nodelet_plugins.xml): proves zero-copy inside a manager.
-add_library(footpath_nav_test_nodelets test/nodelets/zero_copy_probe.cpp)
-target_link_libraries(footpath_nav_test_nodelets ${catkin_LIBRARIES})
-
-install(TARGETS footpath_nav_perception footpath_nav_costmap footpath_nav_planning footpath_nav_nodelets footpath_nav_test_nodelets
+install(TARGETS footpath_nav_perception footpath_nav_costmap footpath_nav_planning footpath_nav_nodelets
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-install(FILES test/test_nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/test)
-install(DIRECTORY launch config models DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY launch config models worlds DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}
+  REGEX "/models/test($|/)" EXCLUDE)
 
-# The simulator (Python, sim/ and worlds/ in the source tree, run in the .venv that
-# scripts/setup_python.sh makes there): the installed sim_node finds the tree through this file.
-catkin_install_python(PROGRAMS scripts/sim_node scripts/make_dataset scripts/sim_screenshots.py scripts/trial_runner
-  scripts/replay_monitor
+# The simulator and the tools (rosrun footpath_nav NAME); MuJoCo and the training libraries come
+# from the venv of scripts/setup_python.sh (src/footpath_nav/venv.py finds it).
+catkin_install_python(PROGRAMS scripts/sim_node scripts/make_dataset scripts/trial_runner scripts/replay_monitor
+  scripts/run_trial scripts/evaluate_navigation scripts/make_sim_bags
+  scripts/train_segmentation scripts/export_onnx scripts/evaluate_segmentation
+  scripts/extract_frames scripts/import_labels scripts/prelabel_frames
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/sim_source_dir "${PROJECT_SOURCE_DIR}")
-install(FILES ${CMAKE_CURRENT_BINARY_DIR}/sim_source_dir DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
-# Benchmarks (`make bench`): our cores against a straightforward PCL path in the same run.
+# Benchmarks (`make bench`): our cores against a straightforward PCL path in the same run. Not
+# installed: they read the source tree's models.
 find_package(PCL QUIET COMPONENTS common)
 find_package(pcl_conversions QUIET)
 if(PCL_FOUND AND pcl_conversions_FOUND)
@@ -110,16 +110,18 @@ if(PCL_FOUND AND pcl_conversions_FOUND)
                         ${catkin_LIBRARIES})
   target_compile_definitions(perception_bench PRIVATE
     FOOTPATH_NAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  install(TARGETS perception_bench RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endif()
 if(EXISTS ${PROJECT_SOURCE_DIR}/bench/costmap_bench.cpp)
   add_executable(costmap_bench bench/costmap_bench.cpp)
   target_link_libraries(costmap_bench footpath_nav_costmap)
-  install(TARGETS costmap_bench RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endif()
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
+
+  # A nodelet manager with the zero-copy probe built in (perception_chain.test); not installed.
+  add_executable(zero_copy_probe_manager test/nodelets/zero_copy_probe_manager.cpp)
+  target_link_libraries(zero_copy_probe_manager ${catkin_LIBRARIES})
   set(TEST_DATA_DEFS FOOTPATH_NAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
   catkin_add_gtest(test_segmentation_io test/unit/test_segmentation_io.cpp)
@@ -156,14 +158,7 @@ if(CATKIN_ENABLE_TESTING)
     test/unit/test_walker_markers.cpp)
   target_link_libraries(test_ros_adapters gtest_main footpath_nav_nodelets)
 
-  # rostest looks test nodes up in the package's lib folder.
-  catkin_install_python(PROGRAMS test/rostest/test_perception_chain.py test/rostest/test_lazy_subscription.py
-    test/rostest/test_bad_input.py test/rostest/test_costmap.py test/rostest/test_planner.py test/rostest/test_unload.py
-    test/rostest/test_footpath_nav_launch.py test/rostest/test_move_base_config.py
-    test/rostest/test_nav_bad_config.py test/rostest/test_sim_topics.py test/rostest/test_time_jump.py test/rostest/test_closed_loop.py
-    test/rostest/test_sim_bag_costmap.py test/rostest/test_shipped_models.py test/rostest/test_glass_door.py test/rostest/test_seam_bridge.py
-    test/rostest/test_replay.py test/rostest/fake_jackal.py test/rostest/test_param_defaults.py
-    test/rostest/test_cloud_to_scan_reconfigure.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+  # The test nodes (test/rostest/*.py) are found in the package's source folder: nothing is installed.
   add_rostest(test/rostest/perception_chain.test)
   add_rostest(test/rostest/perception_nodes.test)
   add_rostest(test/rostest/lazy_subscription.test)

@@ -4,6 +4,8 @@ SHELL := /bin/bash
 # A pyenv python3 may shadow Debian's; ROS 1 here is Debian's and needs /usr/bin/python3.
 export PATH := /usr/bin:$(PATH)
 export PYTHONDONTWRITEBYTECODE := 1
+# The venv of MuJoCo and the training libraries, for the installed tools too (src/footpath_nav/venv.py).
+export FOOTPATH_NAV_VENV ?= $(CURDIR)/.venv
 
 COLCON_BUILD_ARGS := --base-paths . --event-handlers console_direct+ \
   --cmake-args -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3
@@ -11,7 +13,7 @@ ROS_ENV := source install/setup.bash
 SCENE_BAG := rosbags/footpath_scene.bag
 DEMO_OUT ?= output/perception_demo
 
-.PHONY: setup sim-setup train-setup build lint testdata test demo demo-bag replay soak eval bench sim-bench seg-bench sim-screenshots models train-models clean
+.PHONY: setup sim-setup train-setup build lint check-install testdata test demo demo-bag replay soak eval bench sim-bench seg-bench sim-screenshots models train-models clean
 
 setup:
 	bash scripts/setup_system.sh
@@ -28,30 +30,35 @@ build: setup sim-setup
 	colcon build $(COLCON_BUILD_ARGS)
 
 # The procedural RealSense bag (a few MB, regenerated rather than committed).
-$(SCENE_BAG): scripts/make_test_bag.py scripts/footpath_scene.py
-	/usr/bin/python3 scripts/make_test_bag.py --output $@
+$(SCENE_BAG): scripts/make_test_bag.py src/footpath_nav/footpath_scene.py
+	.venv/bin/python scripts/make_test_bag.py --output $@
 
 # Short simulator bags (deterministic by seed, ~10 MB each, regenerated rather than committed).
 SIM_BAGS := rosbags/sim_outdoor_grass.bag rosbags/sim_indoor_glass.bag rosbags/sim_outdoor_materials_seam.bag
 MAKE_SIM_BAG := MUJOCO_GL=egl .venv/bin/python scripts/make_sim_bags --out rosbags --bags
-rosbags/sim_%.bag: scripts/make_sim_bags $(wildcard sim/*.py) worlds/%.yaml
+rosbags/sim_%.bag: scripts/make_sim_bags $(wildcard src/footpath_nav/sim/*.py) worlds/%.yaml
 	$(MAKE_SIM_BAG) $*
 # A second bag of outdoor_materials (its seam, seed 1): the pattern needs worlds/NAME.yaml.
-rosbags/sim_outdoor_materials_seam.bag: scripts/make_sim_bags $(wildcard sim/*.py) worlds/outdoor_materials.yaml
+rosbags/sim_outdoor_materials_seam.bag: scripts/make_sim_bags $(wildcard src/footpath_nav/sim/*.py) worlds/outdoor_materials.yaml
 	$(MAKE_SIM_BAG) outdoor_materials_seam
 
 testdata: setup sim-setup
 	$(MAKE) --no-print-directory $(SCENE_BAG) $(SIM_BAGS)
 
 # The tiny stand-in ONNX models in models/test are committed; this remakes them byte for byte.
-models: setup
-	/usr/bin/python3 scripts/make_test_models.py --output-dir models/test
+models: setup sim-setup
+	.venv/bin/python scripts/make_test_models.py --output-dir models/test
 
 # clang-format and flake8 (scripts/lint.sh); part of make test.
 lint: setup
 	bash scripts/lint.sh
 
+# The install space without the source tree (scripts/check_install.sh); part of make test.
+check-install: build
+	bash scripts/check_install.sh
+
 test: lint build testdata train-setup
+	bash scripts/check_install.sh
 	rm -rf build/footpath_nav/test_results
 	colcon test --base-paths . --event-handlers console_direct+ --return-code-on-test-failure
 	colcon test-result --verbose --test-result-base build/footpath_nav/test_results | tee build/test-summary.txt
@@ -96,11 +103,13 @@ EVAL_ARGS ?=
 eval: build
 	$(ROS_ENV) && scripts/evaluate_navigation --out output/eval $(EVAL_ARGS)
 
+# Benchmarks run from the build tree (not installed: they read the source tree's models).
+BENCH_BIN := build/footpath_nav/devel/lib/footpath_nav
 # The perception path (with the shipped U-Nets at their size), the costmap, and the U-Net's
 # size / decoder trade-off table against smp's default decoder at 256x320 (models/README.md).
 bench: build train-setup
-	$(ROS_ENV) && rosrun footpath_nav perception_bench
-	$(ROS_ENV) && rosrun footpath_nav costmap_bench
+	$(ROS_ENV) && $(BENCH_BIN)/perception_bench
+	$(BENCH_BIN)/costmap_bench
 	.venv/bin/python bench/segmentation_bench.py --sizes 256x320,192x256,160x224,128x160 --decoders "default;64,32,16,16,8"
 
 seg-bench: train-setup

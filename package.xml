@@ -12,6 +12,8 @@
   <license>BSD-3-Clause</license>
 
   <buildtool_depend>catkin</buildtool_depend>
+  <buildtool_depend>python3-setuptools</buildtool_depend>
+  <buildtool_depend>python3-catkin-pkg</buildtool_depend>
 
   <depend>roscpp</depend>
   <depend>nodelet</depend>
@@ -39,18 +41,27 @@
 
   <exec_depend>rosbag</exec_depend>
   <exec_depend>rviz</exec_depend>
+  <!-- The simulator and tools (src/footpath_nav); MuJoCo and segmentation_models_pytorch have no
+       rosdep key: requirements-sim.txt and requirements-train.txt pin them (make sim-setup). -->
+  <exec_depend>rospy</exec_depend>
+  <exec_depend>python3-rospkg</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-opencv</exec_depend>
+  <exec_depend>python3-yaml</exec_depend>
+  <exec_depend>tf2_msgs</exec_depend>
+  <exec_depend>rosgraph_msgs</exec_depend>
+  <exec_depend>actionlib_msgs</exec_depend>
 
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>
   <test_depend>gtest</test_depend>
-  <test_depend>rospy</test_depend>
+  <test_depend>clang-format</test_depend>
+  <test_depend>python3-flake8</test_depend>
+  <test_depend>python3-pytest</test_depend>
   <test_depend>pcl_ros</test_depend>
   <test_depend>pcl_conversions</test_depend>
 
   <export>
     <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
-    <nodelet plugin="${prefix}/test/test_nodelet_plugins.xml"/>
   </export>
 </package>

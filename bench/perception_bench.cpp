@@ -3,7 +3,7 @@
 // same mask -> cloud -> scan work in the same run, and checks that both paths agree before
 // reporting. Exits non-zero if they do not, so the ratio never compares different work.
 //
-// Scene (as scripts/footpath_scene.py, at any frame size): D435-like colour camera, HFOV 69.4 deg,
+// Scene (as src/footpath_nav/footpath_scene.py, at any frame size): D435-like colour camera, HFOV 69.4 deg,
 // 0.5 m above a ground plane, pitched down 20 deg; points in the optical frame, NaN above the
 // horizon or beyond 10 m. The mask marks the middle half of the columns as footpath, so about
 // half the valid points are obstacles.

@@ -23,7 +23,6 @@ import sys
 import tempfile
 import time
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "scripts"))
 
 import cv2  # noqa: E402
 import numpy as np  # noqa: E402
@@ -74,8 +73,8 @@ def main(argv=None):
 
     import torch
     torch.set_num_threads(1)
-    from segmentation_tools.model import DEFAULT_DECODER, build_model, parse_channels
-    from segmentation_tools.onnx_tools import export
+    from footpath_nav.segmentation_tools.model import DEFAULT_DECODER, build_model, parse_channels
+    from footpath_nav.segmentation_tools.onnx_tools import export
 
     configs = [(DEFAULT_DECODER, 256, 320)]
     for dec in args.decoders.split(";"):

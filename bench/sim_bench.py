@@ -8,15 +8,13 @@ import argparse
 import io
 import json
 import os
-import sys
 import time
 
-sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 os.environ.setdefault("MUJOCO_GL", "egl")
 
 import numpy as np  # noqa: E402
 
-from sim.core import Simulator  # noqa: E402
+from footpath_nav.sim.core import Simulator  # noqa: E402
 
 
 def serialize(msg):
@@ -32,7 +30,7 @@ def bench(world, w, h, frames, seconds):
     from tf2_msgs.msg import TFMessage
     from sensor_msgs.msg import Image
     import rospy
-    from sim.ros_node import registered_cloud, velodyne_cloud
+    from footpath_nav.sim.ros_node import registered_cloud, velodyne_cloud
     sim = Simulator(world, w, h)
     # warm up
     sim.camera_frame()

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
-"""Write a rosbag of the procedural footpath scene (see footpath_scene.py).
+"""Write a rosbag of the procedural footpath scene (see src/footpath_nav/footpath_scene.py).
 
-    /usr/bin/python3 scripts/make_test_bag.py --output rosbags/footpath_scene.bag \
+    .venv/bin/python scripts/make_test_bag.py --output rosbags/footpath_scene.bag \
         [--rate 5 --duration 3] [--compression bz2|lz4|none] [--preview-dir /tmp]
 
 No ROS master needed (rosbag.Bag).  Topics:
@@ -23,8 +23,7 @@ import time
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import footpath_scene as fs  # noqa: E402
+from footpath_nav import footpath_scene as fs  # noqa: E402
 
 START_TIME = 1000.0
 TOPIC_IMAGE = "/camera/color/image_raw"

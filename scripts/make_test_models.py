@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Build small, real ONNX test models that stand in for the footpath U-Net.
 
-    /usr/bin/python3 scripts/make_test_models.py --output-dir models/test [--height 256 --width 320]
+    .venv/bin/python scripts/make_test_models.py --output-dir models/test [--height 256 --width 320]
 
 Input  "input": float32 1x3xHxW, RGB normalised as (x/255 - mean)/std (ImageNet mean/std).
 Net:   Conv 1x1 (folds the de-normalisation, 6 signed channel differences
@@ -142,8 +142,7 @@ def verify(output_dir, height, width):
 
     scene = None
     try:
-        sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-        import footpath_scene as fs
+        from footpath_nav import footpath_scene as fs
         r = fs.render(0)
         srgb = cv2.resize(r["rgb"], (width, height), interpolation=cv2.INTER_AREA)
         slab = cv2.resize(r["label"], (width // 2, height // 2), interpolation=cv2.INTER_NEAREST)

@@ -26,9 +26,7 @@ import rosgraph
 import rospy
 from sensor_msgs.msg import Image, LaserScan, PointCloud2
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, HERE)
-import footpath_scene as scene  # noqa: E402
+from footpath_nav import footpath_scene as scene  # noqa: E402
 
 IMAGE = '/camera/color/image_raw'
 POINTS = '/camera/depth_registered/points'
@@ -188,7 +186,7 @@ def returns_of(scan):
 
 def sector_lines(scan):
     """The returns in three sectors (left, ahead, right) and the returns on the footpath itself, each
-    next to what the scene (scripts/footpath_scene.py) says they should be."""
+    next to what the scene (footpath_nav.footpath_scene) says they should be."""
     a = beam_angles(scan)
     r, ok = returns_of(scan)
     x, y = r * np.cos(a), r * np.sin(a)

@@ -4,19 +4,17 @@ NAME_camera.jpg (the robot's RealSense at the start, 424x240) and NAME_top.jpg (
 robot at the start). Usage: scripts/sim_screenshots.py [--out DIR] [--worlds a,b]"""
 import argparse
 import os
-import sys
 
 HERE = os.path.dirname(os.path.realpath(__file__))
 ROOT = os.path.dirname(HERE)
-sys.path.insert(0, ROOT)
 os.environ.setdefault("MUJOCO_GL", "egl")
 
 import cv2  # noqa: E402
 import numpy as np  # noqa: E402
 
-from sim import known_scenarios, load_world  # noqa: E402
-from sim.core import Simulator  # noqa: E402
-from sim.topdown import TopDownView  # noqa: E402
+from footpath_nav.sim import known_scenarios, load_world  # noqa: E402
+from footpath_nav.sim.core import Simulator  # noqa: E402
+from footpath_nav.sim.topdown import TopDownView  # noqa: E402
 
 
 def main():

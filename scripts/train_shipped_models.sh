@@ -9,6 +9,7 @@
 # torch thread per model so that both models train side by side; a GPU is used when present.
 set -eo pipefail
 cd "$(dirname "$0")/.."
+export PYTHONPATH="$PWD/src${PYTHONPATH:+:$PYTHONPATH}"  # the footpath_nav package of this tree
 STAGE=${1:-all}
 WHICH=${2:-both}
 WORK=${WORK:-output/shipped_models}

@@ -10,6 +10,7 @@
 # Writes to $WORK (default output/training_example); never to models/.
 set -eo pipefail
 cd "$(dirname "$0")/.."
+export PYTHONPATH="$PWD/src${PYTHONPATH:+:$PYTHONPATH}"  # the footpath_nav package of this tree
 STEPS=${1:-150}
 WORK=${WORK:-output/training_example}
 CAMVID=${CAMVID:-../shared/data/camvid}
@@ -48,8 +49,7 @@ scripts/import_labels --labelme "$WORK/frames/images" --out "$WORK/prelabels" --
 $PY - "$CAMVID" "$WORK/frames" <<'PY'
 import csv, json, os, sys
 import cv2
-sys.path.insert(0, "scripts")
-from segmentation_tools import labels as L
+from footpath_nav.segmentation_tools import labels as L
 camvid, frames = sys.argv[1], sys.argv[2]
 stems = sorted(l.split()[1] for l in open(os.path.join(camvid, "splits.txt")) if l.split()[1].startswith("0006R0"))
 rows = list(csv.DictReader(open(os.path.join(frames, "frames.csv"))))

@@ -49,4 +49,8 @@ PY
     echo "$name: pip install $* -r $requirements"
     .venv/bin/pip install -q --disable-pip-version-check "$@" -r "$requirements"
   fi
+  # The source tree's Python package (src/footpath_nav) on the venv's path, as `pip install -e` would.
+  local site
+  site=$(.venv/bin/python -c "import sysconfig; print(sysconfig.get_paths()['purelib'])")
+  echo "$(pwd)/src" > "$site/footpath_nav_source.pth"
 }

@@ -9,8 +9,10 @@ import pytest
 from script_module import load_script
 
 from conftest import ROOT
-from navigation_tools.tables import cell, least_glass_gap, least_pedestrian_gap, mean_sd, tables_markdown, write_csv
-from navigation_tools.trial import result_line
+from footpath_nav.navigation_tools.goal import relative_goal
+from footpath_nav.navigation_tools.tables import (cell, least_glass_gap, least_pedestrian_gap, mean_sd, tables_markdown,
+                                                  write_csv)
+from footpath_nav.navigation_tools.trial import result_line
 
 
 def trial(world="outdoor_grass", mode="fused", peds=False, seed=0, **kw):
@@ -84,16 +86,15 @@ def load_trial_runner():
 
 
 def test_goal_is_given_relative_to_the_start_pose():
-    tr = load_trial_runner()
     # Start at (2, 1) facing +y; the goal 3 m ahead of it in the world is (2, 4): 3 m forward in odom.
-    gx, gy = tr.relative_goal(dict(goal=[2.0, 4.0], x=2.0, y=1.0, yaw=math.pi / 2))
+    gx, gy = relative_goal(dict(goal=[2.0, 4.0], x=2.0, y=1.0, yaw=math.pi / 2))
     assert (gx, gy) == pytest.approx((3.0, 0.0))
-    gx, gy = tr.relative_goal(dict(goal=[1.0, 1.0], x=2.0, y=1.0, yaw=math.pi / 2))
+    gx, gy = relative_goal(dict(goal=[1.0, 1.0], x=2.0, y=1.0, yaw=math.pi / 2))
     assert (gx, gy) == pytest.approx((0.0, 1.0))  # 1 m to the robot's left
 
 
 def test_trajectory_plot_colours_the_off_footpath_part_red(tmp_path):
-    from navigation_tools.plot import OFF, ON, trajectory_plot
+    from footpath_nav.navigation_tools.plot import OFF, ON, trajectory_plot
     track = [[0.1 * i, 0.2 * i, 0.0, 0.0, i >= 20, []] for i in range(40)]  # 8 m along x, off after 4 m
     r = trial(track=track, success=False, unsafe_time=2.0)
     path = trajectory_plot(r, str(tmp_path / "t.png"))
@@ -127,7 +128,7 @@ def test_evaluate_navigation_runs_a_candidate_model_and_does_not_mix_results(tmp
     assert ev.main() == 0 and calls == [None]
     monkeypatch.setattr("sys.argv", base + ["--model", candidate])
     assert ev.main() == 0
-    from segmentation_tools.cvinfer import onnx_input_size
+    from footpath_nav.segmentation_tools.cvinfer import onnx_input_size
     assert calls[1] == (os.path.abspath(candidate),) + tuple(onnx_input_size(candidate))
     assert ev.main() == 0 and len(calls) == 2  # its own result is kept
     monkeypatch.setattr("sys.argv", base)

@@ -1,6 +1,5 @@
 """Shared helpers of the perception rostests: bag replay, output capture, rosout and master checks."""
 import os
-import sys
 import threading
 import time
 
@@ -12,7 +11,6 @@ from rosgraph_msgs.msg import Log
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 SOURCE_DIR = os.path.abspath(os.path.join(HERE, '..', '..'))
-sys.path.insert(0, os.path.join(SOURCE_DIR, 'scripts'))
 BAG = os.path.join(SOURCE_DIR, 'rosbags', 'footpath_scene.bag')
 
 

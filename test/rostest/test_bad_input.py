@@ -1,9 +1,7 @@
 #!/usr/bin/env python3
 """Bad input never takes the manager down: each kind gives one clear, throttled error that names
 the problem and the fix, the frame is dropped, and good frames afterwards still go through."""
-import os
 import struct
-import sys
 import unittest
 
 import rospy
@@ -12,7 +10,6 @@ from nodelet.srv import NodeletList
 from rosgraph_msgs.msg import Log
 from sensor_msgs.msg import Image, LaserScan, PointCloud2, PointField
 
-sys.path.insert(0, os.path.join(sys.argv[sys.argv.index('--source-dir') + 1], 'test', 'rostest'))
 import perception_test_tools as tools  # noqa: E402
 
 BAD_FRAMES = 5  # sent within a second: a throttled error shows once

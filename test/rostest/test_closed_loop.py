@@ -4,7 +4,6 @@ is sent relative to the start, as the paper's trials, and the simulator's ground
 fused (ours) must reach the goal with no unsafe time (never off the footpath) and no collision;
 lidar_only must accrue unsafe time (it cannot see where the footpath ends and cuts the bend)."""
 import json
-import os
 import sys
 import unittest
 
@@ -14,11 +13,9 @@ import rostest
 from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
 from std_msgs.msg import String
 
-MODE = sys.argv[sys.argv.index('--mode') + 1]
-sys.path.insert(0, os.path.join(sys.argv[sys.argv.index('--source-dir') + 1], 'test', 'helpers'))
-from script_module import load_script  # noqa: E402
+from footpath_nav.navigation_tools.goal import relative_goal  # the evaluation's own, tested in test_trial_tools
 
-relative_goal = load_script('trial_runner').relative_goal  # the evaluation's own, tested in test_trial_tools
+MODE = sys.argv[sys.argv.index('--mode') + 1]
 LIMIT = 150.0  # s of sim time: the route is 28 m, 0.5 m/s at most
 
 

@@ -3,7 +3,6 @@
 them, in fused mode a footpath edge seen only by the camera is lethal while in lidar_only mode it
 is not, empty camera rays clear, and bad input is reported without stopping the costmap."""
 import math
-import os
 import sys
 import unittest
 
@@ -17,7 +16,6 @@ from std_msgs.msg import Header
 from std_srvs.srv import Empty
 from visualization_msgs.msg import Marker, MarkerArray
 
-sys.path.insert(0, os.path.join(sys.argv[sys.argv.index('--source-dir') + 1], 'test', 'rostest'))
 import perception_test_tools as tools  # noqa: E402
 
 MODE = sys.argv[sys.argv.index('--mode') + 1]

@@ -2,8 +2,6 @@
 """footpath_nav.launch puts perception and navigation in one nodelet manager, and the chain works
 end to end: the replayed bag's lawn edges, seen only by the camera, become lethal costmap cells
 where the scene's geometry puts them."""
-import os
-import sys
 import unittest
 
 import numpy as np
@@ -12,9 +10,8 @@ import rostest
 from nav_msgs.msg import OccupancyGrid
 from nodelet.srv import NodeletList
 
-sys.path.insert(0, os.path.join(sys.argv[sys.argv.index('--source-dir') + 1], 'test', 'rostest'))
 import perception_test_tools as tools  # noqa: E402
-import footpath_scene as scene  # noqa: E402
+from footpath_nav import footpath_scene as scene  # noqa: E402
 
 MANAGER = '/footpath_nav_manager'
 NODELETS = {'/footpath/segmentation', '/footpath/mask_to_cloud', '/footpath/cloud_to_scan', '/costmap', '/planner'}

@@ -4,7 +4,6 @@ the corridor from its right wall to y = 0.15, the left half open) through the pe
 navigation nodelets. In odom (the bag starts at world (13.8, 0.1)) the leaf is the line x = 4.2,
 y from -1.45 to 0.05. fused: the camera's marks make it lethal, and the open half stays free for
 the robot to pass. lidar_only: the LiDAR shoots through the glass and nothing is marked there."""
-import os
 import sys
 import unittest
 
@@ -14,7 +13,6 @@ import rostest
 from nav_msgs.msg import OccupancyGrid
 from sensor_msgs.msg import LaserScan
 
-sys.path.insert(0, os.path.join(sys.argv[sys.argv.index('--source-dir') + 1], 'test', 'rostest'))
 import perception_test_tools as tools  # noqa: E402
 
 MODE = sys.argv[sys.argv.index('--mode') + 1]

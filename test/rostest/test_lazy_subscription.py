@@ -1,15 +1,12 @@
 #!/usr/bin/env python3
 """Each nodelet subscribes upstream (camera_info included) only while someone uses its output, so a robot that nobody
 watches spends no CPU on segmentation (seen from the master, as `rostopic info` would)."""
-import os
-import sys
 import unittest
 
 import rospy
 import rostest
 from sensor_msgs.msg import Image, LaserScan, PointCloud2
 
-sys.path.insert(0, os.path.join(sys.argv[sys.argv.index('--source-dir') + 1], 'test', 'rostest'))
 import perception_test_tools as tools  # noqa: E402
 
 IMAGE = '/camera/color/image_raw'

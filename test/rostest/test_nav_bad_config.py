@@ -1,8 +1,6 @@
 #!/usr/bin/env python3
 """Malformed footprints and params make the Costmap and Planner say what is wrong, by param name,
 and disable themselves; the manager and a good Costmap beside them keep running."""
-import os
-import sys
 import unittest
 
 import rospy
@@ -10,7 +8,6 @@ import rostest
 from nav_msgs.msg import OccupancyGrid
 from nodelet.srv import NodeletList
 
-sys.path.insert(0, os.path.join(sys.argv[sys.argv.index('--source-dir') + 1], 'test', 'rostest'))
 import perception_test_tools as tools  # noqa: E402
 
 EXPECTED = {

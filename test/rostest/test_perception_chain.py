@@ -3,7 +3,6 @@
 would: the scan marks the lawn edges of the footpath and the box where the scene geometry puts
 them, masks and scans keep the camera's stamps, and nothing inside the manager is copied."""
 import math
-import os
 import sys
 import unittest
 
@@ -14,9 +13,8 @@ from sensor_msgs.msg import Image, LaserScan, PointCloud2
 from std_msgs.msg import String
 
 # Installed into the package's lib folder for rostest; the helpers stay in the source tree.
-sys.path.insert(0, os.path.join(sys.argv[sys.argv.index('--source-dir') + 1], 'test', 'rostest'))
 import perception_test_tools as tools  # noqa: E402
-import footpath_scene as scene  # noqa: E402
+from footpath_nav import footpath_scene as scene  # noqa: E402
 
 CELL = 0.05  # a costmap cell: the tolerance the scan must meet
 NETWORK_OUTPUT_ROWS = 128  # the stand-in model's output: 1x2x128x160 for a 320x256 input

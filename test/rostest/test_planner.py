@@ -5,8 +5,6 @@ with a reason; stale sensor data stops the robot until it comes back; a robot st
 for a recovery drives on once free (the recovery's costmap reset once froze the manager); a blind
 walker crossing just ahead is let pass (the Costmap tracks it, the Planner yields or evades)."""
 import math
-import os
-import sys
 import unittest
 
 import actionlib
@@ -18,7 +16,6 @@ from geometry_msgs.msg import PoseStamped, Twist
 from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
 from std_msgs.msg import Bool, Float64MultiArray
 
-sys.path.insert(0, os.path.join(sys.argv[sys.argv.index('--source-dir') + 1], 'test', 'rostest'))
 import perception_test_tools as tools  # noqa: E402
 
 POLE = (1.5, 0.05, 0.08)  # x, y, radius in odom, on the way to every goal along +x

@@ -4,8 +4,6 @@ jumps back at each loop, and every loop (or every --group-seconds of wall time, 
 the segmentation drops most frames) must bring obstacle clouds, footpath scans and a costmap with
 both lawn edges of the 1.6 m path lethal."""
 import argparse
-import os
-import sys
 import threading
 import time
 import unittest
@@ -17,7 +15,6 @@ from nav_msgs.msg import OccupancyGrid
 from rosgraph_msgs.msg import Clock, Log
 from sensor_msgs.msg import LaserScan, PointCloud2
 
-sys.path.insert(0, os.path.join(sys.argv[sys.argv.index('--source-dir') + 1], 'test', 'rostest'))
 import perception_test_tools as tools  # noqa: E402
 
 ap = argparse.ArgumentParser()

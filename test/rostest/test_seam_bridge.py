@@ -5,8 +5,6 @@ through the perception and navigation nodelets. The outdoor model calls the seam
 and asphalt background in a band a few pixel rows high, broken where it calls parts of it
 footpath, and the camera drops depth at random pixels in it; the seam bridge must take it all
 for footpath, or a line of lethal cells lies across the path and the robot stands before it."""
-import os
-import sys
 import unittest
 
 import numpy as np
@@ -15,7 +13,6 @@ import rostest
 from nav_msgs.msg import OccupancyGrid, Odometry
 from sensor_msgs.msg import LaserScan
 
-sys.path.insert(0, os.path.join(sys.argv[sys.argv.index('--source-dir') + 1], 'test', 'rostest'))
 import perception_test_tools as tools  # noqa: E402
 
 START_X = 12.6            # world x of odom's origin (the bag's start, y 0, yaw 0)

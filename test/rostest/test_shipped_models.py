@@ -3,7 +3,6 @@
 nodelet on a simulator bag: both give masks of the camera image's size and header, and the mask
 of the model for the bag's environment agrees with the simulator's ground-truth mask on >= 97% of
 pixels (both environments, below), frame by frame matched by stamp."""
-import os
 import sys
 import time
 import unittest
@@ -13,7 +12,6 @@ import rospy
 import rostest
 from sensor_msgs.msg import Image
 
-sys.path.insert(0, os.path.join(sys.argv[sys.argv.index('--source-dir') + 1], 'test', 'rostest'))
 import perception_test_tools as tools  # noqa: E402
 
 ENV = sys.argv[sys.argv.index('--environment') + 1]

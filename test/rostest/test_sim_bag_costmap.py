@@ -2,8 +2,6 @@
 """rosbags/sim_outdoor_grass.bag (the simulator: the Jackal driving along a 1.6 m concrete path
 bordered by lawn, worlds/outdoor_grass.yaml) through the perception and navigation nodelets:
 cells along both lawn edges ahead are lethal, the path between them is not."""
-import os
-import sys
 import unittest
 
 import numpy as np
@@ -12,7 +10,6 @@ import rostest
 from nav_msgs.msg import OccupancyGrid
 from sensor_msgs.msg import LaserScan, PointCloud2
 
-sys.path.insert(0, os.path.join(sys.argv[sys.argv.index('--source-dir') + 1], 'test', 'rostest'))
 import perception_test_tools as tools  # noqa: E402
 
 HALF_WIDTH = 0.8  # worlds/outdoor_grass.yaml: the path is 1.6 m wide along y = 0 up to x = 12

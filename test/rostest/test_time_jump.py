@@ -3,8 +3,6 @@
 (as a looping bag does) and 6 s again. The costmap must go on publishing after the jump, with the
 wall lethal, and say once why it cleared."""
 import math
-import os
-import sys
 import time
 import unittest
 
@@ -17,7 +15,6 @@ from rosgraph_msgs.msg import Clock
 from rosgraph_msgs.msg import Log
 from sensor_msgs.msg import LaserScan
 
-sys.path.insert(0, os.path.join(sys.argv[sys.argv.index('--source-dir') + 1], 'test', 'rostest'))
 import perception_test_tools as tools  # noqa: E402
 
 START = 1000.0

@@ -74,8 +74,8 @@ def test_near_obstacle_views_of_furniture_and_panes(tmp_path):
         for sub in ("images", "masks"):
             assert (cv2.imread(str(tmp_path / "a" / sub / n)) == cv2.imread(str(tmp_path / "b" / sub / n))).all()
     md = load()
-    from sim.world import random_world
-    from sim.groundtruth import Route
+    from footpath_nav.sim.world import random_world
+    from footpath_nav.sim.groundtruth import Route
     w = random_world("indoor", 7, glass_doors=2, furniture=4)
     route = Route(w["route"])
     targets = md.obstacle_targets(w, route)

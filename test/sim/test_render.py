@@ -4,11 +4,11 @@ import mujoco
 import numpy as np
 import pytest
 
-from sim import load_world
-from sim.core import Simulator
-from sim.groundtruth import SurfaceMap, SurfaceRaster, points_in_polygon
-from sim.mjcf import triangulate
-from sim.world import _polygon_area, path_outline, random_world
+from footpath_nav.sim import load_world
+from footpath_nav.sim.core import Simulator
+from footpath_nav.sim.groundtruth import SurfaceMap, SurfaceRaster, points_in_polygon
+from footpath_nav.sim.mjcf import triangulate
+from footpath_nav.sim.world import _polygon_area, path_outline, random_world
 
 
 def _paths():

@@ -5,10 +5,10 @@ import mujoco
 import numpy as np
 import pytest
 
-from sim import WorldError, known_scenarios, load_world, parse_world
-from sim.core import LABEL_FOOTPATH, Simulator
-from sim.lidar import HDL32_ELEVATIONS_DEG
-from sim.robot import DiffDrive, EncoderOdometry
+from footpath_nav.sim import WorldError, known_scenarios, load_world, parse_world
+from footpath_nav.sim.core import LABEL_FOOTPATH, Simulator
+from footpath_nav.sim.lidar import HDL32_ELEVATIONS_DEG
+from footpath_nav.sim.robot import DiffDrive, EncoderOdometry
 
 SCENARIOS = ["outdoor_grass", "outdoor_garden", "outdoor_materials", "outdoor_shadows",
              "indoor_corridors", "indoor_corners", "indoor_glass"]
@@ -303,7 +303,7 @@ def test_no_assist_before_a_walker_coming():
     # An operator sees a walker coming: 2.5 m off and walking at the pose at 1 m/s it is not
     # within the clearance now but will be within 3 s, so that pose is not clear; the same walker
     # walking away leaves it clear.
-    from sim.core import Pedestrian
+    from footpath_nav.sim.core import Pedestrian
     sim = Simulator(load_world("outdoor_grass", pedestrians=False), camera=False, lidar=False)
     pose = (5.0, 0.0, 0.0)
     for toward, clear in ((True, False), (False, True)):
@@ -329,7 +329,7 @@ def test_no_assist_onto_a_table():
 def test_pedestrian_pauses_at_its_waypoints():
     # There and back between (0, 0) and (2, 0) at 1 m/s, standing 3 s at each end: at (2, 0)
     # from 2 s to 5 s, back at (0, 0) at 7 s, standing till 10 s; without a pause it walks on.
-    from sim.core import Pedestrian
+    from footpath_nav.sim.core import Pedestrian
     spec = dict(waypoints=[[0, 0], [2, 0]], speed=1.0, loop=False, delay=0.0)
     paced = Pedestrian(dict(spec, pause=3.0))
     for t, x in ((1.0, 1.0), (2.0, 2.0), (3.5, 2.0), (4.9, 2.0), (6.0, 1.0), (7.5, 0.0), (9.9, 0.0), (11.0, 1.0)):
@@ -383,7 +383,7 @@ def test_random_indoor_furniture_stands_on_a_wider_floor_with_a_rug():
     corridor (now a room 2.5-6 m wide) and a rug of another floor; pedestrians walking the route.
     A table's legs are background in the label and the floor between them footpath (what
     indoor_corners tests); without the options the world is the one old data sets were made from."""
-    from sim.world import random_world
+    from footpath_nav.sim.world import random_world
     seen_tables = 0
     for seed in range(4):
         plain = random_world("indoor", seed)
@@ -424,7 +424,7 @@ def test_random_indoor_furniture_stands_on_a_wider_floor_with_a_rug():
 def test_random_indoor_glass_doors_stand_across_the_corridor():
     """make_dataset --glass-doors: leaves part-way across the corridor that the camera sees and
     labels background; without them the world is the same as before (old data sets reproduce)."""
-    from sim.world import random_world
+    from footpath_nav.sim.world import random_world
     for seed in range(4):
         plain, doors = random_world("indoor", seed), random_world("indoor", seed, glass_doors=3)
         added = doors["obstacles"][len(plain["obstacles"]):]

@@ -2,14 +2,12 @@
 conftest.py and the tests; not named conftest so that it never clashes with test/sim's)."""
 
 import os
-import sys
 
 import cv2
 import numpy as np
 
 REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 SCRIPTS = os.path.join(REPO, "scripts")
-sys.path.insert(0, SCRIPTS)
 
 
 def scene(seed, w=96, h=72):

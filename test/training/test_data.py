@@ -7,9 +7,9 @@ import numpy as np
 import pytest
 
 from seg_fixtures import write_dataset
-from segmentation_tools import IGNORE
-from segmentation_tools import data as D
-from segmentation_tools import train as T
+from footpath_nav.segmentation_tools import IGNORE
+from footpath_nav.segmentation_tools import data as D
+from footpath_nav.segmentation_tools import train as T
 
 
 def test_scan_and_splits(tiny_dataset):

@@ -6,7 +6,7 @@ import cv2
 import numpy as np
 import pytest
 
-from segmentation_tools import extract_frames as X
+from footpath_nav.segmentation_tools import extract_frames as X
 
 rosbag = pytest.importorskip("rosbag")
 rospy = pytest.importorskip("rospy")

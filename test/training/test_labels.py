@@ -11,11 +11,11 @@ import numpy as np
 import pytest
 
 from seg_fixtures import REPO, scene
-from segmentation_tools import IGNORE
-from segmentation_tools import data as D
-from segmentation_tools import import_labels as IL
-from segmentation_tools import labels as L
-from segmentation_tools import prelabel as P
+from footpath_nav.segmentation_tools import IGNORE
+from footpath_nav.segmentation_tools import data as D
+from footpath_nav.segmentation_tools import import_labels as IL
+from footpath_nav.segmentation_tools import labels as L
+from footpath_nav.segmentation_tools import prelabel as P
 
 INDOOR_MAP = "ground=footpath,not ground=background"
 
@@ -204,7 +204,7 @@ def test_mask_polygon_round_trip(seed):
 
 def test_prelabel_round_trip_through_labelme(tmp_path):
     """The model's masks, written as LabelMe files and imported, give the model's masks back."""
-    from segmentation_tools.cvinfer import CvSegmenter, onnx_input_size
+    from footpath_nav.segmentation_tools.cvinfer import CvSegmenter, onnx_input_size
     model = os.path.join(REPO, "models", "test", "grey_vs_green.onnx")
     images = tmp_path / "frames" / "images"
     images.mkdir(parents=True)

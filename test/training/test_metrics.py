@@ -6,9 +6,9 @@ import cv2
 import numpy as np
 import pytest
 
-from segmentation_tools import IGNORE
-from segmentation_tools import evaluate as E
-from segmentation_tools.metrics import Accumulator, counts, scores
+from footpath_nav.segmentation_tools import IGNORE
+from footpath_nav.segmentation_tools import evaluate as E
+from footpath_nav.segmentation_tools.metrics import Accumulator, counts, scores
 
 # 4x4 target (1 footpath, 0 background, 255 ignore) and prediction; worked out by hand:
 #   target       pred

@@ -10,10 +10,10 @@ import pytest
 import torch
 
 from seg_fixtures import REPO
-from segmentation_tools import evaluate as E
-from segmentation_tools import export as X
-from segmentation_tools import train as T
-from segmentation_tools.model import load_checkpoint
+from footpath_nav.segmentation_tools import evaluate as E
+from footpath_nav.segmentation_tools import export as X
+from footpath_nav.segmentation_tools import train as T
+from footpath_nav.segmentation_tools.model import load_checkpoint
 
 SIZE = ["--height", "64", "--width", "96"]
 
@@ -148,7 +148,8 @@ def test_export_rejects_size_not_multiple_of_32(smoke, tmp_path, capsys):
 
 def test_export_at_other_size_and_cli_help(smoke, tmp_path):
     """The exported size may differ from the training size (the U-Net is fully convolutional);
-    and the three executables answer --help (through the .venv re-exec)."""
+    and the three executables answer --help from a shell with the package on PYTHONPATH (as
+    `source install/setup.bash` gives) and Debian's python3 first (through the .venv re-exec)."""
     data, out = smoke
     onnx_path = tmp_path / "m128.onnx"
     assert X.main([str(out / "last.pt"), "--output", str(onnx_path), "--parity-data", data,
@@ -157,7 +158,8 @@ def test_export_at_other_size_and_cli_help(smoke, tmp_path):
     assert not model.training
     for name in ("train_segmentation", "export_onnx", "evaluate_segmentation"):
         res = subprocess.run([os.path.join(REPO, "scripts", name), "--help"], capture_output=True, text=True,
-                             env=dict(os.environ, PATH="/usr/bin:" + os.environ.get("PATH", "")))
+                             env=dict(os.environ, PATH="/usr/bin:" + os.environ.get("PATH", ""),
+                                      PYTHONPATH=os.path.join(REPO, "src")))
         assert res.returncode == 0 and "usage: " + name in res.stdout, res.stderr
 
 
@@ -176,8 +178,8 @@ def test_init_from_an_exported_onnx(smoke, tmp_path, capsys):
     # the convs, and --init-from MODEL.onnx re-splits it on training images. Eval mode must give
     # the exported function back; train mode (batch statistics) must not throw it away, as loading
     # the folded weights with an identity BatchNorm would.
-    from segmentation_tools.onnx_tools import parity_check
-    from segmentation_tools.onnx_weights import load_onnx_weights
+    from footpath_nav.segmentation_tools.onnx_tools import parity_check
+    from footpath_nav.segmentation_tools.onnx_weights import load_onnx_weights
     data, out = smoke
     onnx_path = tmp_path / "m.onnx"
     assert X.main([str(out / "last.pt"), "--output", str(onnx_path), "--parity-data", data]) == 0

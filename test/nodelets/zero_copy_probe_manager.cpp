@@ -1,20 +1,20 @@
-// Test-only nodelets that prove zero-copy inside a manager.
+// A nodelet manager for the tests that proves zero-copy inside it (test/rostest/perception_chain.test).
 //
 // A message published as a boost::shared_ptr reaches a subscriber in the same process as that
 // very object. One published by value is serialized, and the receiving subscription builds a new
 // message with its factory. The probe subscribes with a factory that remembers what it built, so
-// a received message it built itself was copied. The probe subscribes every topic before anything
-// else in the manager does (the chain's nodelets subscribe lazily, after the probe asks for their
-// outputs), so its factory is the one the subscription uses.
+// a received message it built itself was copied. The probe subscribes every topic before the
+// manager offers its load services (the chain's nodelets subscribe lazily, after the probe asks for
+// their outputs), so its factory is the one the subscription uses.
 //
 // ByValueRelay republishes a topic by value: the negative control that shows the probe can fail.
+// Both live in this executable, not in a plugin, so that nothing test-only is installed or exported.
 #include <map>
 #include <mutex>
 #include <set>
 
-#include <nodelet/nodelet.h>
+#include <nodelet/loader.h>
 #include <ros/ros.h>
-#include <pluginlib/class_list_macros.hpp>
 #include <sensor_msgs/Image.h>
 #include <sensor_msgs/LaserScan.h>
 #include <sensor_msgs/PointCloud2.h>
@@ -23,10 +23,10 @@
 namespace footpath_nav {
 namespace test {
 
-class ZeroCopyProbeNodelet : public nodelet::Nodelet {
- private:
-  void onInit() override {
-    ros::NodeHandle& pnh = getPrivateNodeHandle();
+// Params ~image_topics, ~cloud_topics, ~scan_topics; reports on /zero_copy_probe/report.
+class ZeroCopyProbe {
+ public:
+  explicit ZeroCopyProbe(ros::NodeHandle pnh) {
     std::vector<std::string> images, clouds, scans;
     pnh.getParam("image_topics", images);
     pnh.getParam("cloud_topics", clouds);
@@ -35,13 +35,14 @@ class ZeroCopyProbeNodelet : public nodelet::Nodelet {
     for (const auto& t : images) watch<sensor_msgs::Image>(t);
     for (const auto& t : clouds) watch<sensor_msgs::PointCloud2>(t);
     for (const auto& t : scans) watch<sensor_msgs::LaserScan>(t);
-    report_pub_ = pnh.advertise<std_msgs::String>("report", 10, true);
-    timer_ = getNodeHandle().createWallTimer(ros::WallDuration(0.2), &ZeroCopyProbeNodelet::report, this);
+    report_pub_ = nh_.advertise<std_msgs::String>("/zero_copy_probe/report", 10, true);
+    timer_ = nh_.createWallTimer(ros::WallDuration(0.2), &ZeroCopyProbe::report, this);
   }
 
+ private:
   template <class M>
   void watch(const std::string& topic) {
-    const std::string resolved = getNodeHandle().resolveName(topic);
+    const std::string resolved = nh_.resolveName(topic);
     counts_[resolved];  // reported from the start, so the test knows the probe is subscribed
     boost::function<boost::shared_ptr<M>()> factory = [this]() {
       std::lock_guard<std::mutex> lock(mutex_);
@@ -61,7 +62,7 @@ class ZeroCopyProbeNodelet : public nodelet::Nodelet {
         };
     ros::SubscribeOptions options;
     options.initByFullCallbackType<const boost::shared_ptr<const M>&>(resolved, 10, callback, factory);
-    subs_.push_back(getNodeHandle().subscribe(options));
+    subs_.push_back(nh_.subscribe(options));
   }
 
   // One line per topic: "<topic> zero_copy=<n> serialized=<m>".
@@ -76,6 +77,7 @@ class ZeroCopyProbeNodelet : public nodelet::Nodelet {
     report_pub_.publish(out);
   }
 
+  ros::NodeHandle nh_;
   std::vector<ros::Subscriber> subs_;
   ros::Publisher report_pub_;
   ros::WallTimer timer_;
@@ -84,15 +86,21 @@ class ZeroCopyProbeNodelet : public nodelet::Nodelet {
   std::map<std::string, std::pair<unsigned, unsigned>> counts_;
 };
 
-class ByValueRelayNodelet : public nodelet::Nodelet {
- private:
-  void onInit() override {
-    ros::NodeHandle& nh = getNodeHandle();
-    pub_ = nh.advertise<sensor_msgs::Image>("relay_out", 10);
-    sub_ = nh.subscribe<sensor_msgs::Image>("relay_in", 10, [this](const sensor_msgs::ImageConstPtr& msg) {
+// Republishes ~relay_in on ~relay_out by value.
+class ByValueRelay {
+ public:
+  explicit ByValueRelay(ros::NodeHandle pnh) {
+    std::string in, out;
+    pnh.param<std::string>("relay_in", in, "relay_in");
+    pnh.param<std::string>("relay_out", out, "relay_out");
+    ros::NodeHandle nh;
+    pub_ = nh.advertise<sensor_msgs::Image>(out, 10);
+    sub_ = nh.subscribe<sensor_msgs::Image>(in, 10, [this](const sensor_msgs::ImageConstPtr& msg) {
       pub_.publish(*msg);  // by value: what the probe must catch
     });
   }
+
+ private:
   ros::Publisher pub_;
   ros::Subscriber sub_;
 };
@@ -100,5 +108,12 @@ class ByValueRelayNodelet : public nodelet::Nodelet {
 }  // namespace test
 }  // namespace footpath_nav
 
-PLUGINLIB_EXPORT_CLASS(footpath_nav::test::ZeroCopyProbeNodelet, nodelet::Nodelet)
-PLUGINLIB_EXPORT_CLASS(footpath_nav::test::ByValueRelayNodelet, nodelet::Nodelet)
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "perception_manager");
+  ros::NodeHandle pnh("~");
+  footpath_nav::test::ZeroCopyProbe probe(pnh);  // first: see above
+  footpath_nav::test::ByValueRelay relay(pnh);
+  nodelet::Loader manager(true);  // the load_nodelet / unload_nodelet / list services, as `nodelet manager`
+  ros::spin();
+  return 0;
+}

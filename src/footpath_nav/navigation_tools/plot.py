@@ -4,8 +4,8 @@ where its footprint was on the footpath and red where it was not."""
 import cv2
 import numpy as np
 
-from sim import load_world
-from sim.topdown import TopDownView
+from footpath_nav.sim import load_world
+from footpath_nav.sim.topdown import TopDownView
 
 # BGR; none of them a material colour, so the plot reads at a glance.
 ON, OFF, PED, ROUTE, GOAL = (255, 200, 0), (0, 0, 255), (255, 0, 200), (0, 220, 255), (0, 140, 255)

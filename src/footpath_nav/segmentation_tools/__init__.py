@@ -12,26 +12,9 @@ Modules:
 data, metrics and cvinfer need only numpy and cv2, so evaluation runs without torch.
 """
 
-import os
-import sys
-
 # Normalisation of the network input: RGB in [0, 1], then (v - mean) / std. Must match
 # config/segmentation.yaml (the C++ Segmenter's mean/std).
 MEAN = (0.485, 0.456, 0.406)
 STD = (0.229, 0.224, 0.225)
 FOOTPATH_CLASS = 1   # output channel 1 = footpath, 0 = background (launch default footpath_class:=1)
 IGNORE = 255         # target value of pixels left out of the loss and the metrics
-
-
-def reexec_in_venv(script_path):
-    """Run the calling script under the repository's .venv python (made by
-    scripts/setup_training.sh) when it exists and we are not already in it, so that
-    `scripts/train_segmentation ...` works from any shell, whatever python3 is first on PATH."""
-    repo = os.path.dirname(os.path.dirname(os.path.abspath(script_path)))
-    venv_python = os.path.join(repo, ".venv", "bin", "python")
-    if os.environ.get("FOOTPATH_NO_REEXEC") or not os.path.exists(venv_python):
-        return
-    if os.path.realpath(sys.prefix) == os.path.realpath(os.path.join(repo, ".venv")):
-        return
-    os.environ["FOOTPATH_NO_REEXEC"] = "1"
-    os.execv(venv_python, [venv_python, os.path.abspath(script_path)] + sys.argv[1:])

@@ -10,7 +10,23 @@ import random
 
 import yaml
 
-WORLDS_DIR = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "worlds")
+
+def _worlds_dir():
+    """worlds/ of the source tree this module sits in (src/footpath_nav/sim/), else the installed
+    share/footpath_nav/worlds; $FOOTPATH_NAV_WORLDS overrides both."""
+    if os.environ.get("FOOTPATH_NAV_WORLDS"):
+        return os.environ["FOOTPATH_NAV_WORLDS"]
+    source = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "worlds")
+    if os.path.isdir(source):
+        return os.path.normpath(source)
+    try:
+        import rospkg
+        return os.path.join(rospkg.RosPack().get_path("footpath_nav"), "worlds")
+    except Exception:  # noqa: BLE001 - no ROS environment: say where it was looked for
+        return os.path.normpath(source)
+
+
+WORLDS_DIR = _worlds_dir()
 
 # Material: rgb base colour, texture mark noise, footpath by default, LiDAR intensity (0-255).
 MATERIALS = {

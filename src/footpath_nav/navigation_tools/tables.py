@@ -14,8 +14,8 @@ COLUMNS = ("world", "mode", "pedestrians", "seed", "success", "goal_reached", "d
 def least_pedestrian_gap(trial):
     """The least distance (m) between the robot's footprint and a pedestrian's disc over a trial,
     from its ground-truth track (10 Hz); None without pedestrians. Under 0.1 m counts as a collision."""
-    from sim.groundtruth import footprint_gap
-    from sim.world import load_world
+    from footpath_nav.sim.groundtruth import footprint_gap
+    from footpath_nav.sim.world import load_world
     radii = [p["radius"] for p in load_world(trial["world"])["pedestrians"]]
     gaps = [footprint_gap(row[1], row[2], row[3], p[0], p[1]) - r
             for row in trial.get("track", []) for p, r in zip(row[5] or [], radii)]
@@ -26,8 +26,8 @@ def least_glass_gap(trial, step=0.01):
     """The least distance (m) between the robot's footprint and a glass pane (walls and doors of
     glass, their frames not counted) over a trial, from its ground-truth track; None in a world
     without glass. Under 0.1 m counts as a collision, as for pedestrians."""
-    from sim.groundtruth import footprint_gap
-    from sim.world import load_world
+    from footpath_nav.sim.groundtruth import footprint_gap
+    from footpath_nav.sim.world import load_world
     panes = [o for o in load_world(trial["world"])["obstacles"] if o["type"] == "glass"]
     track = trial.get("track", [])
     if not panes or not track:
