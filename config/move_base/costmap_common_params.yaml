@@ -3,11 +3,14 @@
 # Jackal: 0.508 x 0.430 m, as config/footprint.yaml.
 footprint: [[-0.254, -0.215], [-0.254, 0.215], [0.254, 0.215], [0.254, -0.215]]
 footprint_padding: 0.1
+# There is no map: unseen is not free. costmap_2d reads this key at the costmap's level, where it
+# makes the master grid start unknown; the obstacle layer inherits it.
+track_unknown_space: true
 
 # Named `obstacles`: move_base's default clear_costmap_recovery clears the layer of that name.
 obstacles:
   observation_sources: velodyne footpath_scan
-  track_unknown_space: true        # there is no map: unseen is not free
+  track_unknown_space: true        # as the costmap's (costmap_2d's default for the layer)
   combination_method: 1            # maximum
   velodyne:                        # HDL-32E (Jackal: mid/points)
     topic: /velodyne_points

@@ -54,6 +54,35 @@ class MoveBaseConfig(unittest.TestCase):
             self.assertTrue(self.p(src + 'clearing') and self.p(src + 'marking'))
             self.assertLess(self.p(src + 'min_obstacle_height'), 0.0, 'the scan lies at z = 0')
 
+    # costmap_2d's documented parameters (wiki.ros.org/costmap_2d, Costmap2DROS and the layers'
+    # pages), by where they are read: a key elsewhere is silently ignored by the real move_base.
+    COSTMAP_KEYS = {'global_frame', 'robot_base_frame', 'transform_tolerance', 'update_frequency',
+                    'publish_frequency', 'rolling_window', 'always_send_full_costmap', 'width', 'height',
+                    'resolution', 'origin_x', 'origin_y', 'track_unknown_space', 'footprint', 'footprint_padding',
+                    'robot_radius', 'plugins'}
+    OBSTACLE_LAYER_KEYS = {'enabled', 'observation_sources', 'track_unknown_space', 'combination_method',
+                           'max_obstacle_height', 'footprint_clearing_enabled', 'obstacle_range', 'raytrace_range'}
+    INFLATION_LAYER_KEYS = {'enabled', 'inflation_radius', 'cost_scaling_factor', 'inflate_unknown'}
+
+    def test_every_key_is_where_costmap_2d_reads_it(self):
+        for costmap in ('local_costmap', 'global_costmap'):
+            prefix = '/move_base/%s/' % costmap
+            keys = {k[len(prefix):] for k in self.params if k.startswith(prefix)}
+            top = {k for k in keys if '/' not in k}
+            self.assertEqual(top - self.COSTMAP_KEYS, set(), '%s: not costmap-level keys' % costmap)
+            obstacles = {k.split('/')[1] for k in keys if k.startswith('obstacles/')}
+            sources = set(self.p(prefix + 'obstacles/observation_sources').split())
+            self.assertEqual(obstacles - self.OBSTACLE_LAYER_KEYS - sources, set(), '%s obstacles/' % costmap)
+            inflation = {k.split('/')[1] for k in keys if k.startswith('inflation/')}
+            self.assertEqual(inflation - self.INFLATION_LAYER_KEYS, set(), '%s inflation/' % costmap)
+
+    def test_both_costmaps_start_unknown(self):
+        # Costmap2DROS reads track_unknown_space at its own level to start the master grid unknown;
+        # in the obstacle layer alone the master grid starts free (0 unknown cells, no map).
+        for costmap in ('local_costmap', 'global_costmap'):
+            self.assertIs(self.p('/move_base/%s/track_unknown_space' % costmap), True)
+            self.assertIs(self.params.get('/move_base/%s/obstacles/track_unknown_space' % costmap, True), True)
+
     def test_footprint_matches_footpath_nav(self):
         for costmap in ('local_costmap', 'global_costmap'):
             self.assertEqual(self.p('/move_base/%s/footprint' % costmap), self.footprint['footprint'])
