@@ -2,7 +2,7 @@
      Publishes /clock (use_sim_time is set), the camera and LiDAR topics, /odom and tf;
      takes /cmd_vel. Ground truth on /footpath_sim/ground_truth (JSON) and ~ground_truth_odom. -->
 <launch>
-  <arg name="world" default="outdoor_grass" doc="scenario name in worlds/ or a path to a world .yaml"/>
+  <arg name="world" default="outdoor_grass" doc="scenario name in worlds/, a path to a world .yaml, or random_outdoor_N / random_indoor_N (a generated world)"/>
   <arg name="pedestrians" default="true"/>
   <arg name="width" default="424" doc="camera width: 424 or 640"/>
   <arg name="height" default="240" doc="camera height: 240 or 480"/>

@@ -9,7 +9,7 @@
   <arg name="pedestrians" default="false"/>
   <arg name="seed" default="0"/>
   <arg name="randomize" default="false" doc="random textures and lighting by seed"/>
-  <arg name="environment" default="$(eval 'indoor' if arg('world').startswith('indoor') else 'outdoor')"
+  <arg name="environment" default="$(eval 'indoor' if arg('world').startswith(('indoor', 'random_indoor')) else 'outdoor')"
        doc="which shipped segmentation model"/>
   <arg name="model" default="$(find footpath_nav)/models/footpath_$(arg environment).onnx"/>
   <arg name="input_width" default="224"/>

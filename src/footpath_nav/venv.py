@@ -30,11 +30,13 @@ def reexec_in_venv(script_path, needs=None):
     if needs and all(importlib.util.find_spec(m) is not None for m in needs):
         return
     venv = find_venv(script_path)
-    if venv is None or os.environ.get(_GUARD):
+    script = os.path.realpath(script_path)
+    # The guard names the script, so that the tools this one starts (roslaunch's nodes) may re-run too.
+    if venv is None or os.environ.get(_GUARD) == script:
         return
     if os.path.realpath(sys.prefix) == os.path.realpath(venv):
         return
-    os.environ[_GUARD] = "1"
+    os.environ[_GUARD] = script
     python = os.path.join(venv, "bin", "python")
     os.execv(python, [python, os.path.abspath(script_path)] + sys.argv[1:])
 

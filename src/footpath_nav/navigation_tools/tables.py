@@ -60,15 +60,21 @@ def cell(results):
     return stat
 
 
+def world_kind(name):
+    """outdoor or indoor, from a scenario's name (indoor_glass) or a generated world's (random_indoor_7)."""
+    return "indoor" if name.startswith(("indoor", "random_indoor")) else "outdoor"
+
+
 def tables_markdown(results):
     """Markdown tables, one per kind present, rows = mode x pedestrians, as the paper's."""
     out = []
     for kind in ("outdoor", "indoor"):
-        rs = [r for r in results if r["world"].startswith(kind)]
+        rs = [r for r in results if world_kind(r["world"]) == kind]
         if not rs:
             continue
         worlds = sorted({r["world"] for r in rs})
-        out.append("### %s (%s)\n" % (kind.capitalize(), ", ".join(worlds)))
+        named = ", ".join(worlds) if len(worlds) <= 8 else "%d worlds: %s ... %s" % (len(worlds), worlds[0], worlds[-1])
+        out.append("### %s (%s)\n" % (kind.capitalize(), named))
         out.append("| mode | pedestrians | trials | success % | duration s | unsafe time s | collisions | assists |")
         out.append("|---|---|---|---|---|---|---|---|")
         for mode in MODES:

@@ -7,6 +7,7 @@ Errors are WorldError("file:line: problem").
 import math
 import os
 import random
+import re
 
 import yaml
 
@@ -255,7 +256,12 @@ def _polygon_area(poly):
 
 def load_world(scenario, worlds_dir=WORLDS_DIR, seed=None, pedestrians=True):
     """Scenario name or file -> validated world dict. seed randomises textures and lighting, the
-    start pose a little and the pedestrians' timing (randomize_appearance, randomize_trial)."""
+    start pose a little and the pedestrians' timing (randomize_appearance, randomize_trial).
+    random_KIND_SEED names a generated world instead (evaluation_world)."""
+    m = EVALUATION_WORLD.match(scenario)
+    if m:
+        w = evaluation_world(m.group(1), int(m.group(2)), pedestrians=pedestrians)
+        return randomize_trial(w, seed) if seed else w
     path = resolve(scenario, worlds_dir)
     with open(path) as f:
         text = f.read()
@@ -527,6 +533,41 @@ def _add_walkers(w, pts, width, count, rng):
             way.reverse()
         w["pedestrians"].append(dict(waypoints=way + way[-2::-1], speed=rng.uniform(0.8, 1.5), loop=True,
                                      delay=0.0, pause=0.0, radius=0.25))
+
+
+def _close_patch_joints(w):
+    """A path of per-segment patches has a notch of lawn outside each bend (the patches are
+    rectangles): fill it with a disc of the next patch's material, as one-piece paths have."""
+    patches = [s for s in w["surfaces"] if s.get("name") == "patch"]
+    for a, b in zip(patches[:-1], patches[1:]):
+        (p0, joint), width = a["path"]
+        discs = path_polygons([p0, joint, b["path"][0][1]], width)[2:]
+        w["surfaces"].append(dict(material=b["material"], polygons=discs, path=None, footpath=True, name="joint"))
+
+
+# random_outdoor_900, random_indoor_901: worlds made from their seed (evaluation_world).
+EVALUATION_WORLD = re.compile(r"^random_(outdoor|indoor)_(\d+)$")
+
+
+def evaluation_world(kind, seed, pedestrians=True):
+    """A random world to evaluate navigation in places nobody tuned it on: random_world's layout
+    (bends, widths, materials, walls and glass indoors, trees, plants and boxes beside outdoor paths)
+    and, drawn from the seed, 0-1 glass doors and 0-6 pieces of furniture indoors and, with
+    pedestrians, 1-2 walkers along the path; extras that close the way are dropped (passability).
+    The segmentation's training worlds use seeds from
+    100003 up (make_dataset: --seed S gives S * 100003 + i), so small seeds are unseen places."""
+    from .passability import passable  # cv2: only here
+    rng = random.Random(seed * 104729 + 17)
+    doors = rng.choice([0, 1]) if kind == "indoor" else 0
+    furniture = rng.choice([0, 0, 3, 6]) if kind == "indoor" else 0
+    walkers = rng.choice([1, 2]) if pedestrians else 0
+    # Fewer extras until the robot fits through (a door or a table may close a narrow corridor).
+    for doors_, furniture_ in ((doors, furniture), (0, furniture), (0, furniture // 2), (0, 0)):
+        w = random_world(kind, seed, glass_doors=doors_, furniture=furniture_, walkers=walkers)
+        _close_patch_joints(w)
+        if passable(w):
+            return w
+    raise WorldError(f"random_{kind}_{seed}: no passable layout (the robot does not fit along the path)")
 
 
 def random_world(kind, seed, glass_doors=0, furniture=0, walkers=0):
