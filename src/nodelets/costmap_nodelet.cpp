@@ -540,6 +540,9 @@ class CostmapNodelet : public nodelet::Nodelet {
   double transform_tolerance_ = 0.3, inscribed_radius_ = 0.2, reset_distance_ = 3.0;
   bool rolling_ = true, origin_set_ = false;
   Polygon footprint_;
+  // Before sources_: their tf message filters unregister from the buffer when destroyed.
+  std::shared_ptr<tf2_ros::Buffer> tf_;
+  std::shared_ptr<TfListener> listener_;
   std::vector<std::unique_ptr<Source>> sources_;
   std::unique_ptr<ObstacleLayer> layer_;
   std::unique_ptr<InflationLayer> inflation_;
@@ -550,8 +553,6 @@ class CostmapNodelet : public nodelet::Nodelet {
   CostmapGrid walls_;  // the tracking sources' marks: what walkers cannot walk through
   PredictedMotionConfig prediction_;
   CostmapGrid master_;
-  std::shared_ptr<tf2_ros::Buffer> tf_;
-  std::shared_ptr<TfListener> listener_;
   WallThrottle jump_log_;
   ros::Publisher costmap_pub_, footprint_pub_, status_pub_, moving_pub_;
   ros::ServiceServer clear_srv_, reset_srv_;
