@@ -65,3 +65,12 @@ def test_tables_group_generated_worlds_by_kind():
     md = tables_markdown(rs)
     assert "### Indoor (10 worlds: random_indoor_0 ... random_indoor_9)" in md
     assert "| fused | no | 10 | 100.0 |" in md
+
+
+def test_the_goal_lies_on_the_path_before_its_end():
+    # On the path's end edge the footprint has no room on the footpath within the goal tolerance.
+    for s in range(900, 910):
+        w = load_world("random_outdoor_%d" % s, pedestrians=False)
+        end = random_world("outdoor", s)["route"][-1]
+        assert 1.9 < ((w["goal"][0] - end[0]) ** 2 + (w["goal"][1] - end[1]) ** 2) ** 0.5 < 2.1
+        assert w["route"][-1] == w["goal"] and w["goal_relative"] == w["goal"]

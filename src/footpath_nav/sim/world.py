@@ -545,6 +545,18 @@ def _close_patch_joints(w):
         w["surfaces"].append(dict(material=b["material"], polygons=discs, path=None, footpath=True, name="joint"))
 
 
+def _goal_before_the_end(w, back=2.0):
+    """The goal `back` m before the path's end, as the scenarios have path beyond their goals: on
+    the end edge itself the footprint has no room on the footpath within the goal tolerance, and
+    the robot stops short (2026-12-22: random_outdoor_900 and _902 stood 1-2.6 m before it)."""
+    (x0, y0), (x1, y1) = w["route"][-2], w["route"][-1]
+    k = max(0.0, math.dist((x0, y0), (x1, y1)) - back) / math.dist((x0, y0), (x1, y1))
+    g = (x0 + k * (x1 - x0), y0 + k * (y1 - y0))
+    w["route"] = w["route"][:-1] + [g]
+    w["goal"] = g
+    w["goal_relative"] = g  # the start is the origin, facing +x
+
+
 # random_outdoor_900, random_indoor_901: worlds made from their seed (evaluation_world).
 EVALUATION_WORLD = re.compile(r"^random_(outdoor|indoor)_(\d+)$")
 
@@ -565,6 +577,7 @@ def evaluation_world(kind, seed, pedestrians=True):
     for doors_, furniture_ in ((doors, furniture), (0, furniture), (0, furniture // 2), (0, 0)):
         w = random_world(kind, seed, glass_doors=doors_, furniture=furniture_, walkers=walkers)
         _close_patch_joints(w)
+        _goal_before_the_end(w)
         if passable(w):
             return w
     raise WorldError(f"random_{kind}_{seed}: no passable layout (the robot does not fit along the path)")
