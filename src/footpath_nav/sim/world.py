@@ -548,7 +548,7 @@ def _close_patch_joints(w):
 def _goal_before_the_end(w, back=2.0):
     """The goal `back` m before the path's end, as the scenarios have path beyond their goals: on
     the end edge itself the footprint has no room on the footpath within the goal tolerance, and
-    the robot stops short (2026-12-22: random_outdoor_900 and _902 stood 1-2.6 m before it)."""
+    the robot stops short of it (random_outdoor_900 and _902 did, docs/results.md)."""
     (x0, y0), (x1, y1) = w["route"][-2], w["route"][-1]
     k = max(0.0, math.dist((x0, y0), (x1, y1)) - back) / math.dist((x0, y0), (x1, y1))
     g = (x0 + k * (x1 - x0), y0 + k * (y1 - y0))
