@@ -43,7 +43,7 @@ target_link_libraries(footpath_nav_perception ${OpenCV_LIBS})
 add_library(footpath_nav_costmap
   src/costmap/costmap_grid.cpp
   src/costmap/footprint.cpp
-  src/costmap/obstacle_layer.cpp
+  src/costmap/obstacle_layer.cpp src/costmap/layered_costmap.cpp
   src/costmap/inflation_layer.cpp src/costmap/footpath_prior.cpp
   src/costmap/moving_obstacle_tracker.cpp src/costmap/predicted_motion_layer.cpp src/costmap/walker_motion.cpp)
 target_link_libraries(footpath_nav_costmap ${OpenCV_LIBS})
@@ -146,7 +146,7 @@ if(CATKIN_ENABLE_TESTING)
 
   catkin_add_gtest(test_costmap test/unit/test_costmap_grid.cpp test/unit/test_footprint.cpp
     test/unit/test_obstacle_layer.cpp test/unit/test_inflation_layer.cpp test/unit/test_footpath_prior.cpp
-    test/unit/test_moving_obstacles.cpp)
+    test/unit/test_moving_obstacles.cpp test/unit/test_layered_costmap.cpp)
   target_link_libraries(test_costmap gtest_main footpath_nav_costmap)
 
   catkin_add_gtest(test_planning test/unit/test_global_planner.cpp test/unit/test_trajectory_rollout.cpp

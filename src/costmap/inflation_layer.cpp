@@ -10,10 +10,13 @@
 namespace footpath_nav {
 namespace costmap {
 
-InflationLayer::InflationLayer(const InflationConfig& c) : config_(c) {
+InflationLayer::InflationLayer(const InflationConfig& c) { configure(c); }
+
+void InflationLayer::configure(const InflationConfig& c) {
   if (!(c.inflation_radius >= 0.0)) throw std::invalid_argument("inflation_radius must be >= 0");
   if (!(c.cost_scaling_factor >= 0.0)) throw std::invalid_argument("cost_scaling_factor must be >= 0");
   if (!(c.inscribed_radius >= 0.0)) throw std::invalid_argument("the footprint's inscribed radius must be >= 0");
+  config_ = c;
 }
 
 std::uint8_t InflationLayer::costAt(double d) const {
@@ -26,10 +29,16 @@ std::uint8_t InflationLayer::costAt(double d) const {
 
 void InflationLayer::apply(const CostmapGrid& obstacles, CostmapGrid& master) const {
   master = obstacles;
-  const int w = int(obstacles.sizeX()), h = int(obstacles.sizeY());
+  inflate(master);
+}
+
+void InflationLayer::updateCosts(const UpdateContext&, CostmapGrid& master) { inflate(master); }
+
+void InflationLayer::inflate(CostmapGrid& master) const {
+  const int w = int(master.sizeX()), h = int(master.sizeY());
   // Exact Euclidean distance (in cells) from every cell to the nearest lethal one.
   cv::Mat free(h, w, CV_8UC1);
-  const auto& in = obstacles.cells();
+  const auto& in = master.cells();  // all read here, before the costs below are written
   bool any = false;
   for (int i = 0; i < w * h; ++i) {
     free.data[i] = in[i] == LETHAL_OBSTACLE ? 0 : 255;
@@ -41,7 +50,7 @@ void InflationLayer::apply(const CostmapGrid& obstacles, CostmapGrid& master) co
 
   // Cost by distance, looked up per cell: distances on a grid take few distinct values.
   auto& out = master.cells();
-  const double res = obstacles.resolution();
+  const double res = master.resolution();
   const float* d = dist.ptr<float>();
   for (int i = 0; i < w * h; ++i) {
     if (out[i] == LETHAL_OBSTACLE || d[i] * res > config_.inflation_radius) continue;

@@ -126,6 +126,12 @@ void ObstacleLayer::decay(double now) {
       cells[i] = FREE_SPACE, marked_by_[i] = 0;
 }
 
+void ObstacleLayer::updateCosts(const UpdateContext& context, CostmapGrid& master) {
+  update(context.observations, context.now);
+  decay(context.now);
+  updateWithMax(grid_, master);
+}
+
 void ObstacleLayer::roll(double origin_x, double origin_y) {
   const int dx = int(std::lround((origin_x - grid_.originX()) / grid_.resolution()));
   const int dy = int(std::lround((origin_y - grid_.originY()) / grid_.resolution()));
@@ -137,7 +143,7 @@ void ObstacleLayer::roll(double origin_x, double origin_y) {
   rollCells(footpath_seen_, int(grid_.sizeX()), int(grid_.sizeY()), dx, dy, std::uint8_t(0));
 }
 
-void ObstacleLayer::clear() {
+void ObstacleLayer::reset() {
   grid_.reset();
   std::fill(marked_by_.begin(), marked_by_.end(), 0u);
   std::fill(footpath_seen_.begin(), footpath_seen_.end(), std::uint8_t(0));
@@ -154,7 +160,7 @@ void ObstacleLayer::clearDisc(double x, double y, double radius, std::uint32_t c
   grid_.forEachCellInDisc(x, y, radius, false, [&](std::size_t i) { clearCell(i, clears); });
 }
 
-void ObstacleLayer::clearBeyond(double x, double y, double distance) {
+void ObstacleLayer::resetBeyond(double x, double y, double distance) {
   for (unsigned my = 0; my < grid_.sizeY(); ++my)
     for (unsigned mx = 0; mx < grid_.sizeX(); ++mx) {
       double wx, wy;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "footpath_nav/costmap/cost_values.h"
 #include "footpath_nav/costmap/walker_motion.h"
@@ -37,6 +38,63 @@ std::size_t markPredictedMotion(const std::vector<MovingObstacle>& obstacles, co
     }
   }
   return marked;
+}
+
+PredictedMotionLayer::PredictedMotionLayer(const MovingObstacleConfig& tracking,
+                                           const PredictedMotionConfig& prediction,
+                                           std::shared_ptr<ObstacleLayer> obstacles, std::uint32_t tracking_bits)
+    : tracker_(tracking),
+      prediction_(prediction),
+      obstacles_(std::move(obstacles)),
+      tracking_bits_(tracking_bits),
+      tracked_stamp_(32, -1.0) {
+  if (!(prediction.prediction_time >= 0.0) || !(prediction.time_step > 0.0) || !(prediction.padding >= 0.0))
+    throw std::invalid_argument("need prediction_time >= 0, prediction_step > 0, padding >= 0");
+  if (prediction.cost < 1 || prediction.cost >= INSCRIBED_INFLATED_OBSTACLE)
+    throw std::invalid_argument("cost must be in 1..252 (below inscribed)");
+  if (!obstacles_) throw std::invalid_argument("PredictedMotionLayer needs the obstacle layer");
+  if (tracking_bits_ == 0) throw std::invalid_argument("PredictedMotionLayer needs a tracking source");
+}
+
+void PredictedMotionLayer::updateCosts(const UpdateContext& context, CostmapGrid& master) {
+  // The newest reading of each tracking source, once.
+  std::vector<const Observation*> newest(32, nullptr);
+  for (const auto& o : context.observations) {
+    if (!o.source || !(o.source->bit & tracking_bits_)) continue;
+    const int k = __builtin_ctz(o.source->bit);
+    if (!newest[k] || o.stamp >= newest[k]->stamp) newest[k] = &o;
+  }
+  for (int k = 0; k < 32; ++k)
+    if (newest[k] && newest[k]->stamp > tracked_stamp_[k]) {
+      tracked_stamp_[k] = newest[k]->stamp;
+      track(*newest[k]);
+    }
+  walls_ = obstacles_->marksOf(tracking_bits_);
+  markPredictedMotion(tracker_.moving(), prediction_, context.now, context.robot_x, context.robot_y,
+                      context.robot_radius, walls_, master);
+}
+
+void PredictedMotionLayer::track(const Observation& reading) {
+  const auto& source = *reading.source;
+  std::vector<Eigen::Vector2f> points;
+  points.reserve(reading.points.size());
+  for (const auto& p : reading.points)
+    if (p.z() >= source.min_obstacle_height && p.z() <= source.max_obstacle_height) points.push_back(p.head<2>());
+  tracker_.update(points, reading.stamp, reading.origin.head<2>(), source.obstacle_range);
+  // A walker's marks stay behind it where no ray crosses them (a LiDAR's rays end on what they
+  // hit; ground returns are outside the height band): a trail across the robot's way. Free the
+  // source's marks along the last second of each walker's way, clear of where it is now.
+  for (const auto& o : tracker_.moving()) {
+    const float speed = o.velocity.norm();
+    for (double back = (o.radius + 0.15) / speed; back <= 1.0; back += 0.1)
+      obstacles_->clearDisc(o.position.x() - o.velocity.x() * back, o.position.y() - o.velocity.y() * back,
+                            o.radius + 0.05, source.bit);
+  }
+}
+
+void PredictedMotionLayer::reset() {
+  tracker_.clear();
+  std::fill(tracked_stamp_.begin(), tracked_stamp_.end(), -1.0);
 }
 
 }  // namespace costmap

@@ -26,6 +26,7 @@
 #include "footpath_nav/costmap/footprint.h"
 #include "footpath_nav/CostmapInflationConfig.h"
 #include "footpath_nav/costmap/inflation_layer.h"
+#include "footpath_nav/costmap/layered_costmap.h"
 #include "footpath_nav/costmap/moving_obstacle_tracker.h"
 #include "footpath_nav/costmap/obstacle_layer.h"
 #include "footpath_nav/costmap/predicted_motion_layer.h"
@@ -66,7 +67,6 @@ class CostmapNodelet : public nodelet::Nodelet {
     std::string cleared_by;  // names of the sources whose rays may clear this one's marks; "" = all
     bool inf_is_valid = false;
     bool track_motion = false;  // extension: its points feed the moving-obstacle tracker
-    double tracked_stamp = -1.0;  // of its last reading tracked
     double persistence = 0.0;
     double expected_update_rate = 0.0;  // s between readings at most (costmap_2d counts seconds); 0: any
     std::unique_ptr<message_filters::SubscriberBase> sub;
@@ -83,7 +83,7 @@ class CostmapNodelet : public nodelet::Nodelet {
     next.inflation_radius = c.inflation_radius, next.cost_scaling_factor = c.cost_scaling_factor;
     next.inflate_unknown = c.inflate_unknown;
     try {
-      inflation_ = std::make_unique<InflationLayer>(next);
+      inflation_->configure(next);
       accepted_inflation_ = c;
     } catch (const std::exception& e) {
       NODELET_ERROR("Costmap: inflation reconfigure refused: %s; the inflation keeps its settings", e.what());
@@ -115,7 +115,7 @@ class CostmapNodelet : public nodelet::Nodelet {
     costmap_pub_ = pnh.advertise<nav_msgs::OccupancyGrid>("costmap", 1, true);
     footprint_pub_ = pnh.advertise<geometry_msgs::PolygonStamped>("footprint", 1);
     status_pub_ = pnh.advertise<diagnostic_msgs::DiagnosticStatus>("status", 1, true);
-    if (tracker_) moving_pub_ = pnh.advertise<visualization_msgs::MarkerArray>("moving_obstacles", 1);
+    if (walkers_) moving_pub_ = pnh.advertise<visualization_msgs::MarkerArray>("moving_obstacles", 1);
     clear_srv_ = pnh.advertiseService("clear", &CostmapNodelet::clearCb, this);
     reset_srv_ = pnh.advertiseService("reset", &CostmapNodelet::resetCb, this);
     update_timer_ = nh.createTimer(ros::Duration(1.0 / update_frequency_), &CostmapNodelet::update, this);
@@ -158,7 +158,7 @@ class CostmapNodelet : public nodelet::Nodelet {
     readParam(inh, "cost_scaling_factor", inflation.cost_scaling_factor, d.cost_scaling_factor);
     readParam(inh, "inflate_unknown", inflation.inflate_unknown, d.inflate_unknown);
     inflation.inscribed_radius = inscribed_radius_;
-    inflation_ = std::make_unique<InflationLayer>(inflation);
+    inflation_ = std::make_shared<InflationLayer>(inflation);
     accepted_inflation_.inflation_radius = inflation.inflation_radius;
     accepted_inflation_.cost_scaling_factor = inflation.cost_scaling_factor;
     accepted_inflation_.inflate_unknown = inflation.inflate_unknown;
@@ -217,8 +217,12 @@ class CostmapNodelet : public nodelet::Nodelet {
           clearing->config.clears |= marking->config.bit;
     }
 
+    const unsigned cells_x = unsigned(std::lround(width_ / resolution_)),
+                   cells_y = unsigned(std::lround(height_ / resolution_));
+    obstacles_ = std::make_shared<ObstacleLayer>(cells_x, cells_y, resolution_, -width_ / 2, -height_ / 2);
+
     // Extension: moving obstacles (pedestrians) tracked in the track_motion sources' points, and
-    // where they are about to be marked lethal (moving_obstacle_tracker.h, predicted_motion_layer.h).
+    // where they are about to be (moving_obstacle_tracker.h, predicted_motion_layer.h).
     if (std::any_of(sources_.begin(), sources_.end(), [](const auto& s) { return s->track_motion; })) {
       ros::NodeHandle mnh(pnh, "moving_obstacles");
       MovingObstacleConfig tc;
@@ -234,26 +238,32 @@ class CostmapNodelet : public nodelet::Nodelet {
       readParam(mnh, "first_stand", tc.first_stand, tc.first_stand);
       readParam(mnh, "turn_window", tc.turn_window, tc.turn_window);
       readParam(mnh, "join_occluded", tc.join_occluded, tc.join_occluded);
-      readParam(mnh, "prediction_time", prediction_.prediction_time, prediction_.prediction_time);
-      readParam(mnh, "prediction_step", prediction_.time_step, prediction_.time_step);
-      readParam(mnh, "padding", prediction_.padding, prediction_.padding);
-      int sweep_cost = prediction_.cost;
+      PredictedMotionConfig prediction;
+      readParam(mnh, "prediction_time", prediction.prediction_time, prediction.prediction_time);
+      readParam(mnh, "prediction_step", prediction.time_step, prediction.time_step);
+      readParam(mnh, "padding", prediction.padding, prediction.padding);
+      int sweep_cost = prediction.cost;
       readParam(mnh, "cost", sweep_cost, sweep_cost);
       if (sweep_cost < 1 || sweep_cost > 252)
         throw std::invalid_argument("moving_obstacles/cost must be in 1..252 (below inscribed)");
-      prediction_.cost = std::uint8_t(sweep_cost);
-      if (!(prediction_.prediction_time >= 0.0) || !(prediction_.time_step > 0.0) || !(prediction_.padding >= 0.0))
-        throw std::invalid_argument("moving_obstacles: need prediction_time >= 0, prediction_step > 0, padding >= 0");
+      prediction.cost = std::uint8_t(sweep_cost);
+      std::uint32_t tracking_bits = 0;
+      for (const auto& s : sources_)
+        if (s->track_motion) tracking_bits |= s->config.bit;
       try {
-        tracker_ = std::make_unique<MovingObstacleTracker>(tc);
+        walkers_ = std::make_shared<PredictedMotionLayer>(tc, prediction, obstacles_, tracking_bits);
       } catch (const std::invalid_argument& e) {
         throw std::invalid_argument(std::string("moving_obstacles/") + e.what());
       }
     }
 
-    const unsigned cells_x = unsigned(std::lround(width_ / resolution_)),
-                   cells_y = unsigned(std::lround(height_ / resolution_));
-    layer_ = std::make_unique<ObstacleLayer>(cells_x, cells_y, resolution_, -width_ / 2, -height_ / 2);
+    // costmap_2d's order: obstacles, their inflation, then what raises costs further.
+    costmap_ = std::make_unique<LayeredCostmap>(cells_x, cells_y, resolution_, -width_ / 2, -height_ / 2);
+    costmap_->addLayer(obstacles_);
+    costmap_->addLayer(inflation_);
+    if (walkers_) costmap_->addLayer(walkers_);
+    if (unseen_footpath_cost_ > 0)
+      costmap_->addLayer(std::make_shared<UnseenFootpathLayer>(obstacles_, unseen_footpath_cost_));
   }
 
   void subscribe(ros::NodeHandle& nh, Source& s) {
@@ -324,6 +334,7 @@ class CostmapNodelet : public nodelet::Nodelet {
     obs.origin = origin;
     std::lock_guard<std::mutex> lock(mutex_);
     s.last_received = ros::Time::now();
+    obs.stamp = msg.header.stamp.toSec();
     s.readings.emplace_back(msg.header.stamp, std::move(obs));
     // Persistence 0 keeps only the latest reading, as costmap_2d.
     while (s.readings.size() > 1 &&
@@ -348,13 +359,12 @@ class CostmapNodelet : public nodelet::Nodelet {
           last_update_.toSec(), now.toSec());
     }
     std::lock_guard<std::mutex> lock(mutex_);
-    layer_->clear();
-    if (tracker_) tracker_->clear();
+    costmap_->reset();
     // Readings still waiting for tf are from the old timeline too. The tf buffer is the
     // listener's to clear (TfListener): clearing it here as well threw away the new loop's first
     // transforms, and with them every reading stamped before this update.
     for (auto& s : sources_)
-      s->readings.clear(), s->filter->clear(), s->last_received = ros::Time(0), s->tracked_stamp = -1.0;
+      s->readings.clear(), s->filter->clear(), s->last_received = ros::Time(0);
     last_publish_ = ros::Time(0);
   }
 
@@ -374,64 +384,26 @@ class CostmapNodelet : public nodelet::Nodelet {
     std::string stale;
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      if (rolling_) layer_->roll(rx - width_ / 2, ry - height_ / 2);
-      else if (!origin_set_) layer_->roll(rx - width_ / 2, ry - height_ / 2);
+      if (rolling_ || !origin_set_) costmap_->roll(rx - width_ / 2, ry - height_ / 2);
       origin_set_ = true;
-      std::vector<Observation> observations;
+      UpdateContext context;
+      context.now = now.toSec();
+      context.robot_x = rx, context.robot_y = ry;
+      context.robot_radius = circumscribedRadius(footprint_);
       for (auto& s : sources_) {
-        for (const auto& r : s->readings) observations.push_back(r.second);
+        for (const auto& r : s->readings) context.observations.push_back(r.second);
         if (s->expected_update_rate > 0.0 && s->config.marking &&
             (s->last_received.isZero() || (now - s->last_received).toSec() > s->expected_update_rate))
           stale += (stale.empty() ? "" : ", ") + s->config.name;
       }
-      layer_->update(observations, now.toSec());
-      layer_->decay(now.toSec());
-      inflation_->apply(layer_->grid(), master_);
-      if (tracker_) {
-        trackMotion();
-        // Walls for the walkers are what the tracking sources see, not the camera's footpath
-        // edges: people cross onto and off the lawn.
-        std::uint32_t tracking_bits = 0;
-        for (const auto& s : sources_)
-          if (s->track_motion) tracking_bits |= s->config.bit;
-        walls_ = layer_->marksOf(tracking_bits);
-        markPredictedMotion(tracker_->moving(), prediction_, now.toSec(), rx, ry, circumscribedRadius(footprint_),
-                            walls_, master_);
-      }
-      priceUnseenFootpath(layer_->footpathSeen(), unseen_footpath_cost_, master_);
+      costmap_->update(context);
     }
     publishStatus(stale, now);
-    if (tracker_) publishMoving(now);
+    if (walkers_) publishMoving(now);
     if ((now - last_publish_).toSec() >= 1.0 / publish_frequency_ - 1e-3) {
       last_publish_ = now;
       publishCostmap(now);
       publishFootprint(robot, now);
-    }
-  }
-
-  // The latest reading of each track_motion source, newer than the last one tracked, feeds the
-  // tracker (caller holds mutex_).
-  void trackMotion() {
-    for (auto& s : sources_) {
-      if (!s->track_motion || s->readings.empty()) continue;
-      const auto& [stamp, obs] = s->readings.back();
-      if (stamp.toSec() <= s->tracked_stamp) continue;
-      s->tracked_stamp = stamp.toSec();
-      std::vector<Eigen::Vector2f> points;
-      points.reserve(obs.points.size());
-      for (const auto& p : obs.points)
-        if (p.z() >= s->config.min_obstacle_height && p.z() <= s->config.max_obstacle_height)
-          points.push_back(p.head<2>());
-      tracker_->update(points, stamp.toSec(), obs.origin.head<2>(), s->config.obstacle_range);
-      // A walker's marks stay behind it where no ray crosses them (a LiDAR's rays end on what they
-      // hit; ground returns are outside the height band): a trail across the robot's way. Free
-      // the source's marks along the last second of each walker's way, clear of where it is now.
-      for (const auto& o : tracker_->moving()) {
-        const float speed = o.velocity.norm();
-        for (double back = (o.radius + 0.15) / speed; back <= 1.0; back += 0.1)
-          layer_->clearDisc(o.position.x() - o.velocity.x() * back, o.position.y() - o.velocity.y() * back,
-                            o.radius + 0.05, s->config.bit);
-      }
     }
   }
 
@@ -441,11 +413,12 @@ class CostmapNodelet : public nodelet::Nodelet {
     std::vector<std::pair<int, planning::MovingDisc>> walkers;
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      for (const auto& o : tracker_->moving()) {
+      for (const auto& o : walkers_->tracker().moving()) {
         costmap::WalkerMotion motion{o.position.cast<double>(), o.velocity.cast<double>(), {}, o.wait};
         motion.advance(std::max(0.0, now.toSec() - o.last_seen));  // no turn within a scan's age
         for (const auto& t : o.turns) motion.turns.emplace_back(t.cast<double>());
-        motion.addWallTurn(o.radius, walls_, std::min(4.0, o.velocity.norm() * prediction_.prediction_time));
+        motion.addWallTurn(o.radius, walkers_->walls(),
+                           std::min(4.0, o.velocity.norm() * walkers_->prediction().prediction_time));
         planning::MovingDisc d;
         d.x = motion.position.x(), d.y = motion.position.y();
         d.vx = o.velocity.x(), d.vy = o.velocity.y();
@@ -480,18 +453,19 @@ class CostmapNodelet : public nodelet::Nodelet {
   }
 
   void publishCostmap(const ros::Time& now) {
+    const CostmapGrid& master = costmap_->master();
     auto grid = boost::make_shared<nav_msgs::OccupancyGrid>();
     grid->header.stamp = now;
     grid->header.frame_id = global_frame_;
     grid->info.map_load_time = now;
-    grid->info.resolution = float(master_.resolution());
-    grid->info.width = master_.sizeX();
-    grid->info.height = master_.sizeY();
-    grid->info.origin.position.x = master_.originX();
-    grid->info.origin.position.y = master_.originY();
+    grid->info.resolution = float(master.resolution());
+    grid->info.width = master.sizeX();
+    grid->info.height = master.sizeY();
+    grid->info.origin.position.x = master.originX();
+    grid->info.origin.position.y = master.originY();
     grid->info.origin.orientation.w = 1.0;
-    grid->data.resize(master_.cells().size());
-    for (std::size_t i = 0; i < grid->data.size(); ++i) grid->data[i] = occupancyOf(master_.cells()[i]);
+    grid->data.resize(master.cells().size());
+    for (std::size_t i = 0; i < grid->data.size(); ++i) grid->data[i] = occupancyOf(master.cells()[i]);
     costmap_pub_.publish(grid);
   }
 
@@ -512,8 +486,7 @@ class CostmapNodelet : public nodelet::Nodelet {
 
   bool clearCb(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
     std::lock_guard<std::mutex> lock(mutex_);
-    layer_->clear();
-    if (tracker_) tracker_->clear();
+    costmap_->reset();
     for (auto& s : sources_) s->readings.clear();
     NODELET_INFO("Costmap: obstacles cleared on request");
     return true;
@@ -529,7 +502,7 @@ class CostmapNodelet : public nodelet::Nodelet {
       return false;
     }
     std::lock_guard<std::mutex> lock(mutex_);
-    layer_->clearBeyond(robot.transform.translation.x, robot.transform.translation.y, reset_distance_);
+    costmap_->resetBeyond(robot.transform.translation.x, robot.transform.translation.y, reset_distance_);
     for (auto& s : sources_) s->readings.clear();
     NODELET_INFO("Costmap: obstacles beyond %.1f m cleared on request", reset_distance_);
     return true;
@@ -544,15 +517,13 @@ class CostmapNodelet : public nodelet::Nodelet {
   std::shared_ptr<tf2_ros::Buffer> tf_;
   std::shared_ptr<TfListener> listener_;
   std::vector<std::unique_ptr<Source>> sources_;
-  std::unique_ptr<ObstacleLayer> layer_;
-  std::unique_ptr<InflationLayer> inflation_;
+  std::shared_ptr<ObstacleLayer> obstacles_;
+  std::shared_ptr<InflationLayer> inflation_;
   CostmapInflationConfig accepted_inflation_;  // the run-time settings of inflation_
   boost::recursive_mutex reconfigure_mutex_;
   std::unique_ptr<dynamic_reconfigure::Server<CostmapInflationConfig>> reconfigure_;
-  std::unique_ptr<MovingObstacleTracker> tracker_;  // null unless a source has track_motion
-  CostmapGrid walls_;  // the tracking sources' marks: what walkers cannot walk through
-  PredictedMotionConfig prediction_;
-  CostmapGrid master_;
+  std::shared_ptr<PredictedMotionLayer> walkers_;  // null unless a source has track_motion
+  std::unique_ptr<LayeredCostmap> costmap_;  // the layers above, in order, and the master grid
   WallThrottle jump_log_;
   ros::Publisher costmap_pub_, footprint_pub_, status_pub_, moving_pub_;
   ros::ServiceServer clear_srv_, reset_srv_;

@@ -208,10 +208,10 @@ TEST(ObstacleLayer, ClearBeyondAndClear) {
   auto layer = window();
   const auto s = lidar();
   layer.update({reading(s, {{1.0f, 0.0f, 0.3f}, {3.0f, 0.0f, 0.3f}})}, 1.0);
-  layer.clearBeyond(0.0, 0.0, 2.0);
+  layer.resetBeyond(0.0, 0.0, 2.0);
   EXPECT_EQ(at(layer, 1.0, 0.0), LETHAL_OBSTACLE);
   EXPECT_EQ(at(layer, 3.0, 0.0), NO_INFORMATION);
-  layer.clear();
+  layer.reset();
   EXPECT_EQ(at(layer, 1.0, 0.0), NO_INFORMATION);
 }
 

@@ -5,9 +5,12 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "footpath_nav/costmap/costmap_grid.h"
+#include "footpath_nav/costmap/layer.h"
+#include "footpath_nav/costmap/obstacle_layer.h"
 
 namespace footpath_nav {
 namespace costmap {
@@ -15,6 +18,18 @@ namespace costmap {
 // `footpath_seen` is ObstacleLayer::footpathSeen() of the same window; cost 0 leaves `master`
 // unchanged (costmap_2d's behaviour). Throws std::invalid_argument on a size mismatch.
 void priceUnseenFootpath(const std::vector<std::uint8_t>& footpath_seen, std::uint8_t cost, CostmapGrid& master);
+
+// The prior as the costmap's last layer: priceUnseenFootpath with `obstacles`' footpathSeen().
+class UnseenFootpathLayer : public Layer {
+ public:
+  // Throws std::invalid_argument for a cost outside 1..252 or no obstacle layer.
+  UnseenFootpathLayer(std::shared_ptr<const ObstacleLayer> obstacles, std::uint8_t cost);
+  void updateCosts(const UpdateContext& context, CostmapGrid& master) override;
+
+ private:
+  std::shared_ptr<const ObstacleLayer> obstacles_;
+  std::uint8_t cost_;
+};
 
 }  // namespace costmap
 }  // namespace footpath_nav

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "footpath_nav/costmap/costmap_grid.h"
+#include "footpath_nav/costmap/layer.h"
 
 namespace footpath_nav {
 namespace costmap {
@@ -20,16 +21,22 @@ struct InflationConfig {
   bool inflate_unknown = true;
 };
 
-class InflationLayer {
+class InflationLayer : public Layer {
  public:
   explicit InflationLayer(const InflationConfig& config);  // throws std::invalid_argument
+
+  // New settings for the next update; throws std::invalid_argument (keeping the current ones).
+  void configure(const InflationConfig& config);
+  const InflationConfig& config() const { return config_; }
 
   // The cost at `distance` metres from the nearest lethal cell.
   std::uint8_t costAt(double distance) const;
   // master = the obstacles with inflation around every lethal cell (same geometry as obstacles).
   void apply(const CostmapGrid& obstacles, CostmapGrid& master) const;
-
-  const InflationConfig& config() const { return config_; }
+  // The same in place: inflation around every lethal cell of `master`.
+  void inflate(CostmapGrid& master) const;
+  // Layer: inflate() what the layers before this one wrote.
+  void updateCosts(const UpdateContext& context, CostmapGrid& master) override;
 
  private:
   InflationConfig config_;

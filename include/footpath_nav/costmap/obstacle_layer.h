@@ -8,42 +8,18 @@
 #pragma once
 
 #include <cstdint>
-#include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "footpath_nav/costmap/costmap_grid.h"
+#include "footpath_nav/costmap/layer.h"
+#include "footpath_nav/costmap/observation.h"
 
 namespace footpath_nav {
 namespace costmap {
 
-struct ObservationSourceConfig {
-  std::string name;
-  bool marking = true;
-  bool clearing = false;
-  double obstacle_range = 2.5;  // m from the sensor; farther points do not mark
-  double raytrace_range = 3.0;  // m; clearing rays stop here
-  double min_obstacle_height = 0.0;  // m in the global frame; points outside neither mark nor clear
-  double max_obstacle_height = 2.0;
-  bool clear_endpoints = false;  // extension: the cell a point lands on is cleared, not only the ray
-  double decay_time = 0.0;  // extension: s after which this source's marks expire; 0 = never
-  // Extension: `bit` is this source's own bit (1 << its index; 0 = marks not tracked), and
-  // `clears` the bits of the sources whose marks this source's rays may clear (default: all, as
-  // costmap_2d). A cell stays lethal while a mark its clearing ray may not clear remains.
-  std::uint32_t bit = 0;
-  std::uint32_t clears = ~std::uint32_t(0);
-};
-
-// One sensor reading in the global frame.
-struct Observation {
-  Eigen::Vector3f origin = Eigen::Vector3f::Zero();  // the sensor
-  std::vector<Eigen::Vector3f> points;  // mark (and clear up to) these
-  std::vector<Eigen::Vector3f> clear_only;  // e.g. no-return rays with inf_is_valid: clear, never mark
-  const ObservationSourceConfig* source = nullptr;
-};
-
-class ObstacleLayer {
+class ObstacleLayer : public Layer {
  public:
   ObstacleLayer(unsigned size_x, unsigned size_y, double resolution, double origin_x, double origin_y);
 
@@ -52,10 +28,12 @@ class ObstacleLayer {
   void update(const std::vector<Observation>& observations, double now);
   // Marks older than their source's decay_time become free.
   void decay(double now);
-  void roll(double origin_x, double origin_y);  // rolling window: follow the robot
-  void clear();  // everything unknown again (the ~clear service)
+  // Layer: update() and decay() with the context's readings, then the marks into `master`.
+  void updateCosts(const UpdateContext& context, CostmapGrid& master) override;
+  void roll(double origin_x, double origin_y) override;  // rolling window: follow the robot
+  void reset() override;  // everything unknown again (the ~clear service)
   // Clears every cell farther than `distance` from (x, y), as move_base's conservative reset.
-  void clearBeyond(double x, double y, double distance);
+  void resetBeyond(double x, double y, double distance) override;
   // Frees the cells within `radius` of (x, y) of the marks whose source bits are in `clears`
   // (where a tracked walker was: nothing else may clear the trail it leaves in a LiDAR's marks
   // when no ray passes through it).

@@ -6,10 +6,13 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "footpath_nav/costmap/costmap_grid.h"
+#include "footpath_nav/costmap/layer.h"
 #include "footpath_nav/costmap/moving_obstacle_tracker.h"
+#include "footpath_nav/costmap/obstacle_layer.h"
 
 namespace footpath_nav {
 namespace costmap {
@@ -31,6 +34,35 @@ struct PredictedMotionConfig {
 std::size_t markPredictedMotion(const std::vector<MovingObstacle>& obstacles, const PredictedMotionConfig& config,
                                 double now, double robot_x, double robot_y, double robot_radius,
                                 const CostmapGrid& statics, CostmapGrid& grid);
+
+// The walkers' layer: each update feeds the newest reading of every tracking source (the sources
+// whose bits are in `tracking_bits`) to the tracker, frees the trail each walker leaves in those
+// sources' marks of `obstacles`, and marks the tracked walkers' sweeps (markPredictedMotion),
+// ending at the tracking sources' marks (what walkers cannot walk through).
+class PredictedMotionLayer : public Layer {
+ public:
+  // Throws std::invalid_argument naming the bad parameter.
+  PredictedMotionLayer(const MovingObstacleConfig& tracking, const PredictedMotionConfig& prediction,
+                       std::shared_ptr<ObstacleLayer> obstacles, std::uint32_t tracking_bits);
+
+  void updateCosts(const UpdateContext& context, CostmapGrid& master) override;
+  void reset() override;  // no track kept
+
+  const MovingObstacleTracker& tracker() const { return tracker_; }
+  const PredictedMotionConfig& prediction() const { return prediction_; }
+  // The tracking sources' marks at the last update, lethal; every other cell free.
+  const CostmapGrid& walls() const { return walls_; }
+
+ private:
+  void track(const Observation& reading);
+
+  MovingObstacleTracker tracker_;
+  PredictedMotionConfig prediction_;
+  std::shared_ptr<ObstacleLayer> obstacles_;
+  std::uint32_t tracking_bits_;
+  std::vector<double> tracked_stamp_;  // per source bit, the stamp of its last reading tracked
+  CostmapGrid walls_;
+};
 
 }  // namespace costmap
 }  // namespace footpath_nav
