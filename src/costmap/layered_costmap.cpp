@@ -18,8 +18,7 @@ void updateWithMax(const CostmapGrid& layer, CostmapGrid& master) {
   }
 }
 
-LayeredCostmap::LayeredCostmap(unsigned size_x, unsigned size_y, double resolution, double origin_x,
-                               double origin_y)
+LayeredCostmap::LayeredCostmap(unsigned size_x, unsigned size_y, double resolution, double origin_x, double origin_y)
     : master_(size_x, size_y, resolution, origin_x, origin_y, NO_INFORMATION) {}
 
 void LayeredCostmap::addLayer(std::shared_ptr<Layer> layer) {

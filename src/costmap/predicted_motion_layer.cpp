@@ -43,10 +43,7 @@ std::size_t markPredictedMotion(const std::vector<MovingObstacle>& obstacles, co
 PredictedMotionLayer::PredictedMotionLayer(const MovingObstacleConfig& tracking,
                                            const PredictedMotionConfig& prediction,
                                            std::shared_ptr<ObstacleLayer> obstacles, std::uint32_t tracking_bits)
-    : tracker_(tracking),
-      prediction_(prediction),
-      obstacles_(std::move(obstacles)),
-      tracking_bits_(tracking_bits),
+    : tracker_(tracking), prediction_(prediction), obstacles_(std::move(obstacles)), tracking_bits_(tracking_bits),
       tracked_stamp_(32, -1.0) {
   if (!(prediction.prediction_time >= 0.0) || !(prediction.time_step > 0.0) || !(prediction.padding >= 0.0))
     throw std::invalid_argument("need prediction_time >= 0, prediction_step > 0, padding >= 0");

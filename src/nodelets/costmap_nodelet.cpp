@@ -363,8 +363,7 @@ class CostmapNodelet : public nodelet::Nodelet {
     // Readings still waiting for tf are from the old timeline too. The tf buffer is the
     // listener's to clear (TfListener): clearing it here as well threw away the new loop's first
     // transforms, and with them every reading stamped before this update.
-    for (auto& s : sources_)
-      s->readings.clear(), s->filter->clear(), s->last_received = ros::Time(0);
+    for (auto& s : sources_) s->readings.clear(), s->filter->clear(), s->last_received = ros::Time(0);
     last_publish_ = ros::Time(0);
   }
 

@@ -138,7 +138,8 @@ class MaskToCloudNodelet : public nodelet::Nodelet {
   }
 
   // A looping bag or a restarted simulator: what waits for a partner belongs to the old timeline.
-  void checkTimeJump() {
+  // Returns the time now.
+  ros::Time checkTimeJump() {
     const ros::Time now = ros::Time::now();
     if (now < last_now_) {
       if (jump_log_.ready())  // a fast looping bag jumps every second
@@ -148,8 +149,25 @@ class MaskToCloudNodelet : public nodelet::Nodelet {
             last_now_.toSec(), now.toSec());
       if (approximate_) resetApproximateSync();
       else exact_pairer_->clear();
+      last_jump_wall_ = ros::WallTime::now();
     }
     last_now_ = now;
+    return now;
+  }
+
+  // A mask or cloud stamped well after now, within a few seconds of time jumping back, was made
+  // before the jump (the mask of the image in segmentation at a looping bag's end). Paired in
+  // order it would drop the new timeline's waiting clouds, and with them the next pair: it is
+  // dropped instead. At other times it is a clock problem: said, and paired as usual.
+  bool fromBeforeAJump(const ros::Time& stamp, const ros::Time& now, const char* what) {
+    if (now.isZero() || stamp <= now + ros::Duration(kFutureTolerance)) return false;
+    if (!last_jump_wall_.isZero() && (ros::WallTime::now() - last_jump_wall_).toSec() < kJumpAftermath) return true;
+    NODELET_WARN_THROTTLE(10.0,
+                          "MaskToCloud: a %s stamped %.3f s arrived at ROS time %.3f s, more than %.1f s ahead. "
+                          "Check that the camera and this node share a clock (use_sim_time with a bag's --clock, "
+                          "or NTP)",
+                          what, stamp.toSec(), now.toSec(), kFutureTolerance);
+    return false;
   }
 
   void maskCb(const Image::ConstPtr& mask) {
@@ -167,7 +185,8 @@ class MaskToCloudNodelet : public nodelet::Nodelet {
   // One of mask and cloud has arrived; splits it with its partner if that is waiting.
   void pair(Image::ConstPtr mask, PointCloud2::ConstPtr cloud) {
     std::unique_lock<std::mutex> lock(pair_mutex_);
-    checkTimeJump();
+    const ros::Time now = checkTimeJump();
+    if (fromBeforeAJump(mask ? mask->header.stamp : cloud->header.stamp, now, mask ? "mask" : "cloud")) return;
     if (approximate_) {
       if (mask) approximate_sync_->add<0>(mask);
       else approximate_sync_->add<1>(cloud);
@@ -357,6 +376,9 @@ class MaskToCloudNodelet : public nodelet::Nodelet {
   std::mutex pair_mutex_;
   std::unique_ptr<Pairer> exact_pairer_;
   ros::Time last_now_;
+  ros::WallTime last_jump_wall_;
+  static constexpr double kFutureTolerance = 0.5;  // s a stamp may lead ROS time (clock steps, skew)
+  static constexpr double kJumpAftermath = 2.0;  // wall s after a jump in which old stamps still arrive
   WallThrottle jump_log_;
   std::unique_ptr<message_filters::Synchronizer<ApproximatePolicy>> approximate_sync_;
   ros::Publisher obstacle_pub_, footpath_pub_;
