@@ -50,7 +50,7 @@ target_link_libraries(footpath_nav_costmap ${OpenCV_LIBS})
 
 add_library(footpath_nav_planning
   src/planning/global_planner.cpp
-  src/planning/trajectory_rollout.cpp
+  src/planning/trajectory_rollout.cpp src/planning/trajectory_critics.cpp src/planning/walker_policy.cpp
   src/planning/navigation_supervisor.cpp)
 target_link_libraries(footpath_nav_planning footpath_nav_costmap)
 
@@ -150,7 +150,7 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_costmap gtest_main footpath_nav_costmap)
 
   catkin_add_gtest(test_planning test/unit/test_global_planner.cpp test/unit/test_trajectory_rollout.cpp
-    test/unit/test_navigation_supervisor.cpp test/unit/test_navigation_loop.cpp)
+    test/unit/test_navigation_supervisor.cpp test/unit/test_navigation_loop.cpp test/unit/test_trajectory_critics.cpp)
   target_link_libraries(test_planning gtest_main footpath_nav_planning)
   target_compile_definitions(test_planning PRIVATE ${TEST_DATA_DEFS})  # the shipped config/*.yaml
 

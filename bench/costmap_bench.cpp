@@ -537,12 +537,10 @@ int main(int argc, char** argv) {
   std::vector<double> b_roll, b_update, b_inflate, b_total, b_inflate_cached;
   std::vector<double> n_points, n_band, n_mark, n_scan_pts, n_scan_clear, n_vrays, n_vends, n_srays, n_sends, n_frays,
       n_fends;
-  // The walker tracker on the Velodyne's band (the nodelet's trackMotion), with and without
-  // joining occluded parts: not part of the update timed above, nor of costmap_2d.
-  MovingObstacleConfig join_config, no_join_config;
-  join_config.join_occluded = true, no_join_config.join_occluded = false;
-  MovingObstacleTracker tracker(join_config), tracker_no_join(no_join_config);
-  std::vector<double> t_track, t_track_no_join, n_track_points, n_clusters;
+  // The walker tracker on the Velodyne's band (PredictedMotionLayer's): not part of the update
+  // timed above, nor of costmap_2d.
+  MovingObstacleTracker tracker;
+  std::vector<double> t_track, n_track_points, n_clusters;
   int rolls = 0;
   std::size_t lethal = 0, inscribed = 0, inflated = 0, free_cells = 0, unknown = 0;
 
@@ -609,8 +607,7 @@ int main(int argc, char** argv) {
         t.update(band, now, eye, velodyne.obstacle_range);
         if (k >= warmup) times.push_back(ms(t0, Clock::now()));
       };
-      if (k % 2 == 0) track(tracker, t_track), track(tracker_no_join, t_track_no_join);
-      else track(tracker_no_join, t_track_no_join), track(tracker, t_track);
+      track(tracker, t_track);
       if (k >= warmup) {
         n_track_points.push_back(double(band.size()));
         n_clusters.push_back(double(tracker.cluster(band, eye, velodyne.obstacle_range).size()));
@@ -704,8 +701,7 @@ int main(int argc, char** argv) {
   row("  [inflation, brute force, cached kernel]", b_inflate_cached, base_inflate / median(b_inflate_cached));
   std::printf("\nwalker tracker, not in the totals (%.0f band points, %.0f clusters per update, medians):\n",
               median(n_track_points), median(n_clusters));
-  row("tracker update, join_occluded on", t_track, 0);
-  row("tracker update, join_occluded off (default)", t_track_no_join, 0);
+  row("tracker update", t_track, 0);
   std::printf(
       "\n(base/ours = baseline median / ours median; the cached-kernel row is an extra, not in the baseline "
       "total: its ratio is brute force / cached)\n");

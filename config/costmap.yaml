@@ -63,7 +63,6 @@ moving_obstacles:
   turn_memory: 30.0        # s a place where a walker turned back is remembered (pacers turn there again)
   first_stand: 6.0         # s a stopped walker is expected to set off back, before it was seen to stand
   turn_window: 0.35        # s of the latest positions that show a turn back early (0: off)
-  join_occluded: false     # true: one walker, not two, when a pole in front cuts it in two (see README)
   prediction_time: 3.0     # s ahead that is marked
   prediction_step: 0.1     # s
   padding: 0.2             # m around each walker's disc (the disc is its body, so this is all the margin)

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numeric>
 #include <stdexcept>
 #include <tuple>
 #include <unordered_map>
@@ -29,80 +28,6 @@ void MovingObstacleTracker::clear() {
   lost_.clear();
   tracks_.clear();
   last_stamp_ = -1e18;
-}
-
-namespace {
-float wrapAngle(float a) { return std::atan2(std::sin(a), std::cos(a)); }
-}  // namespace
-
-std::vector<int> MovingObstacleTracker::joinOccludedParts(const std::vector<Eigen::Vector2f>& points,
-                                                          const std::vector<std::pair<long long, int>>& kept,
-                                                          const std::vector<std::vector<int>>& parts,
-                                                          const Eigen::Vector2f& origin) const {
-  std::vector<int> group(parts.size());
-  std::iota(group.begin(), group.end(), 0);
-  if (!config_.join_occluded) return group;
-  auto root = [&](int i) {
-    while (group[i] != i) i = group[i] = group[group[i]];
-    return i;
-  };
-  // Only parts that fit in a walker's box can be pieces of one.
-  const float size = float(2.0 * config_.max_radius);
-  std::vector<Eigen::Vector2f> lo(parts.size()), hi(parts.size());
-  std::vector<int> small;
-  for (int id = 0; id < int(parts.size()); ++id) {
-    lo[id] = hi[id] = points[parts[id].front()];
-    for (int i : parts[id]) lo[id] = lo[id].cwiseMin(points[i]), hi[id] = hi[id].cwiseMax(points[i]);
-    if ((hi[id] - lo[id]).norm() <= size) small.push_back(id);
-  }
-  if (small.size() < 2) return group;
-  struct Span {
-    float a0 = 1e30f, a1 = -1e30f, r0 = 0.f, r1 = 0.f;  // bearings about a reference, ranges at them
-  };
-  auto span = [&](int id, float ref) {
-    Span sp;
-    for (int i : parts[id]) {
-      const Eigen::Vector2f d = points[i] - origin;
-      const float a = wrapAngle(std::atan2(d.y(), d.x()) - ref);
-      if (a < sp.a0) sp.a0 = a, sp.r0 = d.norm();
-      if (a > sp.a1) sp.a1 = a, sp.r1 = d.norm();
-    }
-    return sp;
-  };
-  // Whether the rays strictly between the directions e0 and e1 (counter-clockwise, less than pi
-  // apart) all end nearer than `limit`, and there is one at least.
-  auto shadowed = [&](const Eigen::Vector2f& e0, const Eigen::Vector2f& e1, float limit) {
-    constexpr float eps2 = 1e-10f;  // sin^2 of the margin that keeps the parts' own edge rays out
-    int n = 0;
-    for (const auto& e : kept) {
-      const Eigen::Vector2f d = points[e.second] - origin;
-      const float c0 = e0.x() * d.y() - e0.y() * d.x(), c1 = d.x() * e1.y() - d.y() * e1.x(), d2 = d.squaredNorm();
-      if (c0 <= 0.f || c1 <= 0.f || c0 * c0 <= eps2 * d2 || c1 * c1 <= eps2 * d2) continue;
-      if (d2 >= limit * limit) return false;
-      ++n;
-    }
-    return n > 0;
-  };
-  for (std::size_t x = 0; x < small.size(); ++x)
-    for (std::size_t y = x + 1; y < small.size(); ++y) {
-      const int a = small[x], b = small[y];
-      if (root(a) == root(b)) continue;
-      const Eigen::Vector2f box_lo = lo[a].cwiseMin(lo[b]), box_hi = hi[a].cwiseMax(hi[b]);
-      if ((box_hi - box_lo).norm() > size) continue;
-      const Eigen::Vector2f mid = 0.5f * (box_lo + box_hi) - origin;
-      if (mid.norm() <= size) continue;  // the sensor among them: bearings tell nothing
-      const float ref = std::atan2(mid.y(), mid.x());
-      Span right = span(a, ref), left = span(b, ref);
-      if (right.a0 > left.a0) std::swap(right, left);
-      if (right.a1 >= left.a0) continue;  // one behind the other, not side by side
-      if (std::abs(right.r1 - left.r0) > config_.max_radius) continue;  // not facing it at one range
-      const float a0 = ref + right.a1, a1 = ref + left.a0;
-      if (shadowed({std::cos(a0), std::sin(a0)}, {std::cos(a1), std::sin(a1)},
-                   std::min(right.r1, left.r0) - float(config_.cluster_cell)))
-        group[root(a)] = root(b);
-    }
-  for (int id = 0; id < int(parts.size()); ++id) group[id] = root(id);
-  return group;
 }
 
 std::vector<MovingObstacleTracker::Cluster> MovingObstacleTracker::cluster(const std::vector<Eigen::Vector2f>& points,
@@ -151,19 +76,6 @@ std::vector<MovingObstacleTracker::Cluster> MovingObstacleTracker::cluster(const
   std::vector<std::vector<int>> component_points(component_cells.size());
   for (const auto& [k, i] : kept) component_points[label[k]].push_back(i);
 
-  // Parts of one thing seen past a nearer one join (a walker behind a pole, cut in two: each
-  // part tracked alone splits its track, and the part that lives on may not be the one that
-  // remembers the walker's turns and stands).
-  const std::vector<int> group = joinOccludedParts(points, kept, component_points, origin);
-
-  // A joined part's cells and points go to its group's (a no-op with the join off).
-  for (int id = 0; id < int(group.size()); ++id) {
-    const int g = group[id];
-    if (g == id) continue;
-    component_cells[g].insert(component_cells[g].end(), component_cells[id].begin(), component_cells[id].end());
-    component_points[g].insert(component_points[g].end(), component_points[id].begin(), component_points[id].end());
-    component_cells[id].clear(), component_points[id].clear();
-  }
   std::vector<std::vector<int>> members_of;
   std::vector<Eigen::Vector2f> middles;  // of each cluster's cells
   const float edge = float(range - 2.0 * s);

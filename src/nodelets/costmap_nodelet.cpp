@@ -237,7 +237,6 @@ class CostmapNodelet : public nodelet::Nodelet {
       readParam(mnh, "turn_memory", tc.turn_memory, tc.turn_memory);
       readParam(mnh, "first_stand", tc.first_stand, tc.first_stand);
       readParam(mnh, "turn_window", tc.turn_window, tc.turn_window);
-      readParam(mnh, "join_occluded", tc.join_occluded, tc.join_occluded);
       PredictedMotionConfig prediction;
       readParam(mnh, "prediction_time", prediction.prediction_time, prediction.prediction_time);
       readParam(mnh, "prediction_step", prediction.time_step, prediction.time_step);

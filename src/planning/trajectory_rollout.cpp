@@ -7,6 +7,8 @@
 #include <string>
 
 #include "footpath_nav/costmap/cost_values.h"
+#include "footpath_nav/planning/trajectory_critics.h"
+#include "footpath_nav/planning/walker_policy.h"
 
 namespace footpath_nav {
 namespace planning {
@@ -19,11 +21,8 @@ void require(bool ok, const std::string& what) {
 
 double normalizeAngle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
 
-double distanceToSegment(double px, double py, const Pose2& a, const Pose2& b) {
-  const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
-  const double t = len2 > 0.0 ? std::clamp(((px - a.x) * dx + (py - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
-  return std::hypot(px - (a.x + t * dx), py - (a.y + t * dy));
-}
+constexpr double kHeadingRankStep = 0.05;  // rad: samples turning this close alike rank alike
+constexpr double kPassingSideShare = 0.5;  // of walker_distance_bias, for switching the passing side
 
 // Visits the costs of the cells costmap::footprintCells() lists for `placed`, the same cells by
 // the same tests (its bounding box, its even-odd inside test, its within-half-a-cell-of-an-edge
@@ -346,17 +345,18 @@ Command TrajectoryRollout::compute(const costmap::CostmapGrid& costs, const cost
          costs.worldToMap(global_path[local_goal + 1].x, global_path[local_goal + 1].y, mx, my))
     ++local_goal;
 
+  const PathInUse in_use{&global_path, nearest, local_goal};
+
   // Where the path heads: towards its first point heading_lookahead away (or the local goal).
   std::size_t ahead = nearest;
   while (ahead < local_goal &&
          std::hypot(global_path[ahead].x - pose.x, global_path[ahead].y - pose.y) < config_.heading_lookahead)
     ++ahead;
   const double path_heading = std::atan2(global_path[ahead].y - pose.y, global_path[ahead].x - pose.x);
+  WalkerPolicy policy(*this, footprint, pose, walkers);
   // A turn in place stands in a walker's way as standing still does: not while one is coming.
-  const bool walker_coming =
-      !walkers.empty() && walkerClearance(footprint, pose, {0.0, 0.0}, walkers) < config_.walker_clearance;
   bool turn_blocked = false;
-  if (std::abs(normalizeAngle(path_heading - pose.yaw)) > config_.rotate_to_path_angle && !walker_coming) {
+  if (std::abs(normalizeAngle(path_heading - pose.yaw)) > config_.rotate_to_path_angle && !policy.walkerComing()) {
     Command turn =
         rotateTowards(*this, costs, footprint, pose, current_velocity, path_heading, Command::Status::kRotatingToPath);
     if (turn.status != Command::Status::kNoValidTrajectory) return turn;
@@ -367,13 +367,50 @@ Command TrajectoryRollout::compute(const costmap::CostmapGrid& costs, const cost
     // back, until assisted).
     turn_blocked = true;
   }
-  // A sample's heading error at its end to the path point `ahead`, in steps of 0.05 rad, so
-  // that the cost decides between samples that turn about as far.
+  // A sample's heading error at its end to the path point `ahead`, in steps of kHeadingRankStep,
+  // so that the cost decides between samples that turn about as far.
   auto headingRank = [&](const Pose2& end) {
     if (!turn_blocked) return 0.0;
     const double bearing = std::atan2(global_path[ahead].y - end.y, global_path[ahead].x - end.x);
-    return std::round(std::abs(normalizeAngle(bearing - end.yaw)) / 0.05);
+    return std::round(std::abs(normalizeAngle(bearing - end.yaw)) / kHeadingRankStep);
   };
+
+  // The critics (trajectory_critics.h): where a candidate ends against the path in use, what it
+  // passes, and, with walkers about, the room it keeps from them.
+  const bool dynamic = policy.active();
+  const PathDistanceCritic path_critic(config_.path_distance_bias, in_use);
+  const GoalDistanceCritic goal_critic(config_.goal_distance_bias, in_use);
+  const ObstacleCritic obstacle_critic(config_.occdist_scale);
+  const WalkerComfortCritic comfort_critic(config_.walker_distance_bias, config_.walker_comfort);
+  const WalkerLaneCritic lane_critic(config_.walker_lane_bias, policy.lanes());
+  const PassingSideCritic side_critic(config_.walker_distance_bias * kPassingSideShare, policy.walkerComing(),
+                                      current_velocity);
+  CriticSet critics;
+  critics.add(&path_critic);
+  critics.add(&goal_critic);
+  critics.add(&obstacle_critic);
+  if (dynamic) {
+    critics.add(&comfort_critic);
+    critics.add(&lane_critic);
+    critics.add(&side_critic);
+  }
+  // Standing and turning in place end where the robot is: they differ only in where they leave it
+  // facing (alignment; off near the goal, where any heading will do).
+  const bool align = dynamic && config_.forward_point_distance > 0.0 &&
+                     std::hypot(goal.x - pose.x, goal.y - pose.y) > config_.forward_point_distance;
+  const AlignmentCritic alignment(config_.path_distance_bias, config_.forward_point_distance, in_use);
+  auto aligned = [&](const Candidate& c) { return align ? alignment.cost(c) : 0.0; };
+
+  // Standing still is scored as the zero-length trajectory it is, occupancy included: without it,
+  // beside a chair's inflation (indoor_corners) standing beat every move while a walker was in
+  // view 3 m off, and the robot stood for good. It is a candidate only while the walkers stay a
+  // comfortable way off, and taken only when some sample was dropped or marked down for a walker.
+  Candidate standing{{0.0, 0.0}, pose, 0.0, policy.standingClearance()};
+  double stand_score = std::numeric_limits<double>::infinity();
+  if (policy.mayStand()) {
+    standing.occupancy = std::max(0.0, trajectoryCost(costs, footprint, {pose}));
+    stand_score = critics.standingCost(standing);
+  }
 
   const double dt = 1.0 / config_.controller_frequency;
   const Window v = window(current_velocity.linear, config_.acc_lim_x, dt, config_.min_vel_x, config_.max_vel_x);
@@ -386,88 +423,6 @@ Command TrajectoryRollout::compute(const costmap::CostmapGrid& costs, const cost
   result.status = Command::Status::kNoValidTrajectory;
   double best_score = std::numeric_limits<double>::infinity();
   double best_rank = std::numeric_limits<double>::infinity();  // headingRank of the best
-  // With walkers about: standing still is a candidate too (yielding), and the sample keeping the
-  // most clearance is kept in case every one would be walked into (evading).
-  Command evade;
-  double evade_clearance = -std::numeric_limits<double>::infinity();
-  const bool dynamic = !walkers.empty();
-  std::vector<MovingDisc> pacers;
-  for (const auto& w : walkers)
-    if (!w.turns.empty()) pacers.push_back(w);
-  const bool walker_coming_near = walker_coming;
-  // Walkers walking away (not expected to walk back after a stand) may turn back unforeseen.
-  // Walking the robot's way ahead (within 45 degrees; not pacers, whose turns are foreseen): their
-  // lanes (point, unit direction, half width). Walking across it, away from the robot's line
-  // with no turn known ahead (walker_turn_back_time): held against as walking back from where
-  // they are.
-  struct Lane {
-    double x, y, ux, uy, half;
-  };
-  std::vector<Lane> lanes;
-  std::vector<MovingDisc> turning_back;
-  double half_width = 0.0;
-  for (const auto& p : footprint) half_width = std::max(half_width, std::abs(p.y));
-  const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
-  for (const auto& w : walkers) {
-    const double dx = w.x - pose.x, dy = w.y - pose.y, speed = std::hypot(w.vx, w.vy);
-    if (w.wait > 0.0 || speed < 0.3 || std::hypot(dx, dy) > config_.walker_lane_range) continue;
-    if ((w.vx * c + w.vy * s) / speed >= std::cos(M_PI / 4)) {  // the robot's way
-      if (config_.walker_lane_bias > 0.0 && w.turns.empty() && dx * w.vx + dy * w.vy > 0.0 && dx * c + dy * s > 0.0)
-        lanes.push_back({w.x, w.y, w.vx / speed, w.vy / speed, w.radius + half_width + config_.walker_clearance});
-    } else if (std::abs(w.vx * c + w.vy * s) / speed < std::cos(M_PI / 4) && config_.walker_turn_back_time > 0.0 &&
-               (-s * dx + c * dy) * (-s * w.vx + c * w.vy) > 0.0 &&  // leaving the robot's line
-               !costmap::WalkerMotion{{w.x, w.y}, {w.vx, w.vy}, w.turns}.turnsAhead()) {
-      MovingDisc back = w;
-      back.vx = -w.vx, back.vy = -w.vy;
-      turning_back.push_back(back);
-    }
-  }
-  auto laneCost = [&](const Pose2& end) {
-    double cost = 0.0;
-    for (const auto& l : lanes) {
-      const double ex = end.x - l.x, ey = end.y - l.y;
-      if (ex * l.ux + ey * l.uy >= 0.0) continue;  // not behind it
-      cost += config_.walker_lane_bias * std::max(0.0, l.half - std::abs(ex * l.uy - ey * l.ux));
-    }
-    return cost;
-  };
-  // Where a candidate ends, against the path in use: off it (path_distance_bias) and short of the
-  // local goal (goal_distance_bias). Standing still and every sample are scored by this one rule.
-  auto endPoseScore = [&](const Pose2& end) {
-    double path_distance = std::hypot(end.x - global_path[nearest].x, end.y - global_path[nearest].y);
-    for (std::size_t k = nearest; k < local_goal; ++k)
-      path_distance = std::min(path_distance, distanceToSegment(end.x, end.y, global_path[k], global_path[k + 1]));
-    const double goal_distance = std::hypot(end.x - global_path[local_goal].x, end.y - global_path[local_goal].y);
-    return config_.path_distance_bias * path_distance + config_.goal_distance_bias * goal_distance;
-  };
-  // Standing and turning in place end where the robot is: they differ only in where they leave it
-  // facing, the distance from the path of the point forward_point_distance ahead (as
-  // dwa_local_planner's alignment cost; off near the goal, where any heading will do).
-  const bool align = dynamic && config_.forward_point_distance > 0.0 &&
-                     std::hypot(goal.x - pose.x, goal.y - pose.y) > config_.forward_point_distance;
-  auto alignment = [&](const Pose2& end) {
-    if (!align) return 0.0;
-    const double fx = end.x + config_.forward_point_distance * std::cos(end.yaw),
-                 fy = end.y + config_.forward_point_distance * std::sin(end.yaw);
-    double path_distance = std::hypot(fx - global_path[nearest].x, fy - global_path[nearest].y);
-    for (std::size_t k = nearest; k < local_goal; ++k)
-      path_distance = std::min(path_distance, distanceToSegment(fx, fy, global_path[k], global_path[k + 1]));
-    return config_.path_distance_bias * path_distance;
-  };
-  const double still_clearance = dynamic ? walkerClearance(footprint, pose, {0.0, 0.0}, walkers) : 0.0;
-  // Standing still is scored as the zero-length trajectory it is, occupancy included: without it,
-  // beside a chair's inflation (indoor_corners) standing beat every move while a walker was in
-  // view 3 m off, and the robot stood for good. It is a candidate only while the walkers stay a
-  // comfortable way off (a blind walker heading at the robot is not stopped for), and it is taken
-  // (below) only when some sample was dropped or marked down for a walker: otherwise there is
-  // nothing to yield to, and the robot moves as it would with no walkers about.
-  const bool may_stand = dynamic && still_clearance >= config_.walker_comfort;
-  double stand_score = std::numeric_limits<double>::infinity();
-  if (may_stand) {
-    const double stand_occupancy = trajectoryCost(costs, footprint, {pose});
-    stand_score = endPoseScore(pose) + config_.occdist_scale * std::max(0.0, stand_occupancy) + laneCost(pose);
-  }
-  bool walker_in_the_way = false;  // some valid sample passes a walker nearer than walker_comfort
   double best_turn_score = std::numeric_limits<double>::infinity();  // turns in place, alignment included
   Twist2 best_turn;
   for (int i = 0; i < config_.vx_samples; ++i) {
@@ -478,52 +433,15 @@ Command TrajectoryRollout::compute(const costmap::CostmapGrid& costs, const cost
       Path trajectory = simulate(pose, {speed, turn});
       const double occupancy = trajectoryCost(costs, footprint, trajectory);
       if (occupancy < 0.0) continue;
-      double clearance = dynamic ? walkerClearance(footprint, pose, {speed, turn}, walkers) : 0.0;
-      if (!turning_back.empty() && clearance >= config_.walker_clearance)
-        clearance = std::min(clearance, walkerClearance(footprint, pose, {speed, turn}, turning_back, false,
-                                                        config_.walker_turn_back_time));
-      // Clear of pacers (walkers seen to turn back) over pacer_sim_time, stopping where the sample
-      // ends or driving on through (trajectory_rollout.h); this decides whether the sample may be
-      // driven, not its comfort: costed, the pacer 6 s ahead drew the robot aside 4 m before its
-      // lane, past indoor_glass's door leaf at 0.085 m. (Asked of every walker, the stopping
-      // check left so few samples that the robot evaded far more often, into table legs.)
-      double allowed = clearance;
-      if (!pacers.empty() && clearance >= config_.walker_clearance) {
-        const double stopping = walkerClearance(footprint, pose, {speed, turn}, pacers, true, config_.pacer_sim_time);
-        allowed = std::min(allowed, config_.pacer_sim_time > 0.0
-                                        ? std::max(stopping, walkerClearance(footprint, pose, {speed, turn}, pacers,
-                                                                             false, config_.pacer_sim_time))
-                                        : stopping);
-        if (!(config_.pacer_sim_time > 0.0)) clearance = allowed;  // as before pacer_sim_time: costed too
-      }
-      if (dynamic) {
-        if (allowed < config_.walker_comfort) walker_in_the_way = true;
-        if (allowed < config_.walker_clearance) {
-          if (allowed > evade_clearance) {
-            evade_clearance = allowed;
-            evade.status = Command::Status::kEvading;
-            evade.velocity = {speed, turn};
-            evade.trajectory = trajectory;
-            evade.score = allowed;
-          }
-          continue;
-        }
-      }
-      const Pose2& end = trajectory.back();
-      double score = endPoseScore(end) + config_.occdist_scale * occupancy;
-      if (dynamic) {  // room to spare from walkers is worth leaving the path for
-        score += config_.walker_distance_bias * std::max(0.0, config_.walker_comfort - clearance);
-        score += laneCost(end);
-        // Keep passing on the side already chosen: re-deciding every period dithers left-right
-        // in front of a walker coming head-on.
-        if (walker_coming_near && turn * current_velocity.angular < 0.0 && std::abs(current_velocity.angular) > 0.05)
-          score += config_.walker_distance_bias * 0.5;
-      }
-      if (std::abs(speed) < 1e-9 && score + alignment(end) < best_turn_score) {
-        best_turn_score = score + alignment(end);
+      const WalkerPolicy::Clearance clearance = policy.clearance({speed, turn});
+      if (policy.vetoes(clearance, {speed, turn}, trajectory)) continue;
+      const Candidate candidate{{speed, turn}, trajectory.back(), occupancy, clearance.comfort};
+      const double score = critics.cost(candidate);
+      if (std::abs(speed) < 1e-9 && score + aligned(candidate) < best_turn_score) {
+        best_turn_score = score + aligned(candidate);
         best_turn = {speed, turn};
       }
-      const double rank = headingRank(end);
+      const double rank = headingRank(candidate.end);
       if (rank < best_rank || (rank == best_rank && score < best_score)) {
         best_rank = rank;
         best_score = score;
@@ -535,7 +453,7 @@ Command TrajectoryRollout::compute(const costmap::CostmapGrid& costs, const cost
     }
   }
   // Ties go to standing: near a walker, waiting is the safe choice.
-  if (may_stand && walker_in_the_way && stand_score <= best_score) {
+  if (policy.yields(best_score, stand_score)) {
     result = Command{};
     result.status = Command::Status::kYielding;
     result.trajectory = {pose};
@@ -544,12 +462,10 @@ Command TrajectoryRollout::compute(const costmap::CostmapGrid& costs, const cost
   }
   // Nothing better than a turn in place, for a walker: it turns only as far as brings the robot to
   // face the path (alignment), and stands rather than turn away from it where standing is clear.
-  if (align && walker_in_the_way && result.status == Command::Status::kFollowing &&
+  if (align && policy.walkerInTheWay() && result.status == Command::Status::kFollowing &&
       std::abs(result.velocity.linear) < 1e-9) {
-    if (still_clearance >= config_.walker_clearance &&
-        endPoseScore(pose) + alignment(pose) +
-                config_.occdist_scale * std::max(0.0, trajectoryCost(costs, footprint, {pose})) + laneCost(pose) <=
-            best_turn_score) {
+    standing.occupancy = std::max(0.0, trajectoryCost(costs, footprint, {pose}));
+    if (policy.standsRatherThanTurn(critics.standingCost(standing) + aligned(standing), best_turn_score)) {
       result = Command{};
       result.status = Command::Status::kYielding;
       result.trajectory = {pose};
@@ -559,14 +475,7 @@ Command TrajectoryRollout::compute(const costmap::CostmapGrid& costs, const cost
     result.trajectory = simulate(pose, best_turn);
     result.score = best_turn_score;
   }
-  if (result.status == Command::Status::kNoValidTrajectory && evade.status == Command::Status::kEvading) {
-    // Standing still would be walked into: a sample keeping more clearance than that beats it.
-    if (evade_clearance > still_clearance) return evade;
-    result.status = Command::Status::kYielding;
-    result.trajectory = {pose};
-    return result;
-  }
-  if (result.status == Command::Status::kNoValidTrajectory) result.trajectory.clear();
+  if (result.status == Command::Status::kNoValidTrajectory) return policy.whenNoneMayBeDriven(pose);
   if (turn_blocked && result.status == Command::Status::kFollowing) result.status = Command::Status::kArcingToPath;
   return result;
 }

@@ -283,8 +283,7 @@ class CostmapTest(unittest.TestCase):
         # shows it later. Its beat (y 0 to 1.6 m) keeps it clear of the pole's bearing: walking
         # behind the pole, the pole takes the beams of some of its points in the Velodyne
         # flattened to a scan, the rest can fall into two clusters, the track splits and its
-        # stands are learnt a beat later. The tracker's join_occluded (off by default: README)
-        # joins such parts (MovingObstacleTracker.AWalkerBehindAPoleIsOneClusterNotTwo).
+        # stands are learnt a beat later.
         self.publish_without_walker(1.0)  # any earlier track times out
 
         def pacer_y(t):

@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <map>
 #include <random>
 
 #include "footpath_nav/costmap/cost_values.h"
@@ -34,24 +33,6 @@ std::vector<Vector2f> wall(Vector2f a, Vector2f b, float step = 0.03f) {
   std::vector<Vector2f> out;
   const int n = int((b - a).norm() / step);
   for (int i = 0; i <= n; ++i) out.push_back(a + (b - a) * (float(i) / float(n)));
-  return out;
-}
-
-// `points` as a LaserScan from `eye` gives them: the nearest in each `increment` of bearing, at
-// the beam's middle (CloudToScan, as the velodyne_as_scan launch flattens the Velodyne).
-std::vector<Vector2f> asScan(const std::vector<Vector2f>& points, Vector2f eye, float increment = 0.00349066f) {
-  std::map<int, float> nearest;
-  for (const auto& p : points) {
-    const Vector2f d = p - eye;
-    const int beam = int(std::floor((std::atan2(d.y(), d.x()) + float(M_PI)) / increment));
-    auto it = nearest.find(beam);
-    if (it == nearest.end() || d.norm() < it->second) nearest[beam] = d.norm();
-  }
-  std::vector<Vector2f> out;
-  for (const auto& [beam, r] : nearest) {
-    const float a = -float(M_PI) + (float(beam) + 0.5f) * increment;
-    out.push_back(eye + r * Vector2f(std::cos(a), std::sin(a)));
-  }
   return out;
 }
 
@@ -271,43 +252,6 @@ TEST(MovingObstacleTracker, AWalkerTurningBackIsNeverStaticOverItsTurn) {
     if (t > 1.0) EXPECT_TRUE(now.moving) << "t " << t;
     if (t > 3.25) EXPECT_LT(now.velocity.x(), -0.5f) << "heading back within 0.3 s, t " << t;
   }
-}
-
-// costmap_velodyne_scan's walker (a 12-point half arc, radius 0.25 m) pacing 2.5 m ahead behind a
-// pole (0.04 m, at (2, -0.3)), in the Velodyne flattened to a scan: the pole takes the beams of
-// the walker's points behind it, and at some places the rest fell into two clusters (at
-// y = -0.44, -0.36 and -0.29 m, 4-6 points each), so its track split and what the walker was
-// learnt to do stayed with one part. One cluster wherever it walks, centred on it. Two walkers
-// side by side with nothing between them, or a wall seen between them, stay two.
-TEST(MovingObstacleTracker, AWalkerBehindAPoleIsOneClusterNotTwo) {
-  MovingObstacleConfig config;
-  config.join_occluded = true;  // off by default: see README
-  MovingObstacleTracker tracker(config);
-  const Vector2f eye(0, 0);
-  std::vector<Vector2f> pole;
-  for (float dx : {-0.02f, 0.02f})
-    for (float dy : {-0.02f, 0.02f}) pole.push_back({2.f + dx, -0.3f + dy});
-  for (float y = -0.8f; y <= 0.8f; y += 0.001f) {
-    auto pts = visibleArc({2.5f, y}, 0.25f, eye, nullptr, 12);
-    pts.insert(pts.end(), pole.begin(), pole.end());
-    const auto clusters = tracker.cluster(asScan(pts, eye), eye, 30.0);
-    std::vector<MovingObstacleTracker::Cluster> walkers;
-    for (const auto& c : clusters)
-      if (c.centre.x() > 2.2f) walkers.push_back(c);
-    ASSERT_EQ(walkers.size(), 1u) << "walker at y " << y;
-    EXPECT_LT((walkers[0].centre - Vector2f(2.5f, y)).norm(), 0.08f)
-        << "y " << y << ": " << walkers[0].centre.transpose();
-  }
-  // Two children side by side 0.65 m apart (together walker-sized), nothing seen between them.
-  auto two = visibleArc({3, 0}, 0.2f, eye, nullptr, 12);
-  for (const auto& p : visibleArc({3, 0.65f}, 0.2f, eye, nullptr, 12)) two.push_back(p);
-  EXPECT_EQ(tracker.cluster(asScan(two, eye), eye, 30.0).size(), 2u);
-  // A wall behind, seen between them: the gap is a space, not a shadow.
-  auto seen = two;
-  for (const auto& p : wall({3.6f, -1.f}, {3.6f, 1.5f}, 0.01f)) seen.push_back(p);
-  int near = 0;
-  for (const auto& c : tracker.cluster(asScan(seen, eye), eye, 30.0)) near += c.centre.x() < 3.4f;
-  EXPECT_EQ(near, 2);
 }
 
 // A lost pacer's memory waits for the pacer: unseen 13.0-14.6 s (behind something, or against a

@@ -27,8 +27,6 @@ struct MovingObstacleConfig {
   double first_stand = 6.0;
   // s of the latest centres that show a turn back before the fit over `history` does; 0: off.
   double turn_window = 0.35;
-  // Join the parts of a thing cut in two by a nearer one (joinOccludedParts); off: for comparison.
-  bool join_occluded = false;
 };
 
 struct MovingObstacle {
@@ -88,13 +86,6 @@ class MovingObstacleTracker {
     double stand = 0.0;  // s it stood the longest
     double shortest_stand = -1.0;  // s, of stands >= history; < 0: none yet
   };
-  // For each part (a component's point indices), the part it is joined with (group ids): parts
-  // of one thing seen past a nearer one, side by side, together no larger than a walker, facing
-  // the sensor at about one range, with every ray between them ending nearer (at least one): the
-  // gap between them is a shadow, not a space.
-  std::vector<int> joinOccludedParts(const std::vector<Eigen::Vector2f>& points,
-                                     const std::vector<std::pair<long long, int>>& kept,
-                                     const std::vector<std::vector<int>>& parts, const Eigen::Vector2f& origin) const;
   bool fitVelocity(Track& t) const;
   void fit(Track& t) const;
   static void publishTurns(Track& t);  // its turns' places into its state

@@ -1,8 +1,10 @@
 // The local controller: base_local_planner's trajectory rollout with DWA sampling. Samples (v, w)
 // in the window the accelerations reach in one control period, simulates each for sim_time,
 // drops those whose footprint touches a lethal cell (or whose centre is on an inscribed one) and
-// keeps the cheapest by base_local_planner's cost. When the path lies far to the side or behind,
-// it turns in place first, so the camera looks where the robot is about to drive.
+// keeps the cheapest by the critics' sum (trajectory_critics.h); near walkers, WalkerPolicy
+// (walker_policy.h) vetoes samples and decides between yielding, evading and driving on. When the
+// path lies far to the side or behind, it turns in place first, so the camera looks where the
+// robot is about to drive.
 #pragma once
 
 #include <cmath>
