@@ -11,7 +11,7 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 find_package(catkin REQUIRED COMPONENTS
   roscpp nodelet pluginlib sensor_msgs std_msgs geometry_msgs message_filters image_transport cv_bridge
   tf2 tf2_ros tf2_eigen tf2_sensor_msgs tf2_geometry_msgs nav_msgs std_srvs diagnostic_msgs actionlib move_base_msgs visualization_msgs
-  dynamic_reconfigure)
+  dynamic_reconfigure message_generation)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc dnn imgcodecs)
 find_package(Eigen3 REQUIRED)
 
@@ -21,11 +21,15 @@ catkin_python_setup()
 # Run-time parameters (rqt_reconfigure): the generated footpath_nav/*Config.h.
 generate_dynamic_reconfigure_options(cfg/CloudToScan.cfg cfg/Planner.cfg cfg/CostmapInflation.cfg)
 
+# Costmap -> Planner: the exact costs and the tracked walkers.
+add_message_files(FILES Walker.msg WalkerArray.msg CostGrid.msg)
+generate_messages(DEPENDENCIES std_msgs geometry_msgs nav_msgs)
+
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES footpath_nav_perception footpath_nav_costmap footpath_nav_planning footpath_nav_nodelets
   CATKIN_DEPENDS roscpp nodelet sensor_msgs message_filters image_transport cv_bridge tf2_ros visualization_msgs
-                 dynamic_reconfigure
+                 dynamic_reconfigure message_runtime std_msgs geometry_msgs nav_msgs
   DEPENDS OpenCV)
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR})
@@ -65,11 +69,14 @@ add_library(footpath_nav_nodelets
   src/nodelets/observations.cpp
   src/nodelets/footprint_param.cpp
   src/nodelets/walker_markers.cpp
+  src/nodelets/walker_array.cpp
+  src/nodelets/cost_grid.cpp
   src/nodelets/costmap_nodelet.cpp
   src/nodelets/planner_nodelet.cpp)
 target_link_libraries(footpath_nav_nodelets footpath_nav_perception footpath_nav_costmap footpath_nav_planning
                       ${catkin_LIBRARIES})
-add_dependencies(footpath_nav_nodelets ${catkin_EXPORTED_TARGETS} ${PROJECT_NAME}_gencfg)
+add_dependencies(footpath_nav_nodelets ${catkin_EXPORTED_TARGETS} ${PROJECT_NAME}_gencfg
+                 ${PROJECT_NAME}_generate_messages_cpp)
 
 # Each nodelet also as a standalone node.
 foreach(node segmentation:Segmentation mask_to_cloud:MaskToCloud cloud_to_scan:CloudToScan)
@@ -155,7 +162,7 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_planning PRIVATE ${TEST_DATA_DEFS})  # the shipped config/*.yaml
 
   catkin_add_gtest(test_ros_adapters test/unit/test_point_cloud2_view.cpp test/unit/test_observations.cpp
-    test/unit/test_walker_markers.cpp)
+    test/unit/test_walker_markers.cpp test/unit/test_walker_array.cpp test/unit/test_cost_grid.cpp)
   target_link_libraries(test_ros_adapters gtest_main footpath_nav_nodelets)
 
   # The test nodes (test/rostest/*.py) are found in the package's source folder: nothing is installed.

@@ -14,6 +14,7 @@
   <buildtool_depend>catkin</buildtool_depend>
   <buildtool_depend>python3-setuptools</buildtool_depend>
   <buildtool_depend>python3-catkin-pkg</buildtool_depend>
+  <build_depend>message_generation</build_depend>
 
   <depend>roscpp</depend>
   <depend>nodelet</depend>
@@ -39,6 +40,7 @@
   <depend>eigen</depend>
   <depend>libopencv-dev</depend>
 
+  <exec_depend>message_runtime</exec_depend>
   <exec_depend>rosbag</exec_depend>
   <exec_depend>rviz</exec_depend>
   <!-- The simulator and tools (src/footpath_nav); MuJoCo and segmentation_models_pytorch have no

@@ -67,11 +67,11 @@
          only the cells along its rays to obstacles; there a high price would herd paths into
          those rays, so it keeps the default. -->
     <param name="GlobalPlanner/unknown_cost" value="$(eval 20 if arg('mode') == 'lidar_only' else 150)"/>
-    <remap from="costmap" to="costmap/costmap"/>
+    <remap from="costs" to="costmap/costs"/>
     <remap from="costmap_status" to="costmap/status"/>
     <remap from="costmap_reset" to="costmap/reset"/>
     <remap from="costmap_clear" to="costmap/clear"/>
-    <remap from="moving_obstacles" to="costmap/moving_obstacles"/>
+    <remap from="walkers" to="costmap/walkers"/>
     <remap from="odom" to="$(arg odom)"/>
     <remap from="cmd_vel" to="$(arg cmd_vel)"/>
   </node>

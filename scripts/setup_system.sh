@@ -6,6 +6,7 @@ set -euo pipefail
 PACKAGES=(
   build-essential cmake pkg-config
   ros-base-dev catkin python3-catkin-pkg python3-rospkg python3-empy
+  ros-message-generation ros-message-runtime python3-gencpp python3-genpy
   colcon python3-colcon-ros python3-colcon-bash python3-colcon-package-selection
   libnodeletlib-dev libnodeletlib-tools libnodelet-dev python3-nodelet
   libmessage-filters-dev libtf2-ros-dev libtf2-sensor-msgs-dev libtf2-eigen-dev libtf2-geometry-msgs-dev python3-tf2-ros

@@ -35,6 +35,8 @@
 #include "footpath_nav/ros/footprint_param.h"
 #include "footpath_nav/ros/observations.h"
 #include "footpath_nav/ros/tf_listener.h"
+#include "footpath_nav/ros/cost_grid.h"
+#include "footpath_nav/ros/walker_array.h"
 #include "footpath_nav/ros/walker_markers.h"
 #include "footpath_nav/ros/wall_throttle.h"
 #include "footpath_nav/ros/param_defaults.h"
@@ -113,9 +115,13 @@ class CostmapNodelet : public nodelet::Nodelet {
         boost::bind(&CostmapNodelet::reconfigureInflation, this, boost::placeholders::_1, boost::placeholders::_2));
 
     costmap_pub_ = pnh.advertise<nav_msgs::OccupancyGrid>("costmap", 1, true);
+    costs_pub_ = pnh.advertise<CostGrid>("costs", 1, true);
     footprint_pub_ = pnh.advertise<geometry_msgs::PolygonStamped>("footprint", 1);
     status_pub_ = pnh.advertise<diagnostic_msgs::DiagnosticStatus>("status", 1, true);
-    if (walkers_) moving_pub_ = pnh.advertise<visualization_msgs::MarkerArray>("moving_obstacles", 1);
+    if (walkers_) {
+      walkers_pub_ = pnh.advertise<WalkerArray>("walkers", 1);
+      moving_pub_ = pnh.advertise<visualization_msgs::MarkerArray>("moving_obstacles", 1);
+    }
     clear_srv_ = pnh.advertiseService("clear", &CostmapNodelet::clearCb, this);
     reset_srv_ = pnh.advertiseService("reset", &CostmapNodelet::resetCb, this);
     update_timer_ = nh.createTimer(ros::Duration(1.0 / update_frequency_), &CostmapNodelet::update, this);
@@ -405,8 +411,9 @@ class CostmapNodelet : public nodelet::Nodelet {
     }
   }
 
-  // ~moving_obstacles (ros/walker_markers.h): each moving track moved on from its last scan to
-  // `now`, where it turned back before, and how long it is expected to stand yet.
+  // ~walkers (ros/walker_array.h), and ~moving_obstacles for rviz (ros/walker_markers.h) while
+  // someone listens: each moving track moved on from its last scan to `now`, where it turned back
+  // before, and how long it is expected to stand yet.
   void publishMoving(const ros::Time& now) {
     std::vector<std::pair<int, planning::MovingDisc>> walkers;
     {
@@ -427,7 +434,8 @@ class CostmapNodelet : public nodelet::Nodelet {
         walkers.emplace_back(o.id, d);
       }
     }
-    moving_pub_.publish(encodeWalkers(walkers, global_frame_, now));
+    walkers_pub_.publish(toWalkerArray(walkers, global_frame_, now));
+    if (moving_pub_.getNumSubscribers() > 0) moving_pub_.publish(encodeWalkers(walkers, global_frame_, now));
   }
 
   void publishStatus(const std::string& stale, const ros::Time& now) {
@@ -455,16 +463,11 @@ class CostmapNodelet : public nodelet::Nodelet {
     auto grid = boost::make_shared<nav_msgs::OccupancyGrid>();
     grid->header.stamp = now;
     grid->header.frame_id = global_frame_;
-    grid->info.map_load_time = now;
-    grid->info.resolution = float(master.resolution());
-    grid->info.width = master.sizeX();
-    grid->info.height = master.sizeY();
-    grid->info.origin.position.x = master.originX();
-    grid->info.origin.position.y = master.originY();
-    grid->info.origin.orientation.w = 1.0;
+    grid->info = mapMetaData(master, now);
     grid->data.resize(master.cells().size());
     for (std::size_t i = 0; i < grid->data.size(); ++i) grid->data[i] = occupancyOf(master.cells()[i]);
     costmap_pub_.publish(grid);
+    costs_pub_.publish(toCostGrid(master, global_frame_, now));
   }
 
   void publishFootprint(const geometry_msgs::TransformStamped& robot, const ros::Time& now) {
@@ -523,7 +526,7 @@ class CostmapNodelet : public nodelet::Nodelet {
   std::shared_ptr<PredictedMotionLayer> walkers_;  // null unless a source has track_motion
   std::unique_ptr<LayeredCostmap> costmap_;  // the layers above, in order, and the master grid
   WallThrottle jump_log_;
-  ros::Publisher costmap_pub_, footprint_pub_, status_pub_, moving_pub_;
+  ros::Publisher costmap_pub_, costs_pub_, footprint_pub_, status_pub_, walkers_pub_, moving_pub_;
   ros::ServiceServer clear_srv_, reset_srv_;
   ros::Timer update_timer_;
   ros::Time last_publish_, last_update_;

@@ -11,7 +11,6 @@
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/Twist.h>
 #include <move_base_msgs/MoveBaseAction.h>
-#include <nav_msgs/OccupancyGrid.h>
 #include <nav_msgs/Odometry.h>
 #include <nav_msgs/Path.h>
 #include <nodelet/nodelet.h>
@@ -20,7 +19,6 @@
 #include <std_srvs/Empty.h>
 #include <tf2_geometry_msgs/tf2_geometry_msgs.h>
 #include <tf2_ros/buffer.h>
-#include <visualization_msgs/MarkerArray.h>
 
 #include "footpath_nav/PlannerConfig.h"
 #include "footpath_nav/costmap/cost_values.h"
@@ -30,7 +28,8 @@
 #include "footpath_nav/ros/config_error_reminder.h"
 #include "footpath_nav/ros/footprint_param.h"
 #include "footpath_nav/ros/tf_listener.h"
-#include "footpath_nav/ros/walker_markers.h"
+#include "footpath_nav/ros/cost_grid.h"
+#include "footpath_nav/ros/walker_array.h"
 #include "footpath_nav/ros/wall_throttle.h"
 #include "footpath_nav/ros/param_defaults.h"
 
@@ -79,11 +78,11 @@ class PlannerNodelet : public nodelet::Nodelet {
     cmd_pub_ = nh.advertise<geometry_msgs::Twist>("cmd_vel", 1);
     plan_pub_ = pnh.advertise<nav_msgs::Path>("plan", 1, true);
     local_plan_pub_ = pnh.advertise<nav_msgs::Path>("local_plan", 1);
-    costmap_sub_ = nh.subscribe("costmap", 1, &PlannerNodelet::costmapCb, this);
+    costmap_sub_ = nh.subscribe("costs", 1, &PlannerNodelet::costmapCb, this);
     status_sub_ = nh.subscribe("costmap_status", 1, &PlannerNodelet::statusCb, this);
     odom_sub_ = nh.subscribe("odom", 1, &PlannerNodelet::odomCb, this);
     simple_goal_sub_ = nh.subscribe("move_base_simple/goal", 1, &PlannerNodelet::simpleGoalCb, this);
-    moving_sub_ = nh.subscribe("moving_obstacles", 1, &PlannerNodelet::movingCb, this);
+    moving_sub_ = nh.subscribe("walkers", 1, &PlannerNodelet::movingCb, this);
     reset_client_ = nh.serviceClient<std_srvs::Empty>("costmap_reset");
     clear_client_ = nh.serviceClient<std_srvs::Empty>("costmap_clear");
 
@@ -196,17 +195,22 @@ class PlannerNodelet : public nodelet::Nodelet {
   }
 
   // ---- inputs
-  void costmapCb(const nav_msgs::OccupancyGrid::ConstPtr& grid) {
-    std::lock_guard<std::mutex> lock(mutex_);
+  // The Costmap's exact costs (footpath_nav/CostGrid; ros/cost_grid.h).
+  void costmapCb(const CostGrid::ConstPtr& grid) {
     if (grid->header.frame_id != global_frame_) {
       NODELET_ERROR_THROTTLE(5.0, "Planner: the costmap is in '%s', expected global_frame '%s'; ignoring it",
                              grid->header.frame_id.c_str(), global_frame_.c_str());
       return;
     }
-    costs_ = costmap::CostmapGrid(grid->info.width, grid->info.height, grid->info.resolution,
-                                  grid->info.origin.position.x, grid->info.origin.position.y, costmap::NO_INFORMATION);
-    for (std::size_t i = 0; i < grid->data.size() && i < costs_.cells().size(); ++i)
-      costs_.cells()[i] = costmap::costOf(grid->data[i]);
+    costmap::CostmapGrid costs;
+    std::string error;
+    if (!fromCostGrid(*grid, costs, error)) {
+      NODELET_ERROR_THROTTLE(5.0, "Planner: the costmap on %s is malformed (%s); ignoring it",
+                             costmap_sub_.getTopic().c_str(), error.c_str());
+      return;
+    }
+    std::lock_guard<std::mutex> lock(mutex_);
+    costs_ = std::move(costs);
     costmap_stamp_ = grid->header.stamp;
   }
 
@@ -360,13 +364,18 @@ class PlannerNodelet : public nodelet::Nodelet {
 
   Twist2 velocity() const { return have_odom_ ? velocity_ : last_cmd_; }
 
-  // The costmap's moving obstacles (ros/walker_markers.h), moved on to `now` in walkers(); none
-  // when the latest are over 1 s old.
-  void movingCb(const visualization_msgs::MarkerArray::ConstPtr& msg) {
-    DecodedWalkers in = decodeWalkers(*msg, global_frame_);
+  // The Costmap's walkers (footpath_nav/WalkerArray; ros/walker_array.h), moved on to `now` in
+  // walkers(); none when the latest are over 1 s old.
+  void movingCb(const WalkerArray::ConstPtr& msg) {
+    DecodedWalkers in = fromWalkerArray(*msg, global_frame_);
     if (!in.foreign_frame.empty())
-      NODELET_ERROR_THROTTLE(5.0, "Planner: moving obstacles in '%s', not the planner's '%s'; ignoring them",
+      NODELET_ERROR_THROTTLE(5.0, "Planner: walkers in '%s', not the planner's '%s'; ignoring them",
                              in.foreign_frame.c_str(), global_frame_.c_str());
+    if (in.malformed)
+      NODELET_ERROR_THROTTLE(5.0,
+                             "Planner: %zu walkers on %s have a value that is not finite, a radius <= 0 or a "
+                             "negative wait; ignoring them",
+                             in.malformed, moving_sub_.getTopic().c_str());
     std::lock_guard<std::mutex> lock(mutex_);
     moving_ = std::move(in.walkers);
     if (!moving_.empty()) moving_stamp_ = in.stamp;

@@ -1,9 +1,7 @@
 #include "footpath_nav/ros/walker_markers.h"
 
 #include <boost/make_shared.hpp>
-#include <cmath>
 #include <cstdio>
-#include <map>
 
 namespace footpath_nav {
 namespace {
@@ -75,56 +73,6 @@ visualization_msgs::MarkerArray::Ptr encodeWalkers(const std::vector<std::pair<i
     }
   }
   return msg;
-}
-
-DecodedWalkers decodeWalkers(const visualization_msgs::MarkerArray& msg, const std::string& frame) {
-  DecodedWalkers out;
-  std::map<int, std::vector<Eigen::Vector2d>> turns;
-  std::map<int, double> waits, turn_waits;
-  std::vector<int> ids;
-  for (const auto& m : msg.markers) {
-    if (m.action != visualization_msgs::Marker::ADD) continue;
-    if (m.header.frame_id != frame) {
-      out.foreign_frame = m.header.frame_id;
-      continue;
-    }
-    if (m.type == visualization_msgs::Marker::SPHERE_LIST && m.ns == kTurns) {
-      for (const auto& p : m.points) turns[m.id].emplace_back(p.x, p.y);
-      continue;
-    }
-    if (m.type == visualization_msgs::Marker::TEXT_VIEW_FACING && m.ns == kWait) {
-      double w = 0.0;
-      char tail = 0;
-      if (std::sscanf(m.text.c_str(), "waits %lf %c", &w, &tail) == 2 && tail == 's' && std::isfinite(w) && w > 0.0)
-        waits[m.id] = w;
-      continue;
-    }
-    if (m.type == visualization_msgs::Marker::TEXT_VIEW_FACING && m.ns == kTurnWait) {
-      double w = 0.0;
-      char rest[16] = {0};
-      if (std::sscanf(m.text.c_str(), "stands %lf s at %15s", &w, rest) == 2 && std::string(rest) == "turns" &&
-          std::isfinite(w) && w > 0.0)
-        turn_waits[m.id] = w;
-      continue;
-    }
-    if (m.type != visualization_msgs::Marker::ARROW || m.ns != kArrows || m.points.size() != 2) continue;
-    planning::MovingDisc d;
-    d.x = m.points[0].x, d.y = m.points[0].y;
-    d.vx = m.points[1].x - m.points[0].x, d.vy = m.points[1].y - m.points[0].y;
-    d.radius = 0.5 * m.scale.x;
-    out.walkers.push_back(d);
-    ids.push_back(m.id);
-    out.stamp = m.header.stamp;
-  }
-  for (std::size_t i = 0; i < out.walkers.size(); ++i) {
-    auto it = turns.find(ids[i]);
-    if (it != turns.end()) out.walkers[i].turns = it->second;
-    auto wt = waits.find(ids[i]);
-    if (wt != waits.end()) out.walkers[i].wait = wt->second;
-    auto tw = turn_waits.find(ids[i]);
-    if (tw != turn_waits.end()) out.walkers[i].turn_wait = tw->second;
-  }
-  return out;
 }
 
 }  // namespace footpath_nav

@@ -1,5 +1,5 @@
-// The costmap's ~moving_obstacles MarkerArray: what rviz draws and what the planner reads, so
-// this file is the one owner of its form. Per walker (all in one frame, lifetime 1 s):
+// The costmap's ~moving_obstacles MarkerArray: its walkers as rviz draws them (the Planner reads
+// ~walkers, ros/walker_array.h). Per walker (all in one frame, lifetime 1 s):
 // - ARROW, ns moving_obstacles, from where it is to where it will be in 1 s; scale.x its diameter;
 // - SPHERE_LIST, ns walker_turns, same id: where it turned back before (a pacer's ends) or will
 //   turn (a wall ahead on its way, costmap/walker_motion.h);
@@ -23,15 +23,5 @@ namespace footpath_nav {
 // (track id, walker) pairs, already moved on to `stamp`.
 visualization_msgs::MarkerArray::Ptr encodeWalkers(const std::vector<std::pair<int, planning::MovingDisc>>& walkers,
                                                    const std::string& frame, const ros::Time& stamp);
-
-struct DecodedWalkers {
-  std::vector<planning::MovingDisc> walkers;
-  ros::Time stamp;  // of the arrows (the walkers' positions are at it)
-  std::string foreign_frame;  // a frame other than the one asked for, whose markers were ignored
-};
-
-// The walkers of `msg` in `frame`; markers that are not this form's (other namespaces or types,
-// arrows without two points, waits that are not a positive number) are ignored.
-DecodedWalkers decodeWalkers(const visualization_msgs::MarkerArray& msg, const std::string& frame);
 
 }  // namespace footpath_nav
