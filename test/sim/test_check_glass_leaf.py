@@ -14,10 +14,10 @@ MODEL = os.path.join(ROOT, "models", "footpath_indoor.onnx")
 @pytest.mark.skipif(not os.path.exists(MODEL), reason="no shipped indoor model")
 def test_leaf_labels_from_afar_and_near(capsys):
     mod = load_script("check_glass_leaf")
-    assert mod.main(["--distances", "2.5,1.0", "--ys", "0.45"]) == 0
+    assert mod.main(["--distances", "2.5,1.0", "--offsets", "0.3"]) == 0
     out = capsys.readouterr().out
     print(out)
-    rows = re.findall(r"^\| 0\.45 \| (\d\.\d) \| (\d+) \| (\d+) % \| (\d+) % \|$", out, re.M)
+    rows = re.findall(r"^\| 0 \| \w+ \| 0\.30 \| (\d\.\d) \| (\d+) \| (\d+) % \| (\d+) % \| \d+ % \|$", out, re.M)
     assert [r[0] for r in rows] == ["2.5", "1.0"], out
     far, near = [tuple(int(v) for v in r[1:]) for r in rows]
     assert far[0] > 1000 and near[0] > 1000, "the leaf is in view from both"
