@@ -406,11 +406,9 @@ Command TrajectoryRollout::compute(const costmap::CostmapGrid& costs, const cost
   // view 3 m off, and the robot stood for good. It is a candidate only while the walkers stay a
   // comfortable way off, and taken only when some sample was dropped or marked down for a walker.
   Candidate standing{{0.0, 0.0}, pose, 0.0, policy.standingClearance()};
-  double stand_score = std::numeric_limits<double>::infinity();
-  if (policy.mayStand()) {
-    standing.occupancy = std::max(0.0, trajectoryCost(costs, footprint, {pose}));
-    stand_score = critics.standingCost(standing);
-  }
+  if (dynamic) standing.occupancy = std::max(0.0, trajectoryCost(costs, footprint, {pose}));
+  const double stand_score =
+      policy.mayStand() ? critics.standingCost(standing) : std::numeric_limits<double>::infinity();
 
   const double dt = 1.0 / config_.controller_frequency;
   const Window v = window(current_velocity.linear, config_.acc_lim_x, dt, config_.min_vel_x, config_.max_vel_x);
@@ -464,7 +462,6 @@ Command TrajectoryRollout::compute(const costmap::CostmapGrid& costs, const cost
   // face the path (alignment), and stands rather than turn away from it where standing is clear.
   if (align && policy.walkerInTheWay() && result.status == Command::Status::kFollowing &&
       std::abs(result.velocity.linear) < 1e-9) {
-    standing.occupancy = std::max(0.0, trajectoryCost(costs, footprint, {pose}));
     if (policy.standsRatherThanTurn(critics.standingCost(standing) + aligned(standing), best_turn_score)) {
       result = Command{};
       result.status = Command::Status::kYielding;

@@ -127,10 +127,17 @@ TEST(WalkerPolicy, VetoesDrivingIntoAWalkerAndEvadesWhenStandingWouldBeWalkedInt
   EXPECT_GT(turning.allowed, straight.allowed);
   EXPECT_TRUE(policy.vetoes(straight, ahead, rollout.simulate({0, 0, 0}, ahead)));
   EXPECT_TRUE(policy.walkerInTheWay());
-  if (policy.vetoes(turning, aside, rollout.simulate({0, 0, 0}, aside))) {
-    const Command evade = policy.whenNoneMayBeDriven({0, 0, 0});
-    EXPECT_EQ(evade.status, Command::Status::kEvading);
-    EXPECT_DOUBLE_EQ(evade.velocity.angular, 1.0);  // the one keeping the most clearance
+  const bool aside_vetoed = policy.vetoes(turning, aside, rollout.simulate({0, 0, 0}, aside));
+  EXPECT_EQ(aside_vetoed, turning.allowed < rollout.config().walker_clearance);
+  // Of the vetoed samples, the one keeping the most clearance, when it keeps more than standing.
+  const double best = aside_vetoed ? turning.allowed : straight.allowed;
+  const Command cmd = policy.whenNoneMayBeDriven({0, 0, 0});
+  if (best > policy.standingClearance()) {
+    EXPECT_EQ(cmd.status, Command::Status::kEvading);
+    EXPECT_DOUBLE_EQ(cmd.velocity.angular, aside_vetoed ? 1.0 : 0.0);
+  } else {
+    EXPECT_EQ(cmd.status, Command::Status::kYielding);
+    EXPECT_EQ(cmd.velocity.linear, 0.0);
   }
 }
 
