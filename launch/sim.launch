@@ -4,6 +4,7 @@
 <launch>
   <arg name="world" default="outdoor_grass" doc="scenario name in worlds/, a path to a world .yaml, or random_outdoor_N / random_indoor_N (a generated world)"/>
   <arg name="pedestrians" default="true"/>
+  <arg name="walkers" default="world" doc="world (each pedestrian's reactive key) | scripted (blind to the robot) | reactive (social force)"/>
   <arg name="width" default="424" doc="camera width: 424 or 640"/>
   <arg name="height" default="240" doc="camera height: 240 or 480"/>
   <arg name="camera_rate" default="10.0"/>
@@ -21,6 +22,7 @@
   <node pkg="footpath_nav" type="sim_node" name="footpath_sim" output="screen" required="true">
     <param name="world" value="$(arg world)"/>
     <param name="pedestrians" value="$(arg pedestrians)"/>
+    <param name="walkers" value="$(arg walkers)"/>
     <param name="width" value="$(arg width)"/>
     <param name="height" value="$(arg height)"/>
     <param name="camera_rate" value="$(arg camera_rate)"/>

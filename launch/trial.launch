@@ -7,6 +7,7 @@
   <arg name="world" default="outdoor_grass"/>
   <arg name="mode" default="fused" doc="fused | lidar_only | ss_only"/>
   <arg name="pedestrians" default="false"/>
+  <arg name="walkers" default="world" doc="world | scripted | reactive (sim.launch)"/>
   <arg name="seed" default="0"/>
   <arg name="randomize" default="false" doc="random textures and lighting by seed"/>
   <arg name="environment" default="$(eval 'indoor' if arg('world').startswith(('indoor', 'random_indoor')) else 'outdoor')"
@@ -21,6 +22,7 @@
   <include file="$(find footpath_nav)/launch/sim.launch">
     <arg name="world" value="$(arg world)"/>
     <arg name="pedestrians" value="$(arg pedestrians)"/>
+    <arg name="walkers" value="$(arg walkers)"/>
     <arg name="seed" value="$(arg seed)"/>
     <arg name="randomize" value="$(arg randomize)"/>
     <arg name="trial_log" value="$(arg out)/sim_log.json"/>

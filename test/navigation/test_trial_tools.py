@@ -41,15 +41,18 @@ def test_cell_counts_errors_as_failures_and_leaves_them_out_of_averages():
 def test_tables_split_outdoor_and_indoor_rows_per_mode_and_pedestrians(tmp_path):
     rs = [trial(), trial(mode="lidar_only", success=False, unsafe_time=12.0),
           trial(world="indoor_glass", mode="lidar_only", peds=True, success=False, collisions=1),
-          trial(world="indoor_glass", mode="fused", peds=True)]
+          trial(world="indoor_glass", mode="fused", peds=True),
+          trial(world="indoor_glass", mode="fused", peds=True, walkers="reactive", success=False)]
     md = tables_markdown(rs)
     outdoor, indoor = md.split("### Indoor")
     assert "| fused | no | 1 | 100.0 |" in outdoor and "| lidar_only | no | 1 | 0.0 |" in outdoor
     assert "12.0 ± 0.0" in outdoor
     assert "| lidar_only | yes | 1 | 0.0 |" in indoor and "| 1.0 ± 0.0 |" in indoor
+    # scripted and reactive walkers are cells of their own
+    assert "| fused | yes | 1 | 100.0 |" in indoor and "| fused | yes, reactive | 1 | 0.0 |" in indoor
     write_csv(rs, str(tmp_path / "t.csv"))
     lines = (tmp_path / "t.csv").read_text().splitlines()
-    assert lines[0].startswith("world,mode,pedestrians,seed,success") and len(lines) == 5
+    assert lines[0].startswith("world,mode,pedestrians,walkers,seed,success") and len(lines) == 6
 
 
 def test_least_glass_gap_from_the_track():
@@ -106,13 +109,36 @@ def test_trajectory_plot_colours_the_off_footpath_part_red(tmp_path):
     assert np.nonzero(near(OFF))[1].mean() > np.nonzero(near(ON))[1].mean()
 
 
+def test_evaluate_navigation_runs_scripted_and_reactive_walkers_as_cells_of_their_own(tmp_path, monkeypatch):
+    """With pedestrians, each trial is run with the scripted walkers (the worst case) and with
+    reactive ones, into folders of their own; without, once."""
+    ev = load_script("evaluate_navigation")
+    calls = []
+
+    def fake_run_trial(world, mode, out, pedestrians=False, seed=0, time_limit=150.0, model=None, walkers="world"):
+        calls.append((os.path.basename(out), pedestrians, walkers))
+        os.makedirs(out, exist_ok=True)
+        return dict(world=world, mode=mode, pedestrians=pedestrians, walkers=walkers, seed=seed, error="fake")
+
+    monkeypatch.setattr(ev, "run_trial", fake_run_trial)
+    monkeypatch.setattr("sys.argv", ["evaluate_navigation", "--out", str(tmp_path), "--worlds", "indoor_glass",
+                                     "--modes", "fused", "--trials", "1", "--no-plots"])
+    assert ev.main() == 0
+    assert calls == [("indoor_glass_fused_nopeds_seed0", False, "scripted"),
+                     ("indoor_glass_fused_peds_seed0", True, "scripted"),
+                     ("indoor_glass_fused_reactive_seed0", True, "reactive")]
+    monkeypatch.setattr("sys.argv", ["evaluate_navigation", "--out", str(tmp_path), "--walkers", "polite"])
+    with pytest.raises(SystemExit):
+        ev.main()
+
+
 def test_evaluate_navigation_runs_a_candidate_model_and_does_not_mix_results(tmp_path, monkeypatch):
     """--model: every trial segments with the given ONNX at its fixed input size; a kept result
     of the shipped model (or of another model) is run again, not counted for this one."""
     ev = load_script("evaluate_navigation")
     calls = []
 
-    def fake_run_trial(world, mode, out, pedestrians=False, seed=0, time_limit=150.0, model=None):
+    def fake_run_trial(world, mode, out, pedestrians=False, seed=0, time_limit=150.0, model=None, walkers="world"):
         calls.append(model)
         os.makedirs(out, exist_ok=True)
         with open(os.path.join(out, "trial.json"), "w") as f:

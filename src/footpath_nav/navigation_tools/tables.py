@@ -6,7 +6,7 @@ import math
 
 from .trial import MODES
 
-COLUMNS = ("world", "mode", "pedestrians", "seed", "success", "goal_reached", "duration", "unsafe_time",
+COLUMNS = ("world", "mode", "pedestrians", "walkers", "seed", "success", "goal_reached", "duration", "unsafe_time",
            "collisions", "assists", "least_pedestrian_gap", "least_glass_gap", "route_progress", "end", "wall_s",
            "error")
 
@@ -65,8 +65,16 @@ def world_kind(name):
     return "indoor" if name.startswith(("indoor", "random_indoor")) else "outdoor"
 
 
+def walker_condition(r):
+    """no, scripted or reactive: a result's pedestrians (results before reactive walkers: scripted)."""
+    if not r.get("pedestrians"):
+        return "no"
+    return "reactive" if r.get("walkers") == "reactive" else "scripted"
+
+
 def tables_markdown(results):
-    """Markdown tables, one per kind present, rows = mode x pedestrians, as the paper's."""
+    """Markdown tables, one per kind present, rows = mode x pedestrians, as the paper's; the
+    pedestrians are none, scripted (blind to the robot) or reactive (social force)."""
     out = []
     for kind in ("outdoor", "indoor"):
         rs = [r for r in results if world_kind(r["world"]) == kind]
@@ -78,15 +86,15 @@ def tables_markdown(results):
         out.append("| mode | pedestrians | trials | success % | duration s | unsafe time s | collisions | assists |")
         out.append("|---|---|---|---|---|---|---|---|")
         for mode in MODES:
-            for peds in (False, True):
-                c = [r for r in rs if r["mode"] == mode and bool(r["pedestrians"]) == peds]
+            for peds in ("no", "scripted", "reactive"):
+                c = [r for r in rs if r["mode"] == mode and walker_condition(r) == peds]
                 if not c:
                     continue
                 s = cell(c)
                 fmt = lambda k: "%.1f ± %.1f" % s[k]  # noqa: E731
                 out.append("| %s | %s | %d | %.1f | %s | %s | %s | %s |" % (
-                    mode, "yes" if peds else "no", s["n"], s["success"], fmt("duration"), fmt("unsafe_time"),
-                    fmt("collisions"), fmt("assists")))
+                    mode, {"no": "no", "scripted": "yes", "reactive": "yes, reactive"}[peds], s["n"], s["success"],
+                    fmt("duration"), fmt("unsafe_time"), fmt("collisions"), fmt("assists")))
         out.append("")
     return "\n".join(out)
 

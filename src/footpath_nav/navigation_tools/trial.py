@@ -22,17 +22,19 @@ def result_line(r):
     if r.get("error"):
         return "%s %s: ERROR %s" % (r.get("world"), r.get("mode"), r["error"])
     return ("%s %s pedestrians=%s seed=%s: %s in %.1f s, unsafe %.1f s, collisions %d, assists %d (%s)"
-            % (r["world"], r["mode"], "yes" if r["pedestrians"] else "no", r["seed"],
+            % (r["world"], r["mode"], ("reactive" if r.get("walkers") == "reactive" else "yes") if r["pedestrians"]
+               else "no", r["seed"],
                "SUCCESS" if r["success"] else "FAILURE", r["duration"] or 0.0, r["unsafe_time"] or 0.0,
                r["collisions"] or 0, r["assists"] or 0, r["end"]))
 
 
 def run_trial(world, mode, out, pedestrians=False, seed=0, time_limit=150.0, randomize=None, wall_limit=None,
-              model=None, record=False):
+              model=None, record=False, walkers="world"):
     """Runs one trial into folder out and returns its result dict (trial.json plus the settings).
     randomize defaults to seed != 0 (seed 0 is the scenario as written). model: (onnx path,
     width, height) instead of the shipped model of the world's kind. record: also write
-    out/trial.bag (costmap, walkers, plans, cmd_vel, odom, scan) to look into a failure."""
+    out/trial.bag (costmap, walkers, plans, cmd_vel, odom, scan) to look into a failure. walkers:
+    world, scripted (blind to the robot) or reactive (social force; sim/social_force.py)."""
     os.makedirs(out, exist_ok=True)
     if randomize is None:
         randomize = seed != 0
@@ -42,7 +44,7 @@ def run_trial(world, mode, out, pedestrians=False, seed=0, time_limit=150.0, ran
     cmd = ["roslaunch", "-p", str(port), "footpath_nav", "trial.launch", "world:=" + world, "mode:=" + mode,
            "pedestrians:=" + str(bool(pedestrians)).lower(), "seed:=%d" % seed,
            "randomize:=" + str(bool(randomize)).lower(), "out:=" + os.path.abspath(out),
-           "time_limit:=%g" % time_limit, "record:=" + str(bool(record)).lower()]
+           "time_limit:=%g" % time_limit, "record:=" + str(bool(record)).lower(), "walkers:=" + walkers]
     if model:
         cmd += ["model:=" + os.path.abspath(model[0]), "input_width:=%d" % model[1], "input_height:=%d" % model[2]]
     for f in ("trial.json", "camera_strip.png", "sim_log.json", "trial.bag"):
@@ -64,8 +66,8 @@ def run_trial(world, mode, out, pedestrians=False, seed=0, time_limit=150.0, ran
                 except subprocess.TimeoutExpired:
                     os.killpg(p.pid, signal.SIGKILL)
                     p.wait()
-    r = dict(world=world, mode=mode, pedestrians=bool(pedestrians), seed=seed, randomize=bool(randomize),
-             model=model[0] if model else "shipped", wall_s=round(time.time() - t0, 1))
+    r = dict(world=world, mode=mode, pedestrians=bool(pedestrians), walkers=walkers, seed=seed,
+             randomize=bool(randomize), model=model[0] if model else "shipped", wall_s=round(time.time() - t0, 1))
     path = os.path.join(out, "trial.json")
     if not os.path.exists(path):
         r["error"] = "no trial.json after %.0f s (see %s)" % (r["wall_s"], os.path.join(out, "launch.log"))

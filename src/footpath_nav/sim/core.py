@@ -12,6 +12,7 @@ from . import mjcf  # noqa: E402
 from .world import MATERIALS, load_world  # noqa: E402
 from .robot import DiffDrive, EncoderOdometry  # noqa: E402
 from .groundtruth import SurfaceRaster, TrialMetrics  # noqa: E402
+from . import social_force  # noqa: E402
 
 LABEL_BACKGROUND, LABEL_FOOTPATH = 0, 1
 
@@ -22,12 +23,16 @@ ASSIST_LOOKAHEAD = 3.0  # s: an operator sees a walker coming, not only where it
 
 class Pedestrian:
     """Walks its waypoints at `speed` (there and back, or round when `loop`), blind to the robot,
-    standing `pause` s at each waypoint it reaches (a pacer waiting at its ends)."""
+    standing `pause` s at each waypoint it reaches (a pacer waiting at its ends): the worst case.
+    social_force.SocialForcePedestrian walks the same route making way for the robot."""
+
+    reactive = False
 
     def __init__(self, spec):
         self.wp = [np.asarray(p, float) for p in spec["waypoints"]]
         self.speed, self.loop, self.delay = spec["speed"], spec["loop"], spec["delay"]
         self.pause = float(spec.get("pause", 0.0))
+        self.radius = float(spec.get("radius", 0.25))
         pts = self.wp + ([self.wp[0]] if self.loop else self.wp[-2::-1])
         self.path = pts
         # Timeline: segment i is walked from start[i] for walk[i] s, then stood at its end.
@@ -43,6 +48,9 @@ class Pedestrian:
         f = min(1.0, (s - self.start[i]) / max(self.walk[i], 1e-9))
         q = a + (b - a) * f
         return float(q[0]), float(q[1]), math.atan2(b[1] - a[1], b[0] - a[0])
+
+    def position_ahead(self, t, seconds):
+        return self.pose(t + seconds)[:2]
 
 
 class Simulator:
@@ -79,7 +87,9 @@ class Simulator:
         self.robot_body = mujoco.mj_name2id(self.m, mujoco.mjtObj.mjOBJ_BODY, "base_link")
         jid = mujoco.mj_name2id(self.m, mujoco.mjtObj.mjOBJ_JOINT, "robot_joint")
         self.robot_qadr = self.m.jnt_qposadr[jid]
-        self.peds = [Pedestrian(p) for p in world["pedestrians"]]
+        boundaries = social_force.static_boundaries(world)
+        self.peds = [social_force.SocialForcePedestrian(p, boundaries) if p.get("reactive") else Pedestrian(p)
+                     for p in world["pedestrians"]]
         self.ped_qadr = [self.m.jnt_qposadr[mujoco.mj_name2id(self.m, mujoco.mjtObj.mjOBJ_JOINT, f"ped{i}_joint")]
                          for i in range(len(self.peds))]
         sx, sy, syaw = world["start"]
@@ -141,6 +151,9 @@ class Simulator:
         self.k += 1
         self.t = self.k * self.dt
         prev = self.robot.step(self.dt, self.t)
+        r = self.robot
+        social_force.advance_walkers(self.peds, social_force.robot_agent(
+            r.x, r.y, r.yaw, r.v, mjcf.JACKAL["length"], mjcf.JACKAL["width"]), self.t, self.dt)
         self._set_qpos()
         touching = self._contacts()
         self.blocked = any(d < 0 for d in touching.values())
@@ -174,7 +187,7 @@ class Simulator:
         steps = int(round(ASSIST_LOOKAHEAD / 0.25))
         for p in self.peds:
             for k in range(steps + 1):
-                px, py = p.pose(self.t + 0.25 * k)[:2]
+                px, py = p.position_ahead(self.t, 0.25 * k)
                 if math.hypot(px - pose[0], py - pose[1]) <= ASSIST_CLEARANCE:
                     return False
         return True

@@ -129,7 +129,7 @@ class SimNode:
         scenario = p("world", "outdoor_grass")
         try:
             world = load_world(scenario, seed=p("seed", None) if p("randomize", False) else None,
-                               pedestrians=p("pedestrians", True))
+                               pedestrians=p("pedestrians", True), walkers=p("walkers", "world"))
         except WorldError as e:
             rospy.logfatal(str(e))
             raise SystemExit(2)

@@ -254,18 +254,29 @@ def _polygon_area(poly):
     return 0.5 * sum(x0 * y1 - x1 * y0 for (x0, y0), (x1, y1) in zip(poly, poly[1:] + poly[:1]))
 
 
-def load_world(scenario, worlds_dir=WORLDS_DIR, seed=None, pedestrians=True):
+WALKER_MODELS = ("world", "scripted", "reactive")
+
+
+def load_world(scenario, worlds_dir=WORLDS_DIR, seed=None, pedestrians=True, walkers="world"):
     """Scenario name or file -> validated world dict. seed randomises textures and lighting, the
     start pose a little and the pedestrians' timing (randomize_appearance, randomize_trial).
-    random_KIND_SEED names a generated world instead (evaluation_world)."""
+    random_KIND_SEED names a generated world instead (evaluation_world). walkers: "world" keeps
+    each pedestrian's `reactive` key, "scripted" or "reactive" sets it for all of them."""
+    if walkers not in WALKER_MODELS:
+        raise WorldError(f"walkers must be one of {', '.join(WALKER_MODELS)}, not '{walkers}'")
     m = EVALUATION_WORLD.match(scenario)
     if m:
         w = evaluation_world(m.group(1), int(m.group(2)), pedestrians=pedestrians)
-        return randomize_trial(w, seed) if seed else w
-    path = resolve(scenario, worlds_dir)
-    with open(path) as f:
-        text = f.read()
-    return parse_world(text, path, seed=seed, pedestrians=pedestrians)
+        w = randomize_trial(w, seed) if seed else w
+    else:
+        path = resolve(scenario, worlds_dir)
+        with open(path) as f:
+            text = f.read()
+        w = parse_world(text, path, seed=seed, pedestrians=pedestrians)
+    if walkers != "world":
+        for p in w["pedestrians"]:
+            p["reactive"] = walkers == "reactive"
+    return w
 
 
 def parse_world(text, filename="<string>", seed=None, pedestrians=True):
@@ -392,14 +403,15 @@ def parse_world(text, filename="<string>", seed=None, pedestrians=True):
     w["pedestrians"] = []
     for i, p in enumerate(peds):
         where = f"pedestrians[{i}]: "
-        c.keys(p, ("waypoints", "speed", "loop", "delay", "pause", "radius"), where)
+        c.keys(p, ("waypoints", "speed", "loop", "delay", "pause", "radius", "reactive"), where)
         w["pedestrians"].append(dict(
             waypoints=c.points(p, "waypoints", 2, where),
             speed=c.number(p, "speed", 1.2, 0.05, 5, where),
             loop=bool(p.get("loop", True)),
             delay=c.number(p, "delay", 0.0, 0, 1e4, where),
             pause=c.number(p, "pause", 0.0, 0, 1e3, where),
-            radius=c.number(p, "radius", 0.25, 0.1, 1, where)))
+            radius=c.number(p, "radius", 0.25, 0.1, 1, where),
+            reactive=bool(p.get("reactive", False))))
     if not pedestrians:
         w["pedestrians"] = []
     grow_to_contents(w)
