@@ -50,6 +50,12 @@ def test_tables_split_outdoor_and_indoor_rows_per_mode_and_pedestrians(tmp_path)
     assert "| lidar_only | yes | 1 | 0.0 |" in indoor and "| 1.0 ± 0.0 |" in indoor
     # scripted and reactive walkers are cells of their own
     assert "| fused | yes | 1 | 100.0 |" in indoor and "| fused | yes, reactive | 1 | 0.0 |" in indoor
+    assert "collisions by cause" not in md
+    rs[2]["collision_events"] = [dict(object="ped7", cause="walker_turned_into_standing_robot"),
+                                 dict(object="wall_3"), dict(object="ped7", cause="robot_moving")]
+    indoor = tables_markdown(rs).split("### Indoor")[1]
+    assert ("Pedestrian collisions by cause: 1 by the robot moving, 1 by a walker turning into the robot "
+            "standing clear of its way") in indoor
     write_csv(rs, str(tmp_path / "t.csv"))
     lines = (tmp_path / "t.csv").read_text().splitlines()
     assert lines[0].startswith("world,mode,pedestrians,walkers,seed,success") and len(lines) == 6

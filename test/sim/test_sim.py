@@ -450,3 +450,28 @@ def test_random_indoor_glass_doors_stand_across_the_corridor():
     assert seen.mean() > 0.1
     assert np.all(f["label"][seen] != LABEL_FOOTPATH)
     sim.close()
+
+
+@pytest.mark.parametrize("case, cause", [("standing_in_its_lane", "stood_in_its_way"),
+                                         ("beside_its_turn", "walker_turned_into_standing_robot"),
+                                         ("driving_into_it", "robot_moving")])
+def test_pedestrian_collisions_say_their_cause(case, cause):
+    # A scripted walker (1 m/s, from (0, -5) up to (0, 0), then right along y = 0) walks into a
+    # robot that stands on its first leg (in its way), or stands at (2, 0) across its second leg
+    # (clear of its way until it turns: the simulator's limit), or a robot drives into it.
+    text = ("name: x\nstart: {x: 0, y: 0}\ngoal: {forward: 5}\n"
+            "pedestrians:\n  - {waypoints: [[0, -5], [0, 0], [6, 0]], speed: 1.0, loop: false}\n")
+    sim = Simulator(parse_world(text), camera=False, lidar=False, assist_timeout=0.0)
+    pose, v = {"standing_in_its_lane": ((0.0, -2.0, 0.0), 0.0), "beside_its_turn": ((2.0, 0.0, math.pi / 2), 0.0),
+               "driving_into_it": ((0.0, 1.5, -math.pi / 2), 0.5)}[case]
+    sim.robot.set_pose(*pose)
+    sim._set_qpos()
+    for _ in range(1200):
+        if v:
+            sim.command(v, 0.0)
+        sim.metrics.start(0.0)
+        sim.step()
+        if sim.metrics.collision_events:
+            break
+    events = [e for e in sim.metrics.collision_events if e["object"].startswith("ped")]
+    assert events and events[0]["cause"] == cause, sim.metrics.collision_events

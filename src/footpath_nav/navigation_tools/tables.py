@@ -72,6 +72,21 @@ def walker_condition(r):
     return "reactive" if r.get("walkers") == "reactive" else "scripted"
 
 
+CAUSE_WORDS = dict(robot_moving="the robot moving", stood_in_its_way="the robot standing in the walker's way",
+                   walker_turned_into_standing_robot="a walker turning into the robot standing clear of its way "
+                                                     "(the scripted walkers' limit)")
+
+
+def collision_causes(results):
+    """{cause: count} of the pedestrian collisions of results (sim/core.py's COLLISION_CAUSES)."""
+    out = {}
+    for r in results:
+        for ev in r.get("collision_events") or []:
+            if str(ev.get("object", "")).startswith("ped"):
+                out[ev.get("cause", "unknown")] = out.get(ev.get("cause", "unknown"), 0) + 1
+    return out
+
+
 def tables_markdown(results):
     """Markdown tables, one per kind present, rows = mode x pedestrians, as the paper's; the
     pedestrians are none, scripted (blind to the robot) or reactive (social force)."""
@@ -95,6 +110,11 @@ def tables_markdown(results):
                 out.append("| %s | %s | %d | %.1f | %s | %s | %s | %s |" % (
                     mode, {"no": "no", "scripted": "yes", "reactive": "yes, reactive"}[peds], s["n"], s["success"],
                     fmt("duration"), fmt("unsafe_time"), fmt("collisions"), fmt("assists")))
+        causes = collision_causes(rs)
+        if causes:
+            out.append("")
+            out.append("Pedestrian collisions by cause: " + ", ".join(
+                "%d by %s" % (n, CAUSE_WORDS.get(k, k)) for k, n in sorted(causes.items())) + ".")
         out.append("")
     return "\n".join(out)
 

@@ -1,4 +1,5 @@
 """The simulator without ROS: world, robot, pedestrians, sensors, contacts and metrics."""
+import collections
 import math
 import os
 
@@ -11,7 +12,7 @@ import numpy as np  # noqa: E402
 from . import mjcf  # noqa: E402
 from .world import MATERIALS, load_world  # noqa: E402
 from .robot import DiffDrive, EncoderOdometry  # noqa: E402
-from .groundtruth import SurfaceRaster, TrialMetrics  # noqa: E402
+from .groundtruth import SurfaceRaster, TrialMetrics, footprint_gap  # noqa: E402
 from . import social_force  # noqa: E402
 
 LABEL_BACKGROUND, LABEL_FOOTPATH = 0, 1
@@ -19,6 +20,15 @@ LABEL_BACKGROUND, LABEL_FOOTPATH = 0, 1
 
 ASSIST_CLEARANCE = 1.5  # m between an assist's pose and any pedestrian
 ASSIST_LOOKAHEAD = 3.0  # s: an operator sees a walker coming, not only where it is
+# A pedestrian collision's cause: the robot had stood for STOOD s (slower than STANDING_SPEED), and
+# the walker's way as it walked WAY_LOOKBACK s before (straight on at its velocity then, for
+# WAY_AHEAD s) did or did not cross where the robot stands. A scripted walker turning into a robot
+# that stood clear of its way is the simulator's limit (a person would not); the rest are the robot's.
+STANDING_SPEED = 0.05  # m/s
+STOOD = 1.0  # s
+WAY_LOOKBACK = 2.0  # s
+WAY_AHEAD = 4.0  # s
+COLLISION_CAUSES = ("robot_moving", "stood_in_its_way", "walker_turned_into_standing_robot")
 
 
 class Pedestrian:
@@ -92,6 +102,10 @@ class Simulator:
                      for p in world["pedestrians"]]
         self.ped_qadr = [self.m.jnt_qposadr[mujoco.mj_name2id(self.m, mujoco.mjtObj.mjOBJ_JOINT, f"ped{i}_joint")]
                          for i in range(len(self.peds))]
+        self.ped_of_body = {int(mujoco.mj_name2id(self.m, mujoco.mjtObj.mjOBJ_BODY, f"ped{i}")): i
+                            for i in range(len(self.peds))}
+        self.ped_track = collections.deque()  # (t, [(x, y) of each pedestrian]) every 0.1 s
+        self.robot_moved_at = 0.0
         sx, sy, syaw = world["start"]
         rp = dict(robot_params or {})
         self.robot = DiffDrive(sx, sy, syaw, **rp)
@@ -170,14 +184,41 @@ class Simulator:
         self.odom.update(wl, wr, self.dt)
         self.touching = touching
         r = self.robot
+        if abs(r.v) > STANDING_SPEED or abs(r.w) > 2 * STANDING_SPEED:
+            self.robot_moved_at = self.t
+        if self.peds and self.k % 10 == 0:
+            self.ped_track.append((self.t, [p.pose(self.t)[:2] for p in self.peds]))
+            while self.ped_track[0][0] < self.t - WAY_LOOKBACK - 0.5:
+                self.ped_track.popleft()
+        n_events = len(self.metrics.collision_events)
         assist = self.metrics.update(self.t, self.dt, r.x, r.y, r.yaw, touching, self._assist_clear,
                                      self.pose_free)
+        for ev in self.metrics.collision_events[n_events:]:
+            if ev["object"].startswith("ped"):
+                ev["cause"] = self.pedestrian_collision_cause(self.ped_of_body.get(int(ev["object"][3:])))
         if assist is not None:
             self.odom.carry((r.x, r.y, r.yaw), assist)  # a joystick assist: the wheels see it
             r.set_pose(*assist)
             r.v = r.w = 0.0
             self._set_qpos()
         return touching
+
+    def pedestrian_collision_cause(self, i):
+        """One of COLLISION_CAUSES for pedestrian i touching (or nearly) the robot now."""
+        if i is None or self.t - self.robot_moved_at < STOOD:
+            return "robot_moving"
+        then = [row for row in self.ped_track if row[0] <= self.t - WAY_LOOKBACK + 1e-9]
+        if len(then) < 2:
+            return "stood_in_its_way"  # no walk seen before: count it against the robot
+        (t0, a), (t1, b) = then[-2], then[-1]
+        vx, vy = (b[i][0] - a[i][0]) / (t1 - t0), (b[i][1] - a[i][1]) / (t1 - t0)
+        r = self.robot
+        reach = self.world["pedestrians"][i]["radius"] + self.near_margin
+        for k in range(int(WAY_AHEAD / 0.1) + 1):
+            px, py = b[i][0] + vx * 0.1 * k, b[i][1] + vy * 0.1 * k
+            if footprint_gap(r.x, r.y, r.yaw, px, py) < reach:
+                return "stood_in_its_way"
+        return "walker_turned_into_standing_robot"
 
     def _assist_clear(self, pose):
         """An operator does not set the robot down in a walker's way: no pedestrian within
