@@ -27,7 +27,7 @@ generate_messages(DEPENDENCIES std_msgs geometry_msgs nav_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES footpath_nav_perception footpath_nav_costmap footpath_nav_planning footpath_nav_nodelets
+  LIBRARIES footpath_nav_memory footpath_nav_perception footpath_nav_costmap footpath_nav_planning footpath_nav_nodelets
   CATKIN_DEPENDS roscpp nodelet sensor_msgs message_filters image_transport cv_bridge tf2_ros visualization_msgs
                  dynamic_reconfigure message_runtime std_msgs geometry_msgs nav_msgs
   DEPENDS OpenCV)
@@ -42,6 +42,9 @@ add_library(footpath_nav_perception
   src/perception/mask_cloud_splitter.cpp
   src/perception/scan_flattener.cpp)
 target_link_libraries(footpath_nav_perception ${OpenCV_LIBS})
+
+# Process-wide memory housekeeping (glibc), for the nodelet manager.
+add_library(footpath_nav_memory src/memory/heap_trim.cpp)
 
 # The local costmap (costmap_2d's layers, ROS-free) and the planners on it.
 add_library(footpath_nav_costmap
@@ -72,8 +75,9 @@ add_library(footpath_nav_nodelets
   src/nodelets/walker_array.cpp
   src/nodelets/cost_grid.cpp
   src/nodelets/costmap_nodelet.cpp
-  src/nodelets/planner_nodelet.cpp)
-target_link_libraries(footpath_nav_nodelets footpath_nav_perception footpath_nav_costmap footpath_nav_planning
+  src/nodelets/planner_nodelet.cpp
+  src/nodelets/heap_trim_nodelet.cpp)
+target_link_libraries(footpath_nav_nodelets footpath_nav_memory footpath_nav_perception footpath_nav_costmap footpath_nav_planning
                       ${catkin_LIBRARIES})
 add_dependencies(footpath_nav_nodelets ${catkin_EXPORTED_TARGETS} ${PROJECT_NAME}_gencfg
                  ${PROJECT_NAME}_generate_messages_cpp)
@@ -89,7 +93,7 @@ foreach(node segmentation:Segmentation mask_to_cloud:MaskToCloud cloud_to_scan:C
   install(TARGETS ${name}_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endforeach()
 
-install(TARGETS footpath_nav_perception footpath_nav_costmap footpath_nav_planning footpath_nav_nodelets
+install(TARGETS footpath_nav_memory footpath_nav_perception footpath_nav_costmap footpath_nav_planning footpath_nav_nodelets
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -147,6 +151,9 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_stamp_pairer gtest_main ${catkin_LIBRARIES})
   catkin_add_gtest(test_time_jump_detector test/unit/test_time_jump_detector.cpp)
   target_link_libraries(test_time_jump_detector gtest_main)
+
+  catkin_add_gtest(test_heap_trim test/unit/test_heap_trim.cpp)
+  target_link_libraries(test_heap_trim gtest_main footpath_nav_memory)
 
   catkin_add_gtest(test_scan_flattener test/unit/test_scan_flattener.cpp)
   target_link_libraries(test_scan_flattener gtest_main footpath_nav_perception)

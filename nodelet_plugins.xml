@@ -17,4 +17,7 @@
   <class name="footpath_nav/Planner" type="footpath_nav::PlannerNodelet" base_class_type="nodelet::Nodelet">
     <description>move_base's interfaces (action, move_base_simple/goal, cmd_vel, ~plan, ~local_plan) over the rolling costmap: A*, trajectory rollout, recoveries, zero velocity on stale data.</description>
   </class>
+  <class name="footpath_nav/HeapTrim" type="footpath_nav::HeapTrimNodelet" base_class_type="nodelet::Nodelet">
+    <description>Gives the manager's freed heap pages back to the kernel every ~period s (glibc malloc_trim), so that its resident set follows what the nodelets hold.</description>
+  </class>
 </library>

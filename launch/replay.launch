@@ -21,6 +21,7 @@
   <arg name="topics" default="/clock /tf /tf_static /odom /camera/color/image_raw /camera/color/camera_info /camera/depth_registered/points /velodyne_points"
        doc="the bag's topics that are played"/>
   <arg name="manager" default="footpath_nav_manager"/>
+  <arg name="heap_trim_period" default="5.0" doc="footpath_nav.launch's (0: the heap is not trimmed)"/>
   <!-- The robot's topics in the bag (footpath_nav.launch's args; the Jackal's Velodyne is /mid/points). -->
   <arg name="image" default="/camera/color/image_raw"/>
   <arg name="points" default="/camera/depth_registered/points"/>
@@ -39,6 +40,7 @@
   <param name="/use_sim_time" value="true"/>
   <include file="$(find footpath_nav)/launch/footpath_nav.launch">
     <arg name="manager" value="$(arg manager)"/>
+    <arg name="heap_trim_period" value="$(arg heap_trim_period)"/>
     <arg name="mode" value="$(arg mode)"/>
     <arg name="environment" value="$(arg environment)"/>
     <arg name="model" value="$(arg model)"/>

@@ -14,7 +14,8 @@ import perception_test_tools as tools  # noqa: E402
 from footpath_nav import footpath_scene as scene  # noqa: E402
 
 MANAGER = '/footpath_nav_manager'
-NODELETS = {'/footpath/segmentation', '/footpath/mask_to_cloud', '/footpath/cloud_to_scan', '/costmap', '/planner'}
+NODELETS = {'/footpath/segmentation', '/footpath/mask_to_cloud', '/footpath/cloud_to_scan', '/costmap', '/planner',
+            '/heap_trim'}
 
 
 class FootpathNavLaunch(unittest.TestCase):

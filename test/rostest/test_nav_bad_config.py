@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Malformed footprints and params make the Costmap and Planner say what is wrong, by param name,
+"""Malformed footprints and params make the Costmap, Planner and HeapTrim say what is wrong, by param name,
 and disable themselves; the manager and a good Costmap beside them keep running."""
 import unittest
 
@@ -22,7 +22,10 @@ EXPECTED = {
     '/negative_padding/planner': ['/negative_padding/planner/footprint_padding must be'],
     '/reverse_speed/planner': ['max_vel_x must be > 0'],
     '/lethal_cost/planner': ['GlobalPlanner/lethal_cost must be in 1..254'],
+    '/heap_trim': ['period must be > 0 s, not -1'],
 }
+DISABLED = dict(costmap='the costmap is disabled', planner='the planner is disabled',
+                heap_trim='the heap is not trimmed')
 
 
 class NavBadConfig(unittest.TestCase):
@@ -34,13 +37,13 @@ class NavBadConfig(unittest.TestCase):
     def test_each_error_names_the_problem_and_disables_the_nodelet(self):
         # The reminders come every 10 s, so one of each arrives within ~12 s of listening.
         for ns, texts in EXPECTED.items():
-            kind = 'costmap' if ns.endswith('costmap') else 'planner'
+            kind = ns.rsplit('/', 1)[-1]
             whole = 'bad configuration in %s' % ns
             tools.wait_for(lambda: self.rosout.matching(whole), 25, 'the config error of ' + ns)
             msg = self.rosout.matching(whole)[0].msg
             for text in texts:
                 self.assertIn(text, msg)
-            self.assertIn('the %s is disabled' % kind, msg)
+            self.assertIn(DISABLED[kind], msg)
 
     def test_manager_and_good_costmap_keep_running(self):
         rospy.wait_for_service('/navigation_manager/list', timeout=30)

@@ -1,0 +1,26 @@
+// Giving the pages of freed heap memory back to the kernel (glibc's malloc_trim). ROS-free.
+//
+// glibc keeps what free() returns mapped unless it lies at the top of its arena; a manager whose
+// threads allocate and free clouds of many sizes in several arenas then holds tens of MB more
+// than it uses, rising and falling with fragmentation. Trimming now and then keeps the resident
+// set at what is live, so that a real leak is what shows as growth.
+#pragma once
+
+#include <cstddef>
+
+namespace footpath_nav {
+
+// This process's resident set in bytes (/proc/self/statm); 0 where it cannot be read.
+std::size_t residentBytes();
+
+struct HeapTrimResult {
+  std::size_t resident_before = 0;  // bytes
+  std::size_t resident_after = 0;
+  bool released = false;  // malloc_trim gave some memory back
+};
+
+// Returns the whole free pages of every malloc arena to the kernel. Takes each arena's lock in
+// turn (milliseconds on a few hundred MB), so call it from a timer, not per message.
+HeapTrimResult trimHeap();
+
+}  // namespace footpath_nav

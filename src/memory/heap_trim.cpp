@@ -1,0 +1,28 @@
+#include "footpath_nav/memory/heap_trim.h"
+
+#include <malloc.h>
+#include <unistd.h>
+
+#include <cstdio>
+
+namespace footpath_nav {
+
+std::size_t residentBytes() {
+  std::FILE* f = std::fopen("/proc/self/statm", "r");
+  if (f == nullptr) return 0;
+  unsigned long size = 0, resident = 0;
+  const int n = std::fscanf(f, "%lu %lu", &size, &resident);
+  std::fclose(f);
+  if (n != 2) return 0;
+  return static_cast<std::size_t>(resident) * static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
+}
+
+HeapTrimResult trimHeap() {
+  HeapTrimResult r;
+  r.resident_before = residentBytes();
+  r.released = malloc_trim(0) != 0;
+  r.resident_after = residentBytes();
+  return r;
+}
+
+}  // namespace footpath_nav

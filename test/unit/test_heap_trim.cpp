@@ -1,0 +1,54 @@
+// trimHeap gives back freed memory that free() itself keeps: the middle of an arena whose top
+// is still in use.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <memory>
+#include <vector>
+
+#include "footpath_nav/memory/heap_trim.h"
+
+namespace footpath_nav {
+namespace {
+
+constexpr std::size_t kMB = 1024 * 1024;
+
+TEST(HeapTrim, ResidentBytesIsThisProcesssResidentSet) {
+  const std::size_t before = residentBytes();
+  ASSERT_GT(before, 0u);
+  std::vector<char> touched(64 * kMB);
+  std::memset(touched.data(), 1, touched.size());  // mmapped and faulted in: resident now
+  EXPECT_GE(residentBytes(), before + 60 * kMB);
+}
+
+TEST(HeapTrim, ReturnsFreedMemoryThatFreeKeeps) {
+  // 2 KB blocks are below glibc's mmap threshold: they come from the arena. Freeing all but the
+  // last leaves a 100 MB hole under a live block, which free() does not give back.
+  std::vector<std::unique_ptr<char[]>> blocks;
+  constexpr std::size_t kBlock = 2048;
+  for (std::size_t i = 0; i < 100 * kMB / kBlock; ++i) {
+    blocks.emplace_back(new char[kBlock]);
+    std::memset(blocks.back().get(), 1, kBlock);
+  }
+  std::unique_ptr<char[]> top(new char[kBlock]);
+  std::memset(top.get(), 1, kBlock);
+  blocks.clear();
+  const std::size_t held = residentBytes();
+
+  const HeapTrimResult r = trimHeap();
+  EXPECT_TRUE(r.released);
+  EXPECT_GE(r.resident_before, held - 4 * kMB);
+  EXPECT_LE(r.resident_after + 80 * kMB, r.resident_before)
+      << "before " << r.resident_before / kMB << " MB, after " << r.resident_after / kMB << " MB";
+  EXPECT_EQ(top[0], 1);  // live memory untouched
+}
+
+TEST(HeapTrim, NothingToGiveBackIsNoError) {
+  trimHeap();
+  const HeapTrimResult r = trimHeap();
+  EXPECT_GT(r.resident_after, 0u);
+  EXPECT_LE(r.resident_after, r.resident_before + kMB);
+}
+
+}  // namespace
+}  // namespace footpath_nav
