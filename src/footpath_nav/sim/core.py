@@ -183,7 +183,6 @@ class Simulator:
         wl, wr = self.robot.wheel_speeds()
         self.odom.update(wl, wr, self.dt)
         self.touching = touching
-        r = self.robot
         if abs(r.v) > STANDING_SPEED or abs(r.w) > 2 * STANDING_SPEED:
             self.robot_moved_at = self.t
         if self.peds and self.k % 10 == 0:
@@ -213,7 +212,7 @@ class Simulator:
         (t0, a), (t1, b) = then[-2], then[-1]
         vx, vy = (b[i][0] - a[i][0]) / (t1 - t0), (b[i][1] - a[i][1]) / (t1 - t0)
         r = self.robot
-        reach = self.world["pedestrians"][i]["radius"] + self.near_margin
+        reach = self.peds[i].radius + self.near_margin
         for k in range(int(WAY_AHEAD / 0.1) + 1):
             px, py = b[i][0] + vx * 0.1 * k, b[i][1] + vy * 0.1 * k
             if footprint_gap(r.x, r.y, r.yaw, px, py) < reach:

@@ -109,7 +109,6 @@ class SocialForcePedestrian:
         self.yaw = math.atan2(self.path[1][1] - self.y, self.path[1][0] - self.x)
         self.target = 1
         self.stand_until = None  # s: standing at a waypoint until then
-        self.t = 0.0
 
     def pose(self, t=None):
         """Where it is now (x, y, yaw); a reactive walker has no timeline to look up."""
@@ -162,7 +161,6 @@ class SocialForcePedestrian:
     def advance(self, t, dt, force):
         """One step of dt to time t with the acceleration `force` (computed for all walkers
         before any moves, so the update does not depend on their order)."""
-        self.t = t
         if t < self.delay:
             return
         self.vx += force[0] * dt
