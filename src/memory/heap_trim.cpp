@@ -17,11 +17,21 @@ std::size_t residentBytes() {
   return static_cast<std::size_t>(resident) * static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
 }
 
+HeapUse heapUse() {
+  const struct mallinfo2 m = mallinfo2();
+  HeapUse u;
+  u.in_use = m.uordblks + m.hblkhd;
+  u.free_held = m.fordblks;
+  u.mmapped = m.hblkhd;
+  return u;
+}
+
 HeapTrimResult trimHeap() {
   HeapTrimResult r;
   r.resident_before = residentBytes();
   r.released = malloc_trim(0) != 0;
   r.resident_after = residentBytes();
+  r.heap = heapUse();
   return r;
 }
 

@@ -1,7 +1,12 @@
 // footpath_nav/HeapTrim: gives the manager's freed heap pages back to the kernel on a wall timer,
 // so that its resident set follows what the nodelets hold (include/footpath_nav/memory/heap_trim.h).
+// Publishes ~status (diagnostic_msgs/DiagnosticStatus) after each trim: resident set and heap use.
 #include <cmath>
+#include <cstdio>
 #include <string>
+
+#include <boost/make_shared.hpp>
+#include <diagnostic_msgs/DiagnosticStatus.h>
 
 #include <nodelet/nodelet.h>
 #include <pluginlib/class_list_macros.hpp>
@@ -26,6 +31,7 @@ class HeapTrimNodelet : public nodelet::Nodelet {
                                "footpath_nav.launch does not load HeapTrim)");
       return;
     }
+    status_pub_ = pnh.advertise<diagnostic_msgs::DiagnosticStatus>("status", 1);
     // Wall time: a replayed bag's clock jumps back and may stand still; memory does neither.
     timer_ = pnh.createWallTimer(ros::WallDuration(period_), &HeapTrimNodelet::trim, this);
     NODELET_INFO("HeapTrim: the manager's free heap pages go back to the kernel every %.1f s", period_);
@@ -36,10 +42,30 @@ class HeapTrimNodelet : public nodelet::Nodelet {
     const HeapTrimResult r = trimHeap();
     NODELET_DEBUG("HeapTrim: resident %.1f -> %.1f MB in %.1f ms", r.resident_before / 1048576.0,
                   r.resident_after / 1048576.0, (ros::WallTime::now() - t0).toSec() * 1e3);
+    if (status_pub_.getNumSubscribers() == 0) return;
+    auto status = boost::make_shared<diagnostic_msgs::DiagnosticStatus>();
+    status->name = getName();
+    status->level = diagnostic_msgs::DiagnosticStatus::OK;
+    status->message = r.released ? "trimmed" : "nothing to give back";
+    const auto add = [&](const char* key, std::size_t bytes) {
+      char text[32];
+      std::snprintf(text, sizeof text, "%.2f", bytes / 1048576.0);
+      diagnostic_msgs::KeyValue kv;
+      kv.key = key;
+      kv.value = text;
+      status->values.push_back(kv);
+    };
+    add("resident_before_mb", r.resident_before);
+    add("resident_mb", r.resident_after);
+    add("heap_in_use_mb", r.heap.in_use);
+    add("heap_free_held_mb", r.heap.free_held);
+    add("heap_mmapped_mb", r.heap.mmapped);
+    status_pub_.publish(status);
   }
 
   double period_ = 5.0;
   ros::WallTimer timer_;
+  ros::Publisher status_pub_;
   ConfigErrorReminder config_error_;
 };
 

@@ -6,6 +6,8 @@
 // (ground_seam_bridge.h), which needs that tf too.
 #include <algorithm>
 #include <atomic>
+#include <cstdint>
+#include <cstdio>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -14,6 +16,8 @@
 #include <thread>
 #include <utility>
 
+#include <boost/make_shared.hpp>
+#include <diagnostic_msgs/DiagnosticStatus.h>
 #include <message_filters/subscriber.h>
 #include <message_filters/sync_policies/approximate_time.h>
 #include <message_filters/synchronizer.h>
@@ -25,6 +29,7 @@
 #include <sensor_msgs/Image.h>
 #include <sensor_msgs/PointCloud2.h>
 #include <sensor_msgs/image_encodings.h>
+#include <std_msgs/Header.h>
 #include <tf2_eigen/tf2_eigen.h>
 #include <tf2_ros/buffer.h>
 
@@ -123,6 +128,7 @@ class MaskToCloudNodelet : public nodelet::Nodelet {
     else exact_pairer_ = std::make_unique<Pairer>(std::size_t(queue_size_), true);
     mask_sub_.registerCallback(&MaskToCloudNodelet::maskCb, this);
     points_sub_.registerCallback(&MaskToCloudNodelet::cloudCb, this);
+    status_pub_ = getPrivateNodeHandle().advertise<diagnostic_msgs::DiagnosticStatus>("status", 1);
     watchdog_ = nh.createWallTimer(ros::WallDuration(1.0), &MaskToCloudNodelet::checkPairing, this);
 
     std::lock_guard<std::mutex> lock(connect_mutex_);
@@ -176,6 +182,13 @@ class MaskToCloudNodelet : public nodelet::Nodelet {
     pair(mask, nullptr);
   }
 
+  void pendingCb(const std_msgs::Header::ConstPtr& header) {
+    std::lock_guard<std::mutex> lock(pair_mutex_);
+    const ros::Time now = checkTimeJump();
+    if (fromBeforeAJump(header->stamp, now, "mask_pending header")) return;
+    exact_pairer_->expectFirst(std::int64_t(header->stamp.toNSec()));
+  }
+
   void cloudCb(const PointCloud2::ConstPtr& cloud) {
     last_points_ = cloud->header.stamp;
     ++clouds_;
@@ -206,6 +219,7 @@ class MaskToCloudNodelet : public nodelet::Nodelet {
   }
 
   void offerPair(const Image::ConstPtr& mask, const PointCloud2::ConstPtr& cloud) {
+    ++pairs_;
     split_runner_->offer({mask, cloud});
   }
 
@@ -214,6 +228,7 @@ class MaskToCloudNodelet : public nodelet::Nodelet {
     if (obstacle_pub_.getNumSubscribers() == 0 && footpath_pub_.getNumSubscribers() == 0) {
       mask_sub_.unsubscribe();
       points_sub_.unsubscribe();
+      pending_sub_.shutdown();
       info_sub_.shutdown();
       subscribed_ = false;
       std::lock_guard<std::mutex> pair_lock(pair_mutex_);  // nobody listens: let the clouds go
@@ -224,6 +239,9 @@ class MaskToCloudNodelet : public nodelet::Nodelet {
       // thread's wake-up.
       mask_sub_.subscribe(intake_nh_, "mask", std::min(queue_size_, 5));
       points_sub_.subscribe(intake_nh_, "points", std::min(queue_size_, 5));
+      // Which images the segmenter started on (Segmentation's mask_pending): the clouds of those it
+      // skips need not wait. Without a publisher the pairer waits for newer masks, as before.
+      if (!approximate_) pending_sub_ = intake_nh_.subscribe("mask_pending", 10, &MaskToCloudNodelet::pendingCb, this);
       if (fill_holes_) info_sub_ = nh.subscribe("camera_info", 1, &MaskToCloudNodelet::infoCb, this);
       subscribed_ = true;
       last_pair_wall_ = ros::WallTime::now();
@@ -231,7 +249,43 @@ class MaskToCloudNodelet : public nodelet::Nodelet {
     }
   }
 
+  // What waits for a partner, once a second on ~status: the pairer's share of the manager's memory.
+  void publishStatus() {
+    if (status_pub_.getNumSubscribers() == 0) return;
+    auto status = boost::make_shared<diagnostic_msgs::DiagnosticStatus>();
+    status->name = getName();
+    std::size_t masks = 0, clouds = 0, bytes = 0, dropped = 0;
+    {
+      std::lock_guard<std::mutex> lock(pair_mutex_);
+      if (exact_pairer_) {
+        masks = exact_pairer_->waitingFirsts(), clouds = exact_pairer_->waitingSeconds();
+        bytes = exact_pairer_->waitingSecondsSize([](const PointCloud2::ConstPtr& c) { return c->data.size(); });
+        dropped = exact_pairer_->dropped();
+      }
+    }
+    const bool pairing = (ros::WallTime::now() - last_pair_wall_).toSec() < unmatched_warning_time_;
+    status->level =
+        !subscribed_ || pairing ? diagnostic_msgs::DiagnosticStatus::OK : diagnostic_msgs::DiagnosticStatus::WARN;
+    status->message = !subscribed_ ? "not subscribed (nobody listens)" : pairing ? "pairing" : "no pair matched lately";
+    const auto add = [&](const char* key, const std::string& value) {
+      diagnostic_msgs::KeyValue kv;
+      kv.key = key;
+      kv.value = value;
+      status->values.push_back(kv);
+    };
+    add("pairs", std::to_string(pairs_.load()));
+    add("masks_waiting", std::to_string(masks));
+    add("clouds_waiting", std::to_string(clouds));
+    char mb[32];
+    std::snprintf(mb, sizeof mb, "%.2f", bytes / 1048576.0);
+    add("clouds_waiting_mb", mb);
+    add("dropped_unpaired", std::to_string(dropped));
+    add("sync", approximate_ ? "approximate (waiting not counted)" : "exact");
+    status_pub_.publish(status);
+  }
+
   void checkPairing(const ros::WallTimerEvent&) {
+    publishStatus();
     if (!subscribed_ || (masks_ == 0 && clouds_ == 0)) return;
     if ((ros::WallTime::now() - last_pair_wall_).toSec() < unmatched_warning_time_) return;
     if (masks_ == 0 || clouds_ == 0) {
@@ -381,7 +435,8 @@ class MaskToCloudNodelet : public nodelet::Nodelet {
   static constexpr double kJumpAftermath = 2.0;  // wall s after a jump in which old stamps still arrive
   WallThrottle jump_log_;
   std::unique_ptr<message_filters::Synchronizer<ApproximatePolicy>> approximate_sync_;
-  ros::Publisher obstacle_pub_, footpath_pub_;
+  ros::Publisher obstacle_pub_, footpath_pub_, status_pub_;
+  std::atomic<std::uint64_t> pairs_{0};
   std::mutex connect_mutex_;
   bool subscribed_ = false;
   int queue_size_ = 5;
@@ -394,7 +449,7 @@ class MaskToCloudNodelet : public nodelet::Nodelet {
   double ground_height_ = 0.0, fill_range_ = 5.0;
   bool bridge_seams_ = true;
   double seam_max_depth_ = 0.5, seam_ground_tolerance_ = 0.06, seam_min_width_ = 1.0;
-  ros::Subscriber info_sub_;
+  ros::Subscriber info_sub_, pending_sub_;
   std::mutex info_mutex_;
   CameraInfo::ConstPtr info_;
   std::shared_ptr<tf2_ros::Buffer> tf_buffer_;

@@ -1,5 +1,10 @@
 // footpath_nav/Segmentation: image -> footpath mask (and a tinted overlay while someone watches).
+// mask_pending carries the header of each image as inference starts on it: the images it falls
+// behind on are never segmented, and MaskToCloud lets their clouds go at once.
 #include <mutex>
+
+#include <boost/make_shared.hpp>
+#include <std_msgs/Header.h>
 
 #include <cv_bridge/cv_bridge.h>
 #include <image_transport/image_transport.h>
@@ -52,6 +57,7 @@ class SegmentationNodelet : public nodelet::Nodelet {
     std::lock_guard<std::mutex> lock(connect_mutex_);
     auto connect = [this](const image_transport::SingleSubscriberPublisher&) { connectCb(); };
     mask_pub_ = it_->advertise("mask", 1, connect, connect);
+    pending_pub_ = nh.advertise<std_msgs::Header>("mask_pending", 5);
     overlay_pub_ = it_->advertise("overlay", 1, connect, connect);
   }
 
@@ -112,6 +118,7 @@ class SegmentationNodelet : public nodelet::Nodelet {
       return;
     }
 
+    if (pending_pub_.getNumSubscribers() > 0) pending_pub_.publish(boost::make_shared<std_msgs::Header>(image->header));
     auto mask = boost::make_shared<sensor_msgs::Image>();
     mask->header = image->header;
     mask->height = image->height;
@@ -163,6 +170,7 @@ class SegmentationNodelet : public nodelet::Nodelet {
   std::unique_ptr<image_transport::ImageTransport> it_;
   image_transport::Publisher mask_pub_, overlay_pub_;
   image_transport::Subscriber image_sub_;
+  ros::Publisher pending_pub_;
   std::mutex connect_mutex_;
   int queue_size_ = 1;
   double overlay_alpha_ = 0.5;

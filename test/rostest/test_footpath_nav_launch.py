@@ -7,6 +7,7 @@ import unittest
 import numpy as np
 import rospy
 import rostest
+from diagnostic_msgs.msg import DiagnosticStatus
 from nav_msgs.msg import OccupancyGrid
 from nodelet.srv import NodeletList
 
@@ -23,6 +24,7 @@ class FootpathNavLaunch(unittest.TestCase):
     def setUpClass(cls):
         rospy.init_node('footpath_nav_launch_test')
         cls.grids = tools.Collector('/costmap/costmap', OccupancyGrid)
+        cls.heap = tools.Collector('/heap_trim/status', DiagnosticStatus)
 
     def test_1_one_manager_holds_every_nodelet(self):
         rospy.wait_for_service(MANAGER + '/list', timeout=60)
@@ -64,6 +66,15 @@ class FootpathNavLaunch(unittest.TestCase):
         # The footpath itself, straight ahead at 1.5 m, is not an obstacle.
         i, j = int((1.5 - ox) / res), int((0.0 - oy) / res)
         self.assertLess(cells[j, i], 99)
+
+    def test_3_heap_trim_reports_the_managers_memory(self):
+        tools.wait_for(lambda: self.heap.count() > 0, 15, 'a HeapTrim status (every 5 s)')
+        values = {kv.key: float(kv.value) for kv in self.heap.messages[-1].values}
+        # The manager holds the model, the clouds and the costmap: tens of MB resident, most of it heap.
+        self.assertGreater(values['resident_mb'], 20.0)
+        self.assertGreater(values['heap_in_use_mb'], 1.0)
+        self.assertGreaterEqual(values['heap_in_use_mb'], values['heap_mmapped_mb'])
+        self.assertGreaterEqual(values['heap_free_held_mb'], 0.0)
 
 
 if __name__ == '__main__':

@@ -10,6 +10,7 @@ import numpy as np
 import rospy
 import rostest
 from sensor_msgs.msg import Image, LaserScan, PointCloud2
+from diagnostic_msgs.msg import DiagnosticStatus
 from std_msgs.msg import String
 
 # Installed into the package's lib folder for rostest; the helpers stay in the source tree.
@@ -58,6 +59,7 @@ class PerceptionChain(unittest.TestCase):
         cls.obstacles = tools.Collector('/footpath/obstacle_points', PointCloud2)
         cls.footpath = tools.Collector('/footpath/footpath_points', PointCloud2)
         cls.scans = tools.Collector('/footpath/scan', LaserScan)
+        cls.pairing = tools.Collector('/footpath/mask_to_cloud/status', DiagnosticStatus)
         cls.replay = tools.BagReplay(rospy.get_param('~bag', tools.BAG))
         cls.replay.wait_connected(['/camera/color/image_raw', '/camera/depth_registered/points'])
         rospy.sleep(1.0)  # let the lazy subscriptions settle
@@ -66,6 +68,7 @@ class PerceptionChain(unittest.TestCase):
         def wait_frame(i):  # one frame at a time: every frame must come out
             tools.wait_for(lambda: cls.scans.count() >= i + 1, 20, 'scan %d' % i)
         cls.replay.play(on_frame=wait_frame)
+        cls.played = cls.pairing.count()
         rospy.sleep(1.0)
 
     @classmethod
@@ -79,6 +82,15 @@ class PerceptionChain(unittest.TestCase):
         self.assertEqual(self.masks.count(), self.frames)
         self.assertEqual(self.obstacles.count(), self.frames)
         self.assertEqual(self.footpath.count(), self.frames)
+
+    def test_status_says_every_cloud_paired_and_none_waits(self):
+        # One frame at a time, each cloud meets its mask: the pairer counts them and holds nothing.
+        tools.wait_for(lambda: self.pairing.count() > self.played, 5, 'a MaskToCloud status after the replay')
+        values = {kv.key: kv.value for kv in self.pairing.messages[-1].values}
+        self.assertEqual(self.pairing.messages[-1].level, DiagnosticStatus.OK)
+        self.assertEqual(int(values['pairs']), self.frames)
+        self.assertEqual((int(values['masks_waiting']), int(values['clouds_waiting'])), (0, 0))
+        self.assertEqual(float(values['clouds_waiting_mb']), 0.0)
 
     def test_outputs_keep_the_camera_stamps_and_frames(self):
         stamps = [m.header.stamp for m in self.replay.frames()]

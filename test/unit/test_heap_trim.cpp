@@ -32,8 +32,13 @@ TEST(HeapTrim, ReturnsFreedMemoryThatFreeKeeps) {
   }
   std::unique_ptr<char[]> top(new char[kBlock]);
   std::memset(top.get(), 1, kBlock);
+  const HeapUse live = heapUse();
   blocks.clear();
   const std::size_t held = residentBytes();
+  // The hole is freed but held: in_use fell by it, free_held rose by it.
+  const HeapUse freed = heapUse();
+  EXPECT_LE(freed.in_use + 90 * kMB, live.in_use);
+  EXPECT_GE(freed.free_held, 90 * kMB);
 
   const HeapTrimResult r = trimHeap();
   EXPECT_TRUE(r.released);
@@ -41,6 +46,18 @@ TEST(HeapTrim, ReturnsFreedMemoryThatFreeKeeps) {
   EXPECT_LE(r.resident_after + 80 * kMB, r.resident_before)
       << "before " << r.resident_before / kMB << " MB, after " << r.resident_after / kMB << " MB";
   EXPECT_EQ(top[0], 1);  // live memory untouched
+  EXPECT_LE(r.heap.in_use, freed.in_use + kMB);  // trimming frees nothing that is live
+}
+
+TEST(HeapTrim, HeapUseCountsLiveBlocksMappedOrNot) {
+  const HeapUse before = heapUse();
+  std::vector<char> big(64 * kMB);  // above the mmap threshold: a block of its own
+  std::vector<std::unique_ptr<char[]>> small;
+  for (int i = 0; i < 1000; ++i) small.emplace_back(new char[16 * 1024]);  // 16 MB in the arena
+  const HeapUse after = heapUse();
+  EXPECT_GE(after.in_use, before.in_use + 78 * kMB);
+  EXPECT_GE(after.mmapped, before.mmapped + 64 * kMB);
+  EXPECT_LE(after.mmapped, after.in_use);
 }
 
 TEST(HeapTrim, NothingToGiveBackIsNoError) {

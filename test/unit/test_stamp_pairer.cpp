@@ -1,6 +1,10 @@
 // StampPairer: masks and clouds paired by stamp, through time going back as a looping bag makes it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <optional>
+#include <string>
+
 #include <message_filters/sync_policies/exact_time.h>
 #include <message_filters/synchronizer.h>
 #include <sensor_msgs/Image.h>
@@ -38,6 +42,17 @@ TEST(StampPairer, PairsEqualStampsInEitherOrder) {
   EXPECT_EQ(p.addFirst(ms(200), 3), 'b');
   EXPECT_EQ(p.waitingFirsts(), 1u);
   EXPECT_EQ(p.waitingSeconds(), 0u);
+}
+
+TEST(StampPairer, SumsWhatTheWaitingSecondsHold) {
+  // What MaskToCloud's ~status reports as clouds_waiting_mb: the bytes of the clouds it holds.
+  StampPairer<int, std::string> p(5);
+  EXPECT_EQ(p.waitingSecondsSize([](const std::string& s) { return s.size(); }), 0u);
+  p.addSecond(ms(100), std::string(300, 'a'));
+  p.addSecond(ms(200), std::string(20, 'b'));
+  EXPECT_EQ(p.waitingSecondsSize([](const std::string& s) { return s.size(); }), 320u);
+  p.addFirst(ms(100), 1);  // pairs the first: no longer held
+  EXPECT_EQ(p.waitingSecondsSize([](const std::string& s) { return s.size(); }), 20u);
 }
 
 TEST(StampPairer, ForgetsTheOldestArrivalNotTheOldestStamp) {
@@ -123,6 +138,56 @@ TEST(StampPairer, InOrderHoldsOnlyWhatCanStillPair) {
   EXPECT_EQ(pairs_in_order, pairs_by_arrival);
   EXPECT_EQ(pairs_in_order, 3 * 10);
   EXPECT_EQ(by_arrival.waitingSeconds(), 40u);
+}
+
+// The same replay with a segmenter as Segmentation is: 100 ms an image, a queue of one (it
+// starts on the newest image once free, the others are never segmented). Told which image it
+// started on, the pairer drops at once the clouds it skipped: only those since it started wait.
+TEST(StampPairer, ExpectedFirstsDropTheCloudsASegmenterSkipped) {
+  StampPairer<int, int> told(40, true), untold(40, true);
+  int pairs_told = 0, pairs_untold = 0;
+  std::size_t most_told = 0, most_untold = 0;
+  std::optional<int> queued, in_segmentation;
+  int busy_until = 0;
+  for (int t = 4000; t <= 6500; t += 25) {
+    if (in_segmentation && t >= busy_until) {  // its mask comes
+      pairs_told += bool(told.addFirst(ms(*in_segmentation), 0));
+      pairs_untold += bool(untold.addFirst(ms(*in_segmentation), 0));
+      in_segmentation.reset();
+    }
+    queued = t;  // the camera's image replaces the one waiting
+    if (!in_segmentation) {
+      in_segmentation = queued, queued.reset(), busy_until = t + 100;
+      told.expectFirst(ms(*in_segmentation));
+    }
+    pairs_told += bool(told.addSecond(ms(t), t));
+    pairs_untold += bool(untold.addSecond(ms(t), t));
+    most_told = std::max(most_told, told.waitingSeconds());
+    most_untold = std::max(most_untold, untold.waitingSeconds());
+  }
+  EXPECT_EQ(pairs_told, pairs_untold);  // the same frames pair
+  EXPECT_GE(pairs_told, 20);
+  EXPECT_LE(most_told, 5u);  // the one in segmentation and 100 ms of clouds since
+  EXPECT_GT(most_untold, most_told);
+}
+
+TEST(StampPairer, AnExpectedFirstKeepsItsCloudWhateverCameBefore) {
+  StampPairer<int, char> p(5, true);
+  p.addSecond(ms(100), 'a');
+  p.addSecond(ms(200), 'b');
+  p.expectFirst(ms(100));
+  p.expectFirst(ms(300));  // 200 was skipped: its cloud goes, 100's stays
+  EXPECT_EQ(p.waitingSeconds(), 1u);
+  EXPECT_FALSE(p.addSecond(ms(250), 'c'));  // skipped too: never waits
+  EXPECT_EQ(p.waitingSeconds(), 1u);
+  EXPECT_EQ(p.addSecond(ms(300), 'd'), std::nullopt);  // expected: waits for its mask
+  EXPECT_EQ(p.addFirst(ms(100), 1), 'a');
+  EXPECT_EQ(p.addFirst(ms(300), 2), 'd');
+  EXPECT_EQ(p.dropped(), 2u);
+  // Time goes back (the next loop): clear() forgets the expectations too.
+  p.clear();
+  EXPECT_FALSE(p.addSecond(ms(150), 'e'));
+  EXPECT_EQ(p.waitingSeconds(), 1u);
 }
 
 TEST(StampPairer, InOrderDropsAMaskWhoseCloudCanNoLongerCome) {

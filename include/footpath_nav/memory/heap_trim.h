@@ -13,10 +13,20 @@ namespace footpath_nav {
 // This process's resident set in bytes (/proc/self/statm); 0 where it cannot be read.
 std::size_t residentBytes();
 
+// What malloc holds, summed over its arenas (glibc's mallinfo2), in bytes: what RSS alone cannot
+// tell apart, live data from freed memory kept mapped.
+struct HeapUse {
+  std::size_t in_use = 0;  // allocated and not freed, mmapped blocks included
+  std::size_t free_held = 0;  // freed but kept by the arenas (resident only where touched)
+  std::size_t mmapped = 0;  // of in_use, the blocks malloc mapped one by one
+};
+HeapUse heapUse();
+
 struct HeapTrimResult {
   std::size_t resident_before = 0;  // bytes
   std::size_t resident_after = 0;
   bool released = false;  // malloc_trim gave some memory back
+  HeapUse heap;  // after the trim
 };
 
 // Returns the whole free pages of every malloc arena to the kernel. Takes each arena's lock in

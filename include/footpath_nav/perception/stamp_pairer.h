@@ -9,6 +9,11 @@
 // frames' order) an arrival stamped t also drops the other side's entries stamped before t: their
 // partner would have come before it. Then what waits is bounded by the latency between the two
 // streams, not by queue_size (40 clouds of 3 MB at 4x replay otherwise).
+//
+// expectFirst says a First is coming (the segmenter has started on that image). A segmenter that
+// falls behind skips images; in order, a Second older than the newest expected First and not
+// expected itself can never pair: it goes at once, not when the next First arrives. Then what
+// waits is what is in segmentation and what came since it started, not the whole latency's worth.
 #pragma once
 
 #include <algorithm>
@@ -30,15 +35,40 @@ class StampPairer {
 
   // The waiting Second of this stamp (then it stops waiting), or none (then `first` waits).
   std::optional<Second> addFirst(std::int64_t stamp, First first) {
+    if (in_order_)
+      expected_.erase(std::remove_if(expected_.begin(), expected_.end(), [&](std::int64_t e) { return e <= stamp; }),
+                      expected_.end());
     return add(stamp, std::move(first), firsts_, seconds_);
   }
   std::optional<First> addSecond(std::int64_t stamp, Second second) {
+    if (cannotPair(stamp)) {
+      ++dropped_;
+      return std::nullopt;
+    }
     return add(stamp, std::move(second), seconds_, firsts_);
   }
+  // A First of this stamp is on its way (only with in_order; ignored otherwise).
+  void expectFirst(std::int64_t stamp) {
+    if (!in_order_) return;
+    expected_.push_back(stamp);
+    while (expected_.size() > queue_size_) expected_.pop_front();
+    newest_expected_ = std::max(newest_expected_.value_or(stamp), stamp);
+    const auto before = seconds_.size();
+    seconds_.erase(std::remove_if(seconds_.begin(), seconds_.end(), [&](const auto& e) { return cannotPair(e.first); }),
+                   seconds_.end());
+    dropped_ += before - seconds_.size();
+  }
 
-  void clear() { firsts_.clear(), seconds_.clear(); }
+  void clear() { firsts_.clear(), seconds_.clear(), expected_.clear(), newest_expected_.reset(); }
   std::size_t waitingFirsts() const { return firsts_.size(); }
   std::size_t waitingSeconds() const { return seconds_.size(); }
+  // The sum of size(second) over the waiting Seconds (e.g. the bytes of the clouds held).
+  template <class Size>
+  std::size_t waitingSecondsSize(Size size) const {
+    std::size_t total = 0;
+    for (const auto& e : seconds_) total += size(e.second);
+    return total;
+  }
   // Entries forgotten unpaired (their partner never came within queue_size arrivals).
   std::size_t dropped() const { return dropped_; }
 
@@ -70,8 +100,16 @@ class StampPairer {
     return std::nullopt;
   }
 
+  // A Second stamped before the newest expected First, whose own First is not expected.
+  bool cannotPair(std::int64_t stamp) const {
+    return newest_expected_ && stamp < *newest_expected_ &&
+           std::find(expected_.begin(), expected_.end(), stamp) == expected_.end();
+  }
+
   std::size_t queue_size_;
   bool in_order_;
+  std::deque<std::int64_t> expected_;
+  std::optional<std::int64_t> newest_expected_;
   std::deque<std::pair<std::int64_t, First>> firsts_;
   std::deque<std::pair<std::int64_t, Second>> seconds_;
   std::size_t dropped_ = 0;
