@@ -14,6 +14,7 @@
   <arg name="num_worker_threads" default="4"
        doc="the manager's callback threads; nodelet's default is one per core, and on 2 cores the segmentation and the costmap then hold both while the short callbacks' one-deep queues overflow"/>
   <arg name="heap_trim_period" default="5.0" doc="wall s between giving the manager's free heap pages back (0: never)"/>
+  <arg name="heap_mmap_threshold" default="2097152" doc="bytes from which a block gets pages of its own, back at free() (0: glibc's own)"/>
   <arg name="mode" default="fused" doc="fused | lidar_only | ss_only (see navigation.launch)"/>
 
   <!-- camera -->
@@ -48,11 +49,13 @@
   <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen">
     <param name="num_worker_threads" value="$(arg num_worker_threads)"/>
   </node>
-  <!-- The manager's freed heap pages back to the kernel now and then: without it glibc keeps
-       tens of MB of freed cloud buffers mapped, rising and falling with fragmentation. -->
+  <!-- The manager's freed heap pages back to the kernel now and then, and clouds mapped on their
+       own: without it glibc keeps tens of MB of freed cloud buffers mapped, rising and falling
+       with fragmentation. -->
   <node if="$(eval arg('heap_trim_period') > 0)" pkg="nodelet" type="nodelet" name="heap_trim"
         args="load footpath_nav/HeapTrim $(arg manager)">
     <param name="period" value="$(arg heap_trim_period)"/>
+    <param name="mmap_threshold" value="$(arg heap_mmap_threshold)"/>
   </node>
 
   <include if="$(arg realsense)" file="$(find realsense2_camera)/launch/rs_rgbd.launch">

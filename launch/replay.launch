@@ -22,6 +22,7 @@
        doc="the bag's topics that are played"/>
   <arg name="manager" default="footpath_nav_manager"/>
   <arg name="heap_trim_period" default="5.0" doc="footpath_nav.launch's (0: the heap is not trimmed)"/>
+  <arg name="heap_mmap_threshold" default="2097152" doc="footpath_nav.launch's (0: glibc's own)"/>
   <!-- The robot's topics in the bag (footpath_nav.launch's args; the Jackal's Velodyne is /mid/points). -->
   <arg name="image" default="/camera/color/image_raw"/>
   <arg name="points" default="/camera/depth_registered/points"/>
@@ -41,6 +42,7 @@
   <include file="$(find footpath_nav)/launch/footpath_nav.launch">
     <arg name="manager" value="$(arg manager)"/>
     <arg name="heap_trim_period" value="$(arg heap_trim_period)"/>
+    <arg name="heap_mmap_threshold" value="$(arg heap_mmap_threshold)"/>
     <arg name="mode" value="$(arg mode)"/>
     <arg name="environment" value="$(arg environment)"/>
     <arg name="model" value="$(arg model)"/>

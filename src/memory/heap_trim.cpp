@@ -26,6 +26,11 @@ HeapUse heapUse() {
   return u;
 }
 
+bool setMmapThreshold(std::size_t bytes) {
+  if (bytes > std::size_t(32) * 1024 * 1024) return false;
+  return mallopt(M_MMAP_THRESHOLD, static_cast<int>(bytes)) == 1;
+}
+
 HeapTrimResult trimHeap() {
   HeapTrimResult r;
   r.resident_before = residentBytes();

@@ -32,9 +32,23 @@ class HeapTrimNodelet : public nodelet::Nodelet {
       return;
     }
     status_pub_ = pnh.advertise<diagnostic_msgs::DiagnosticStatus>("status", 1);
+    int mmap_threshold = 2 << 20;  // above a Velodyne cloud (1.4 MB), below a camera cloud (3.3 MB)
+    readParam(pnh, "mmap_threshold", mmap_threshold, mmap_threshold);
+    if (mmap_threshold < 0 || (mmap_threshold > 0 && !setMmapThreshold(std::size_t(mmap_threshold)))) {
+      config_error_.report(getNodeHandle(), getName(),
+                           "HeapTrim: bad configuration in " + pnh.getNamespace() +
+                               ": mmap_threshold must be 0 (glibc's own) or 1 to 33554432 bytes, not " +
+                               std::to_string(mmap_threshold) + "; the heap is not trimmed");
+      return;
+    }
     // Wall time: a replayed bag's clock jumps back and may stand still; memory does neither.
     timer_ = pnh.createWallTimer(ros::WallDuration(period_), &HeapTrimNodelet::trim, this);
-    NODELET_INFO("HeapTrim: the manager's free heap pages go back to the kernel every %.1f s", period_);
+    if (mmap_threshold > 0)
+      NODELET_INFO(
+          "HeapTrim: the manager's free heap pages go back to the kernel every %.1f s, blocks of %d bytes or "
+          "more at free()",
+          period_, mmap_threshold);
+    else NODELET_INFO("HeapTrim: the manager's free heap pages go back to the kernel every %.1f s", period_);
   }
 
   void trim(const ros::WallTimerEvent&) {

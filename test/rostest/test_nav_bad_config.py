@@ -23,6 +23,7 @@ EXPECTED = {
     '/reverse_speed/planner': ['max_vel_x must be > 0'],
     '/lethal_cost/planner': ['GlobalPlanner/lethal_cost must be in 1..254'],
     '/heap_trim': ['period must be > 0 s, not -1'],
+    '/big_mmap/heap_trim': ['mmap_threshold must be 0', 'not 67108864'],
 }
 DISABLED = dict(costmap='the costmap is disabled', planner='the planner is disabled',
                 heap_trim='the heap is not trimmed')

@@ -67,5 +67,21 @@ TEST(HeapTrim, NothingToGiveBackIsNoError) {
   EXPECT_LE(r.resident_after, r.resident_before + kMB);
 }
 
+// Last in this file: the threshold holds for the rest of the process.
+TEST(HeapTrim, BlocksAboveAFixedMmapThresholdGoBackOnFree) {
+  ASSERT_TRUE(setMmapThreshold(kMB));
+  // Freeing an 8 MB mapped block would raise glibc's own threshold to 8 MB, and then a 3 MB cloud
+  // would come from an arena and stay resident once freed; a fixed threshold is not raised.
+  { std::unique_ptr<char[]> raise(new char[8 * kMB]); }
+  const HeapUse before = heapUse();
+  std::unique_ptr<char[]> cloud(new char[3 * kMB]);
+  std::memset(cloud.get(), 1, 3 * kMB);
+  EXPECT_GE(heapUse().mmapped, before.mmapped + 3 * kMB);
+  const std::size_t resident = residentBytes();
+  cloud.reset();
+  EXPECT_LE(residentBytes() + 2 * kMB, resident);  // back at free(), no trim needed
+  EXPECT_FALSE(setMmapThreshold(64 * kMB));  // glibc's limit is 32 MB
+}
+
 }  // namespace
 }  // namespace footpath_nav

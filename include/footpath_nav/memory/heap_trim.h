@@ -29,6 +29,12 @@ struct HeapTrimResult {
   HeapUse heap;  // after the trim
 };
 
+// Allocations of at least `bytes` get pages of their own from the kernel and give them back on
+// free (glibc's M_MMAP_THRESHOLD; set, glibc no longer raises it as large blocks are freed).
+// Without it, after the first multi-MB cloud is freed the clouds come from the arenas, whose
+// freed pages stay resident between trims. Returns false if glibc refuses (above 32 MB).
+bool setMmapThreshold(std::size_t bytes);
+
 // Returns the whole free pages of every malloc arena to the kernel. Takes each arena's lock in
 // turn (milliseconds on a few hundred MB), so call it from a timer, not per message.
 HeapTrimResult trimHeap();
