@@ -93,10 +93,13 @@ replay: build $(filter $(SIM_BAGS),$(BAG))
 	$(ROS_ENV) && roslaunch footpath_nav replay.launch bag:=$(abspath $(BAG)) rate:=$(RATE) \
 	  loop:=$(call yes,$(LOOP)) rviz:=$(call yes,$(RVIZ)) mode:=$(MODE) environment:=$(ENVIRONMENT) duration:=$(DURATION) $(REPLAY_ARGS)
 
-# 30 minutes of the grass bag looped at 4x: the manager's memory and the chain's stalls.
+# 30 minutes of a 10-s grass bag looped at 4x: the manager's memory and the chain's stalls.
+SOAK_BAG := rosbags/sim_outdoor_grass_long.bag
+$(SOAK_BAG): scripts/make_sim_bags $(wildcard src/footpath_nav/sim/*.py) worlds/outdoor_grass.yaml
+	$(MAKE_SIM_BAG) outdoor_grass_long
 SOAK_ARGS ?=
-soak: build testdata
-	$(ROS_ENV) && scripts/replay_soak $(SOAK_ARGS)
+soak: build $(SOAK_BAG)
+	$(ROS_ENV) && scripts/replay_soak --bag $(SOAK_BAG) $(SOAK_ARGS)
 
 # The paper's experiment (docs/results.md); EVAL_ARGS="--worlds outdoor_grass --trials 1" for a subset.
 EVAL_ARGS ?=

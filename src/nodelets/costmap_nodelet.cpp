@@ -32,6 +32,7 @@
 #include "footpath_nav/costmap/predicted_motion_layer.h"
 #include "footpath_nav/costmap/walker_motion.h"
 #include "footpath_nav/ros/config_error_reminder.h"
+#include "footpath_nav/ros/diagnostic_values.h"
 #include "footpath_nav/ros/footprint_param.h"
 #include "footpath_nav/ros/observations.h"
 #include "footpath_nav/ros/tf_listener.h"
@@ -451,10 +452,7 @@ class CostmapNodelet : public nodelet::Nodelet {
       NODELET_WARN_THROTTLE(5.0, "Costmap: %s have not sent data within expected_update_rate (s); check them",
                             stale.c_str());
     }
-    diagnostic_msgs::KeyValue stamp;
-    stamp.key = "stamp";
-    stamp.value = std::to_string(now.toSec());
-    status->values.push_back(stamp);
+    addValue(*status, "stamp", std::to_string(now.toSec()));
     status_pub_.publish(status);
   }
 

@@ -14,6 +14,7 @@
 
 #include "footpath_nav/memory/heap_trim.h"
 #include "footpath_nav/ros/config_error_reminder.h"
+#include "footpath_nav/ros/diagnostic_values.h"
 #include "footpath_nav/ros/param_defaults.h"
 
 namespace footpath_nav {
@@ -61,19 +62,11 @@ class HeapTrimNodelet : public nodelet::Nodelet {
     status->name = getName();
     status->level = diagnostic_msgs::DiagnosticStatus::OK;
     status->message = r.released ? "trimmed" : "nothing to give back";
-    const auto add = [&](const char* key, std::size_t bytes) {
-      char text[32];
-      std::snprintf(text, sizeof text, "%.2f", bytes / 1048576.0);
-      diagnostic_msgs::KeyValue kv;
-      kv.key = key;
-      kv.value = text;
-      status->values.push_back(kv);
-    };
-    add("resident_before_mb", r.resident_before);
-    add("resident_mb", r.resident_after);
-    add("heap_in_use_mb", r.heap.in_use);
-    add("heap_free_held_mb", r.heap.free_held);
-    add("heap_mmapped_mb", r.heap.mmapped);
+    addMegabytes(*status, "resident_before_mb", r.resident_before);
+    addMegabytes(*status, "resident_mb", r.resident_after);
+    addMegabytes(*status, "heap_in_use_mb", r.heap.in_use);
+    addMegabytes(*status, "heap_free_held_mb", r.heap.free_held);
+    addMegabytes(*status, "heap_mmapped_mb", r.heap.mmapped);
     status_pub_.publish(status);
   }
 

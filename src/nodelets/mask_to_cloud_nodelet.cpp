@@ -36,6 +36,7 @@
 #include "footpath_nav/perception/mask_cloud_splitter.h"
 #include "footpath_nav/perception/stamp_pairer.h"
 #include "footpath_nav/ros/config_error_reminder.h"
+#include "footpath_nav/ros/diagnostic_values.h"
 #include "footpath_nav/ros/latest_only_runner.h"
 #include "footpath_nav/ros/point_cloud2_view.h"
 #include "footpath_nav/ros/tf_listener.h"
@@ -263,31 +264,25 @@ class MaskToCloudNodelet : public nodelet::Nodelet {
         dropped = exact_pairer_->dropped();
       }
     }
-    const bool pairing = (ros::WallTime::now() - last_pair_wall_).toSec() < unmatched_warning_time_;
+    const bool pairing = pairedLately();
     status->level =
         !subscribed_ || pairing ? diagnostic_msgs::DiagnosticStatus::OK : diagnostic_msgs::DiagnosticStatus::WARN;
     status->message = !subscribed_ ? "not subscribed (nobody listens)" : pairing ? "pairing" : "no pair matched lately";
-    const auto add = [&](const char* key, const std::string& value) {
-      diagnostic_msgs::KeyValue kv;
-      kv.key = key;
-      kv.value = value;
-      status->values.push_back(kv);
-    };
-    add("pairs", std::to_string(pairs_.load()));
-    add("masks_waiting", std::to_string(masks));
-    add("clouds_waiting", std::to_string(clouds));
-    char mb[32];
-    std::snprintf(mb, sizeof mb, "%.2f", bytes / 1048576.0);
-    add("clouds_waiting_mb", mb);
-    add("dropped_unpaired", std::to_string(dropped));
-    add("sync", approximate_ ? "approximate (waiting not counted)" : "exact");
+    addValue(*status, "pairs", std::to_string(pairs_.load()));
+    addValue(*status, "masks_waiting", std::to_string(masks));
+    addValue(*status, "clouds_waiting", std::to_string(clouds));
+    addMegabytes(*status, "clouds_waiting_mb", bytes);
+    addValue(*status, "dropped_unpaired", std::to_string(dropped));
+    addValue(*status, "sync", approximate_ ? "approximate (waiting not counted)" : "exact");
     status_pub_.publish(status);
   }
+
+  bool pairedLately() const { return (ros::WallTime::now() - last_pair_wall_).toSec() < unmatched_warning_time_; }
 
   void checkPairing(const ros::WallTimerEvent&) {
     publishStatus();
     if (!subscribed_ || (masks_ == 0 && clouds_ == 0)) return;
-    if ((ros::WallTime::now() - last_pair_wall_).toSec() < unmatched_warning_time_) return;
+    if (pairedLately()) return;
     if (masks_ == 0 || clouds_ == 0) {
       // Only one input arrives: almost always a remap pointing at the wrong topic.
       const std::string mask_topic = mask_sub_.getTopic(), points_topic = points_sub_.getTopic();
