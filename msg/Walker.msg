@@ -6,3 +6,7 @@ float64 radius                  # m about the centre, covering its points
 geometry_msgs/Point[] turns     # where it is expected to turn back: where it turned before, or a wall on its way
 float64 wait                    # s it is expected to stand yet before setting off at `velocity` (0: walking)
 float64 turn_wait               # s it is expected to stand at each of its turns
+# Uncertainty of the prediction, per axis (standard deviations, from the tracker's fit): its place
+# at the stamp may be off by position_sigma; t s on, by hypot(position_sigma, velocity_sigma * t).
+float64 position_sigma          # m
+float64 velocity_sigma          # m/s

@@ -118,8 +118,11 @@ std::vector<MovingObstacleTracker::Cluster> MovingObstacleTracker::cluster(const
 
 namespace {
 // Velocity of the least-squares line through the centres stamped `since` or later (one noisy
-// centre moves it little); false with fewer than 3 of them.
-bool lineVelocity(const std::vector<std::pair<double, Eigen::Vector2f>>& h, double since, Eigen::Vector2d* v) {
+// centre moves it little); false with fewer than 3 of them. With `sigma`: the residuals' standard
+// deviation per axis (m) and the velocity's standard error per axis (m/s), the line's two
+// parameters per axis taken from the n points' degrees of freedom.
+bool lineVelocity(const std::vector<std::pair<double, Eigen::Vector2f>>& h, double since, Eigen::Vector2d* v,
+                  Eigen::Vector2d* sigma = nullptr) {
   double mt = 0;
   Eigen::Vector2d mp = Eigen::Vector2d::Zero();
   int n = 0;
@@ -134,6 +137,13 @@ bool lineVelocity(const std::vector<std::pair<double, Eigen::Vector2f>>& h, doub
       stt += (e.first - mt) * (e.first - mt), stp += (e.first - mt) * (e.second.cast<double>() - mp);
   if (stt <= 0) return false;
   *v = stp / stt;
+  if (sigma) {
+    double sse = 0;
+    for (const auto& e : h)
+      if (e.first >= since) sse += (e.second.cast<double>() - mp - *v * (e.first - mt)).squaredNorm();
+    const double s = n > 2 ? std::sqrt(sse / (2.0 * (n - 2))) : 0.0;
+    *sigma = Eigen::Vector2d(s, s / std::sqrt(stt));
+  }
   return true;
 }
 }  // namespace
@@ -143,10 +153,12 @@ bool MovingObstacleTracker::fitVelocity(Track& t) const {
   const double span = h.back().first - h.front().first;
   t.state.velocity.setZero();
   t.state.moving = false;
-  Eigen::Vector2d v;
-  if (span < config_.min_history || !lineVelocity(h, h.front().first, &v)) return false;
+  t.state.position_sigma = t.state.velocity_sigma = 0.f;
+  Eigen::Vector2d v, sigma;
+  if (span < config_.min_history || !lineVelocity(h, h.front().first, &v, &sigma)) return false;
   if (!(v.norm() <= config_.max_speed)) return false;
   t.state.velocity = v.cast<float>();
+  t.state.position_sigma = float(sigma.x()), t.state.velocity_sigma = float(sigma.y());
   t.state.moving = v.norm() >= config_.min_speed;
   return t.state.moving;
 }

@@ -25,7 +25,10 @@ std::size_t turnAhead(const Eigen::Vector2d& position, const Eigen::Vector2d& al
 }
 }  // namespace
 
+double WalkerMotion::sigma() const { return std::hypot(position_sigma, velocity_sigma * horizon); }
+
 void WalkerMotion::advance(double dt) {
+  if (dt > 0.0) horizon += dt;
   // Leg by leg: each stands out the wait, then ends at the first turn ahead on the walker's way
   // (not the one it has just turned at), or when dt is used up.
   std::size_t last = turns.size();

@@ -420,7 +420,8 @@ class CostmapNodelet : public nodelet::Nodelet {
     {
       std::lock_guard<std::mutex> lock(mutex_);
       for (const auto& o : walkers_->tracker().moving()) {
-        costmap::WalkerMotion motion{o.position.cast<double>(), o.velocity.cast<double>(), {}, o.wait};
+        costmap::WalkerMotion motion{o.position.cast<double>(), o.velocity.cast<double>(), {}, o.wait, 0.0,
+                                     o.position_sigma,          o.velocity_sigma};
         motion.advance(std::max(0.0, now.toSec() - o.last_seen));  // no turn within a scan's age
         for (const auto& t : o.turns) motion.turns.emplace_back(t.cast<double>());
         motion.addWallTurn(o.radius, walkers_->walls(),
@@ -432,6 +433,7 @@ class CostmapNodelet : public nodelet::Nodelet {
         d.turns = motion.turns;
         d.wait = motion.wait;
         d.turn_wait = o.turn_wait;
+        d.position_sigma = motion.sigma(), d.velocity_sigma = o.velocity_sigma;
         walkers.emplace_back(o.id, d);
       }
     }

@@ -146,6 +146,7 @@ class PlannerNodelet : public nodelet::Nodelet {
     readParam(tnh, "yaw_goal_tolerance", t.yaw_goal_tolerance, t.yaw_goal_tolerance);
     readParam(tnh, "dynamic_sim_time", t.dynamic_sim_time, d.dynamic_sim_time);
     readParam(tnh, "walker_clearance", t.walker_clearance, d.walker_clearance);
+    readParam(tnh, "walker_uncertainty", t.walker_uncertainty, t.walker_uncertainty);
     readParam(tnh, "walker_comfort", t.walker_comfort, d.walker_comfort);
     readParam(tnh, "walker_distance_bias", t.walker_distance_bias, t.walker_distance_bias);
     readParam(tnh, "walker_lane_bias", t.walker_lane_bias, t.walker_lane_bias);
@@ -386,10 +387,12 @@ class PlannerNodelet : public nodelet::Nodelet {
     if (moving_.empty() || age > 1.0 || age < -1.0) return {};
     std::vector<MovingDisc> out = moving_;
     for (auto& d : out) {
-      costmap::WalkerMotion m{{d.x, d.y}, {d.vx, d.vy}, d.turns, d.wait, d.turn_wait};
+      costmap::WalkerMotion m{{d.x, d.y},  {d.vx, d.vy},     d.turns,         d.wait,
+                              d.turn_wait, d.position_sigma, d.velocity_sigma};
       m.advance(std::max(0.0, age));
       d.x = m.position.x(), d.y = m.position.y(), d.vx = m.velocity.x(), d.vy = m.velocity.y();
       d.wait = m.wait;
+      d.position_sigma = m.sigma();
     }
     return out;
   }

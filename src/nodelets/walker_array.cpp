@@ -25,6 +25,7 @@ WalkerArray::Ptr toWalkerArray(const std::vector<std::pair<int, planning::Moving
     }
     w.wait = d.wait;
     w.turn_wait = d.turn_wait;
+    w.position_sigma = d.position_sigma, w.velocity_sigma = d.velocity_sigma;
     msg->walkers.push_back(std::move(w));
   }
   return msg;
@@ -40,7 +41,8 @@ DecodedWalkers fromWalkerArray(const WalkerArray& msg, const std::string& frame)
   for (const auto& w : msg.walkers) {
     bool ok = std::isfinite(w.position.x) && std::isfinite(w.position.y) && std::isfinite(w.velocity.x) &&
               std::isfinite(w.velocity.y) && std::isfinite(w.radius) && w.radius > 0.0 && std::isfinite(w.wait) &&
-              w.wait >= 0.0 && std::isfinite(w.turn_wait) && w.turn_wait >= 0.0;
+              w.wait >= 0.0 && std::isfinite(w.turn_wait) && w.turn_wait >= 0.0 && std::isfinite(w.position_sigma) &&
+              w.position_sigma >= 0.0 && std::isfinite(w.velocity_sigma) && w.velocity_sigma >= 0.0;
     for (const auto& t : w.turns) ok = ok && std::isfinite(t.x) && std::isfinite(t.y);
     if (!ok) {
       ++out.malformed;
@@ -53,6 +55,7 @@ DecodedWalkers fromWalkerArray(const WalkerArray& msg, const std::string& frame)
     for (const auto& t : w.turns) d.turns.emplace_back(t.x, t.y);
     d.wait = w.wait;
     d.turn_wait = w.turn_wait;
+    d.position_sigma = w.position_sigma, d.velocity_sigma = w.velocity_sigma;
     out.walkers.push_back(std::move(d));
   }
   return out;

@@ -123,6 +123,7 @@ TrajectoryRollout::TrajectoryRollout(const TrajectoryRolloutConfig& c) : config_
   require(c.max_vel_x > 0.0, "max_vel_x must be > 0");
   require(c.dynamic_sim_time >= 0.0, "dynamic_sim_time must be >= 0");
   require(c.walker_clearance >= 0.0, "walker_clearance must be >= 0");
+  require(c.walker_uncertainty >= 0.0, "walker_uncertainty must be >= 0 (standard deviations; 0: off)");
   require(c.walker_lane_bias >= 0.0, "walker_lane_bias must be >= 0");
   require(c.walker_turn_back_time >= 0.0, "walker_turn_back_time must be >= 0 (0: off)");
   require(c.pacer_sim_time >= 0.0, "pacer_sim_time must be >= 0");
@@ -258,7 +259,8 @@ double TrajectoryRollout::walkerClearance(const costmap::Polygon& footprint, con
   // include the camera's footpath edges, which walkers cross, so a walker stepping onto the path
   // would be predicted to bounce off it.
   std::vector<costmap::WalkerMotion> at;
-  for (const auto& w : walkers) at.push_back({{w.x, w.y}, {w.vx, w.vy}, w.turns, w.wait, w.turn_wait});
+  for (const auto& w : walkers)
+    at.push_back({{w.x, w.y}, {w.vx, w.vy}, w.turns, w.wait, w.turn_wait, w.position_sigma, w.velocity_sigma});
   const double step = 0.1;  // s: at 1.5 m/s closing, 0.15 m between checks
   const int n = std::max(1, int(std::ceil((horizon > 0.0 ? horizon : config_.dynamic_sim_time) / step)));
   Pose2 p = pose;
@@ -294,7 +296,7 @@ double TrajectoryRollout::walkerClearance(const costmap::Polygon& footprint, con
         const double u = len2 > 0 ? std::clamp(((lx - a.x) * ex + (ly - a.y) * ey) / len2, 0.0, 1.0) : 0.0;
         d = std::min(d, std::hypot(lx - (a.x + u * ex), ly - (a.y + u * ey)));
       }
-      least = std::min(least, (inside ? 0.0 : d) - walkers[wi].radius);
+      least = std::min(least, (inside ? 0.0 : d) - walkers[wi].radius - config_.walker_uncertainty * o.sigma());
     }
   }
   return least;

@@ -114,6 +114,45 @@ TEST(MovingObstacleTracker, WalkerGetsItsVelocityAndStaticsStayStatic) {
   EXPECT_TRUE(tracker.tracks().empty());
 }
 
+// The prediction's uncertainty, on tracks of several kinds seen at 10 Hz: walking steadily,
+// swaying (a gait's 0.1 m side-to-side at 1 Hz), on a bend (1 m radius at 1 m/s) and speeding up
+// (0.5 -> 1.5 m/s over 1 s). The steady walker's sigmas are the sensor's scatter (the fit's
+// standard error for 1 cm noise on 10 centres over 1 s is ~1 cm/s); the others' are larger, and
+// the velocity's standard error is the position's over the fit's time spread.
+TEST(MovingObstacleTracker, UncertaintyGrowsWithHowFarATrackIsFromAStraightLine) {
+  const auto track = [](auto centre_at) {
+    MovingObstacleTracker tracker;
+    std::mt19937 rng(3);
+    for (int k = 0; k <= 15; ++k) {
+      const double t = 0.1 * k;
+      tracker.update(visibleArc(centre_at(t), 0.25f, {0, 0}, &rng), 50.0 + t);
+    }
+    EXPECT_EQ(tracker.moving().size(), 1u);
+    return tracker.moving().empty() ? MovingObstacle{} : tracker.moving()[0];
+  };
+  const MovingObstacle steady = track([](double t) { return Vector2f(4.f, float(-1.0 + 1.2 * t)); });
+  const MovingObstacle swaying =
+      track([](double t) { return Vector2f(float(4.0 + 0.1 * std::sin(2 * M_PI * t)), float(-1.0 + 1.2 * t)); });
+  const MovingObstacle bending =
+      track([](double t) { return Vector2f(float(4.0 + std::cos(t)), float(-1.0 + std::sin(t))); });
+  const MovingObstacle speeding = track([](double t) {
+    const double u = std::min(t, 1.0);
+    return Vector2f(4.f, float(-1.0 + 0.5 * u + 0.5 * u * u + 1.5 * std::max(0.0, t - 1.0)));
+  });
+  EXPECT_GT(steady.position_sigma, 0.f);
+  EXPECT_LT(steady.position_sigma, 0.03f);
+  EXPECT_LT(steady.velocity_sigma, 0.05f);
+  for (const MovingObstacle* o : {&swaying, &bending, &speeding}) {
+    EXPECT_GT(o->position_sigma, 2.f * steady.position_sigma);
+    EXPECT_GT(o->velocity_sigma, 2.f * steady.velocity_sigma);
+  }
+  // The sway's residuals about the fitted line, per axis of two: 0.040 m for these 11 centres
+  // (the line takes up part of the sine; the rest is its RMS, 0.071 m, on one axis).
+  EXPECT_NEAR(swaying.position_sigma, 0.040, 0.01);
+  // 11 centres over 1 s: the fit's time spread is 1.1 s^2.
+  EXPECT_NEAR(swaying.velocity_sigma / swaying.position_sigma, 1.0 / std::sqrt(1.1), 0.2);
+}
+
 TEST(MovingObstacleTracker, YoungTracksHaveNoVelocity) {
   MovingObstacleTracker tracker;
   tracker.update(visibleArc({3, 0}, 0.25f, {0, 0}), 1.0);
@@ -283,6 +322,21 @@ TEST(MovingObstacleTracker, ALostPacersMemoryGoesToThePacerFoundAgainNotToAnothe
     }
   }
   EXPECT_TRUE(walker);
+}
+
+TEST(WalkerMotion, ItsUncertaintyGrowsWithTheHorizonWalkingOrStanding) {
+  WalkerMotion w{{0, 0}, {1, 0}, {}, 0.5, 0.0, 0.05, 0.2};
+  EXPECT_NEAR(w.sigma(), 0.05, 1e-12);
+  w.advance(0.5);  // standing out its wait: where it will set off is no surer
+  EXPECT_NEAR(w.sigma(), std::hypot(0.05, 0.1), 1e-12);
+  w.advance(0.1), w.advance(0.4);  // in steps or at once, the same
+  EXPECT_NEAR(w.sigma(), std::hypot(0.05, 0.2), 1e-12);
+  EXPECT_NEAR(w.position.x(), 0.5, 1e-12);
+  w.advance(2.0);
+  EXPECT_NEAR(w.sigma(), std::hypot(0.05, 0.6), 1e-12);
+  WalkerMotion certain{{0, 0}, {1, 0}};
+  certain.advance(3.0);
+  EXPECT_EQ(certain.sigma(), 0.0);
 }
 
 TEST(WalkerMotion, StandsOutItsWaitThenWalks) {

@@ -23,7 +23,8 @@ TEST(WalkerArray, WhatTheCostmapSaysIsWhatThePlannerReads) {
   MovingDisc pacer = disc(22.0, 0.9, 0.0, -0.8, 0.22, 3.512345);
   pacer.turns = {{22.0, -0.9}, {22.0, 0.9}};
   pacer.turn_wait = 4.0;
-  const MovingDisc walker = disc(-1.5, 2.0, 1.2, 0.1, 0.3);
+  MovingDisc walker = disc(-1.5, 2.0, 1.2, 0.1, 0.3);
+  walker.position_sigma = 0.0375, walker.velocity_sigma = 0.125;
   const auto msg = toWalkerArray({{7, pacer}, {8, walker}}, "odom", ros::Time(41.25));
   ASSERT_EQ(msg->walkers.size(), 2u);
   EXPECT_EQ(msg->walkers[0].id, 7);
@@ -44,6 +45,9 @@ TEST(WalkerArray, WhatTheCostmapSaysIsWhatThePlannerReads) {
   EXPECT_DOUBLE_EQ(b.vx, 1.2);
   EXPECT_EQ(b.wait, 0.0);
   EXPECT_TRUE(b.turns.empty());
+  EXPECT_DOUBLE_EQ(b.position_sigma, 0.0375);
+  EXPECT_DOUBLE_EQ(b.velocity_sigma, 0.125);
+  EXPECT_EQ(a.velocity_sigma, 0.0);
 }
 
 TEST(WalkerArray, AnArrayInAnotherFrameIsNamedAndNotUsed) {
@@ -66,8 +70,12 @@ TEST(WalkerArray, MalformedWalkersAreDroppedAndCounted) {
   geometry_msgs::Point bad_turn;
   bad_turn.x = nan;
   msg->walkers.back().turns.push_back(bad_turn);
+  msg->walkers.push_back(msg->walkers[0]);
+  msg->walkers.back().velocity_sigma = -0.1;  // a standard deviation below 0
+  msg->walkers.push_back(msg->walkers[0]);
+  msg->walkers.back().position_sigma = nan;
   const auto in = fromWalkerArray(*msg, "odom");
   ASSERT_EQ(in.walkers.size(), 1u);
   EXPECT_DOUBLE_EQ(in.walkers[0].x, 1.0);
-  EXPECT_EQ(in.malformed, 5u);
+  EXPECT_EQ(in.malformed, 7u);
 }

@@ -45,6 +45,11 @@ struct MovingObstacle {
   // s it is expected to stand at each of its turns: its shortest stand so far less a fit window,
   // as `wait`; 0 before it is seen to stand.
   double turn_wait = 0.0;
+  // How far the constant-velocity prediction may be off (walker_motion.h): the centres' scatter
+  // about the fitted line (m, per axis) and the fitted velocity's standard error (m/s, per axis),
+  // from the fit's residuals; 0 until min_history. A walker swaying or turning scatters more.
+  float position_sigma = 0.f;
+  float velocity_sigma = 0.f;
 };
 
 class MovingObstacleTracker {

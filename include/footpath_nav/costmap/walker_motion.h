@@ -1,8 +1,8 @@
 // Where a tracked walker is about to be, for the costmap's sweep (predicted_motion_layer.h) and
 // the planner's rollout (trajectory_rollout.h): straight on at its velocity, except that at a
 // place where it turned back before (a pacing walker's ends, moving_obstacle_tracker.h) it turns
-// back again. Constant velocity alone had a pacer walk on past its turn, and the robot, judging
-// the way free, drove into it as it came back.
+// back again; how far off that may be grows with the horizon (sigma()). Constant velocity alone had a pacer walk on
+// past its turn, and the robot, judging the way free, drove into it as it came back.
 #pragma once
 
 #include <optional>
@@ -28,6 +28,16 @@ struct WalkerMotion {
   // (indoor_glass's stands 5 s at each wall). Taken to turn straight back, it left the robot too
   // little time to cross behind it, and none to cross in the stand itself from where it waited.
   double turn_wait = 0.0;
+  // m and m/s per axis, the tracker's fit (moving_obstacle_tracker.h); advance() adds up the
+  // horizon they grow over.
+  double position_sigma = 0.0;
+  double velocity_sigma = 0.0;
+  double horizon = 0.0;  // s advanced so far
+
+  // Per-axis standard deviation (m) of where it is: a constant velocity known to velocity_sigma
+  // is off by velocity_sigma * t after t s, beside the position's own scatter. (Stands and turns
+  // are not made more certain: a walker may set off or turn at another moment.)
+  double sigma() const;
 
   // Moves on dt s (dt >= 0): stands out its wait, then walks, turning back at each turn it
   // reaches on the way (and standing turn_wait there).

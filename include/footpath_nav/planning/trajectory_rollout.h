@@ -30,6 +30,9 @@ struct MovingDisc {
   std::vector<Eigen::Vector2d> turns;  // where it turned back before (costmap/walker_motion.h)
   double wait = 0.0;  // s it stands before setting off at (vx, vy)
   double turn_wait = 0.0;  // s it stands at each of its turns (walker_motion.h)
+  // m, m/s per axis: how far off its predicted place may be, now and growing with the horizon
+  // (walker_motion.h's sigma())
+  double position_sigma = 0.0, velocity_sigma = 0.0;
 };
 
 // base_local_planner's parameter names. Limits after jackal_navigation's
@@ -79,6 +82,10 @@ struct TrajectoryRolloutConfig {
   // heading down the robot's lane walks into a robot that stops.
   double dynamic_sim_time = 3.0;  // s
   double walker_clearance = 0.3;  // m between the footprint and a walker's disc
+  // Standard deviations of the walker's predicted place (MovingDisc's sigmas, growing with the
+  // horizon) the disc is widened by: a walker whose track scatters, or far ahead in time, is
+  // given more room than one walking steadily now. 0: the disc alone.
+  double walker_uncertainty = 1.0;
   // cost += walker_distance_bias * (m short of walker_comfort of the trajectory's clearance)
   double walker_comfort = 0.8;  // m
   double walker_distance_bias = 32.0;  // as path_distance_bias: a metre off the path per metre

@@ -20,7 +20,7 @@ struct DecodedWalkers {
   std::vector<planning::MovingDisc> walkers;
   ros::Time stamp;  // the walkers are where they are at it
   std::string foreign_frame;  // the array's frame when it is not the one asked for (then no walkers)
-  std::size_t malformed = 0;  // walkers dropped: a value not finite, a radius not > 0 or a wait < 0
+  std::size_t malformed = 0;  // walkers dropped: a value not finite, a radius not > 0, a wait or sigma < 0
 };
 
 // The walkers of `msg` when it is in `frame`.
