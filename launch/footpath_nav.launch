@@ -14,7 +14,7 @@
   <arg name="num_worker_threads" default="4"
        doc="the manager's callback threads; nodelet's default is one per core, and on 2 cores the segmentation and the costmap then hold both while the short callbacks' one-deep queues overflow"/>
   <arg name="heap_trim_period" default="5.0" doc="wall s between giving the manager's free heap pages back (0: never)"/>
-  <arg name="heap_mmap_threshold" default="2097152" doc="bytes from which a block gets pages of its own, back at free() (0: glibc's own)"/>
+  <arg name="heap_mmap_threshold" default="1048576" doc="bytes from which a block gets pages of its own, back at free() (0: glibc's own)"/>
   <arg name="mode" default="fused" doc="fused | lidar_only | ss_only (see navigation.launch)"/>
 
   <!-- camera -->

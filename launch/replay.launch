@@ -22,7 +22,7 @@
        doc="the bag's topics that are played"/>
   <arg name="manager" default="footpath_nav_manager"/>
   <arg name="heap_trim_period" default="5.0" doc="footpath_nav.launch's (0: the heap is not trimmed)"/>
-  <arg name="heap_mmap_threshold" default="2097152" doc="footpath_nav.launch's (0: glibc's own)"/>
+  <arg name="heap_mmap_threshold" default="1048576" doc="footpath_nav.launch's (0: glibc's own)"/>
   <!-- The robot's topics in the bag (footpath_nav.launch's args; the Jackal's Velodyne is /mid/points). -->
   <arg name="image" default="/camera/color/image_raw"/>
   <arg name="points" default="/camera/depth_registered/points"/>

@@ -33,7 +33,7 @@ class HeapTrimNodelet : public nodelet::Nodelet {
       return;
     }
     status_pub_ = pnh.advertise<diagnostic_msgs::DiagnosticStatus>("status", 1);
-    int mmap_threshold = 2 << 20;  // above a Velodyne cloud (1.4 MB), below a camera cloud (3.3 MB)
+    int mmap_threshold = 1 << 20;  // below a Velodyne cloud (1.3 MB) and a split camera cloud (1.4 MB)
     readParam(pnh, "mmap_threshold", mmap_threshold, mmap_threshold);
     if (mmap_threshold < 0 || (mmap_threshold > 0 && !setMmapThreshold(std::size_t(mmap_threshold)))) {
       config_error_.report(getNodeHandle(), getName(),

@@ -559,7 +559,9 @@ TEST(TrajectoryRollout, WalkerClearanceFollowsTheWalker) {
 // walker_uncertainty: the disc widened by its predicted place's standard deviation, which grows
 // with the horizon (walker_motion.h).
 TEST(TrajectoryRollout, AnUncertainWalkerIsGivenRoomGrowingWithTheHorizon) {
-  TrajectoryRollout rollout;  // walker_uncertainty 1, dynamic_sim_time 3 s
+  TrajectoryRolloutConfig one;
+  one.walker_uncertainty = 1.0;
+  const TrajectoryRollout rollout(one);  // dynamic_sim_time 3 s
   const Polygon fp = jackalFootprint();
   MovingDisc still{1.0, 0.0, 0.0, 0.0, 0.25, {}};
   const double certain = rollout.walkerClearance(fp, {0, 0, 0}, {0.0, 0.0}, {still});
@@ -570,8 +572,7 @@ TEST(TrajectoryRollout, AnUncertainWalkerIsGivenRoomGrowingWithTheHorizon) {
   // Walking away: nearest now, where the prediction is surest.
   MovingDisc away{1.0, 0.0, 1.0, 0.0, 0.25, {}, 0.0, 0.0, 0.05, 0.5};
   EXPECT_NEAR(rollout.walkerClearance(fp, {0, 0, 0}, {0.5, 0.0}, {away}), 0.54 - 0.05, 1e-9);
-  TrajectoryRolloutConfig off;
-  off.walker_uncertainty = 0.0;
+  TrajectoryRolloutConfig off;  // the default: the disc alone
   EXPECT_NEAR(TrajectoryRollout(off).walkerClearance(fp, {0, 0, 0}, {0.0, 0.0}, {still}), certain, 1e-9);
   off.walker_uncertainty = -1.0;
   EXPECT_THROW(TrajectoryRollout{off}, std::invalid_argument);
@@ -582,13 +583,14 @@ TEST(TrajectoryRollout, AnUncertainWalkerIsGivenRoomGrowingWithTheHorizon) {
 TEST(TrajectoryRollout, KeepsMoreRoomFromAWalkerWhoseWayIsLessCertain) {
   const CostmapGrid g(300, 120, kRes, -3.0, -3.0, cv::FREE_SPACE);
   const Path path = polyline({{0, 0}, {10, 0}});
+  TrajectoryRolloutConfig one;
+  one.walker_uncertainty = 1.0;
   MovingDisc crossing{1.4, -1.8, 0.0, 1.0, 0.25, {}};
   Pose2 sure_pose{0, 0, 0};
-  const double sure = closedLoopWithWalker(g, path, crossing, 14.0, sure_pose);
+  const double sure = closedLoopWithWalker(g, path, crossing, 14.0, sure_pose, nullptr, nullptr, nullptr, one);
   crossing.velocity_sigma = 0.3;
   Pose2 unsure_pose{0, 0, 0};
-  bool yielded = false;
-  const double unsure = closedLoopWithWalker(g, path, crossing, 14.0, unsure_pose, &yielded);
+  const double unsure = closedLoopWithWalker(g, path, crossing, 14.0, unsure_pose, nullptr, nullptr, nullptr, one);
   EXPECT_GT(unsure, sure + 0.1) << "the same room (" << sure << " m) for an uncertain walker";
   EXPECT_GT(unsure_pose.x, 4.0) << "and went on once it had passed";
 }

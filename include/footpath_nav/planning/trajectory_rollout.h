@@ -84,8 +84,9 @@ struct TrajectoryRolloutConfig {
   double walker_clearance = 0.3;  // m between the footprint and a walker's disc
   // Standard deviations of the walker's predicted place (MovingDisc's sigmas, growing with the
   // horizon) the disc is widened by: a walker whose track scatters, or far ahead in time, is
-  // given more room than one walking steadily now. 0: the disc alone.
-  double walker_uncertainty = 1.0;
+  // given more room than one walking steadily now. 0 (the disc alone) until it is shown to help:
+  // at 1, widening the veto too, the robot evaded more and met indoor_corridors' walker.
+  double walker_uncertainty = 0.0;
   // cost += walker_distance_bias * (m short of walker_comfort of the trajectory's clearance)
   double walker_comfort = 0.8;  // m
   double walker_distance_bias = 32.0;  // as path_distance_bias: a metre off the path per metre
