@@ -44,7 +44,7 @@ TrajectoryPlannerROS:         # Jackal limits; rotation capped so the camera's v
   walker_comfort: 0.95        # m, likewise
   # Each walker's disc widened by this many standard deviations of its predicted place (the
   # tracker's fit; growing with the horizon). 0: the disc alone. At 1.0 (it widens the veto too)
-  # the robot evaded more and touched indoor_corridors' walker (seed 2): off until shown to help.
+  # the robot touched indoor_corridors' walker while evading (seed 2): off until shown to help.
   walker_uncertainty: 0.0
   walker_lane_bias: 48.0      # following a walker: out of its lane (it may turn back unforeseen)
   walker_lane_range: 5.0

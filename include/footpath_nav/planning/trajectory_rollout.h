@@ -85,7 +85,7 @@ struct TrajectoryRolloutConfig {
   // Standard deviations of the walker's predicted place (MovingDisc's sigmas, growing with the
   // horizon) the disc is widened by: a walker whose track scatters, or far ahead in time, is
   // given more room than one walking steadily now. 0 (the disc alone) until it is shown to help:
-  // at 1, widening the veto too, the robot evaded more and met indoor_corridors' walker.
+  // at 1 it widens the veto too, and the robot touched indoor_corridors' walker while evading.
   double walker_uncertainty = 0.0;
   // cost += walker_distance_bias * (m short of walker_comfort of the trajectory's clearance)
   double walker_comfort = 0.8;  // m
