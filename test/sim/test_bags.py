@@ -134,6 +134,6 @@ def test_committed_bags(path):
     mod = _load_script()
     name = os.path.basename(path)[4:-4]
     cloud_rate = mod.BAGS[name].get("cloud_rate", 1.0)
-    # lz4 chunks: ~1.2 MB a registered cloud, ~15 MB the rest
-    check_bag(path, mod.BAGS[name]["seconds"], cloud_rate=cloud_rate, lidar_rate=2.0,
-              max_mb=15.0 + 1.4 * mod.BAGS[name]["seconds"] * cloud_rate)
+    # lz4 chunks: ~1.4 MB a registered cloud, ~6 MB a second the rest (images, depth, Velodyne)
+    seconds = mod.BAGS[name]["seconds"]
+    check_bag(path, seconds, cloud_rate=cloud_rate, lidar_rate=2.0, max_mb=seconds * (6.0 + 1.4 * cloud_rate))
