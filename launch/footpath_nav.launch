@@ -45,6 +45,8 @@
   <arg name="bridge_ground_seams" default="true" doc="narrow background seams on the ground between footpath are footpath"/>
   <arg name="odom" default="/odom" doc="Jackal: /jackal_velocity_controller/odom or /odometry/filtered"/>
   <arg name="cmd_vel" default="/cmd_vel"/>
+  <arg name="costmap_params" default="" doc="a YAML file loaded into the costmap last (navigation.launch)"/>
+  <arg name="planner_params" default="" doc="a YAML file loaded into the planner last (navigation.launch)"/>
 
   <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen">
     <param name="num_worker_threads" value="$(arg num_worker_threads)"/>
@@ -92,5 +94,7 @@
     <arg name="velodyne_as_scan" value="$(arg velodyne_as_scan)"/>
     <arg name="odom" value="$(arg odom)"/>
     <arg name="cmd_vel" value="$(arg cmd_vel)"/>
+    <arg name="costmap_params" value="$(arg costmap_params)"/>
+    <arg name="planner_params" value="$(arg planner_params)"/>
   </include>
 </launch>

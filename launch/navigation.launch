@@ -11,6 +11,8 @@
   <arg name="footpath_points" default="/footpath/footpath_points"/>
   <arg name="odom" default="/odom" doc="nav_msgs/Odometry for the current velocity (Jackal: /odometry/filtered)"/>
   <arg name="cmd_vel" default="/cmd_vel" doc="Jackal: /cmd_vel (twist_mux) or /jackal_velocity_controller/cmd_vel"/>
+  <arg name="costmap_params" default="" doc="a YAML file loaded into the costmap last: overrides of config/costmap.yaml"/>
+  <arg name="planner_params" default="" doc="a YAML file loaded into the planner last: overrides of config/planner.yaml"/>
 
   <arg name="sources" value="$(eval {'fused': 'velodyne footpath_scan footpath_points',
                                       'lidar_only': 'velodyne',
@@ -56,6 +58,8 @@
     <param name="obstacles/footpath_scan/topic" value="$(arg footpath_scan)"/>
     <param name="obstacles/footpath_points/topic" value="$(arg footpath_points)"/>
   </node>
+  <!-- After the node, not inside it: roslaunch sets a node's <param>s after its <rosparam>s. -->
+  <rosparam if="$(eval arg('costmap_params') != '')" ns="costmap" command="load" file="$(arg costmap_params)"/>
 
   <node pkg="nodelet" type="nodelet" name="planner" args="load footpath_nav/Planner $(arg manager_name)"
         output="screen">
@@ -75,4 +79,5 @@
     <remap from="odom" to="$(arg odom)"/>
     <remap from="cmd_vel" to="$(arg cmd_vel)"/>
   </node>
+  <rosparam if="$(eval arg('planner_params') != '')" ns="planner" command="load" file="$(arg planner_params)"/>
 </launch>

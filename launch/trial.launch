@@ -18,6 +18,8 @@
   <arg name="out" doc="folder for trial.json, camera_strip.png"/>
   <arg name="time_limit" default="150" doc="s of sim time after the goal"/>
   <arg name="record" default="false" doc="also record out/trial.bag to look into a failure"/>
+  <arg name="costmap_params" default="" doc="a YAML file of costmap overrides (navigation.launch)"/>
+  <arg name="planner_params" default="" doc="a YAML file of planner overrides (navigation.launch)"/>
 
   <include file="$(find footpath_nav)/launch/sim.launch">
     <arg name="world" value="$(arg world)"/>
@@ -33,6 +35,8 @@
     <arg name="model" value="$(arg model)"/>
     <arg name="input_width" value="$(arg input_width)"/>
     <arg name="input_height" value="$(arg input_height)"/>
+    <arg name="costmap_params" value="$(arg costmap_params)"/>
+    <arg name="planner_params" value="$(arg planner_params)"/>
   </include>
   <node pkg="footpath_nav" type="trial_runner" name="trial_runner" output="screen" required="true">
     <param name="out" value="$(arg out)"/>

@@ -242,24 +242,30 @@ indoor_levers() {
   done | tee "$WORK/indoor_levers.txt"
 }
 
-# The indoor model with real ground: the shipped indoor model fine-tuned as indoor_levers' streets
-# run (synthetic corridors and glass + CamVid's road and pavement as floor, camera effects, the
-# viewpoint warp), longer and at a lower rate so that the synthetic sets keep their accuracy.
+# The indoor model with real ground: the shipped indoor model fine-tuned on every synthetic indoor
+# set (corridors, glass leaves, furniture: stage 3's data) plus CamVid's road and pavement as floor
+# three times over (about 30 % of the images: indoor_levers' streets run, which moved the real
+# corridors, had the synthetic sets drop 2 points in 250 steps), camera effects and the low-camera
+# warp. The real corridors are the per-epoch validation, reported only: the last checkpoint is
+# exported, never the best on them.
 indoor_real() {
+  real_sets
+  local cv=()
+  for _ in 1 2 3; do cv+=(--data "$CAMVID;split=train;$CV_GROUND;horizon=0.45" --data "$CAMVID;split=val;$CV_GROUND;horizon=0.45"); done
   nice -n 10 scripts/train_segmentation --init-from models/footpath_indoor.onnx --height "$H" --width "$W" \
-    --decoder-channels "$DECODER" --batch-size 8 --lr "${REAL_LR:-5e-4}" --warmup-steps 20 --dice-weight 1.0 \
-    --dice-per-image --seed 4 --threads "${REAL_THREADS:-2}" --steps "${REAL_STEPS:-600}" --camera-p 0.5 \
-    --viewpoint-p 0.5 --ckpt-every 50 --no-progress --resume auto \
+    --decoder-channels "$DECODER" --batch-size 8 --lr "${REAL_LR:-1e-3}" --warmup-steps 50 --dice-weight 1.0 \
+    --dice-per-image --seed 4 --threads "${REAL_THREADS:-2}" --steps "${REAL_STEPS:-2400}" --camera-p 0.5 \
+    --viewpoint-p 0.5 --ckpt-every 50 --no-progress --resume auto --time-limit "$TIME_LIMIT" \
     --data "$D/indoor_train;split=train" --data "$D/indoor_glass_train;split=train" \
-    --data "$CAMVID;split=train;$CV_GROUND;horizon=0.45" --data "$CAMVID;split=val;$CV_GROUND;horizon=0.45" \
+    --data "$D/indoor_furniture_train;split=train" "${cv[@]}" --val-data "$D/real_indoor" \
     --output "$WORK/indoor_real" > "$WORK/indoor_real.train.out" 2>&1
-  scripts/export_onnx "$WORK/indoor_real/last.pt" --output "$WORK/indoor_real.onnx" --parity-data "$D/real_indoor" \
-    --parity-images 8 --report "$WORK/indoor_real.export.json"
-  for spec in "$D/real_indoor" "$D/indoor_test" "$D/indoor_scenarios_test"; do
+  scripts/export_onnx "$WORK/indoor_real/last.pt" --output "$WORK/indoor_real.onnx" \
+    --parity-data "$CAMVID;split=val;$CV" --parity-images 16 --report "$WORK/indoor_real.export.json"
+  for spec in $(test_specs indoor); do
     local by=(); [ -f "$spec/sources.txt" ] && by=(--by-source)
-    echo "indoor_real $(basename "$spec"): $(scripts/evaluate_segmentation --model "$WORK/indoor_real.onnx" \
-      --data "$spec" "${by[@]}" --quiet | grep '^overall')"
-  done | tee "$WORK/indoor_real.txt"
+    scripts/evaluate_segmentation --model "$WORK/indoor_real.onnx" --data "$spec" "${by[@]}" --quiet \
+      --json "$WORK/eval_indoor_real_on_$(spec_name "$spec").json" | tee "$WORK/eval_indoor_real_on_$(spec_name "$spec").txt"
+  done
 }
 
 # A short name for a spec's result files: the folder, and for CamVid its part.

@@ -121,7 +121,8 @@ def test_evaluate_navigation_runs_scripted_and_reactive_walkers_as_cells_of_thei
     ev = load_script("evaluate_navigation")
     calls = []
 
-    def fake_run_trial(world, mode, out, pedestrians=False, seed=0, time_limit=150.0, model=None, walkers="world"):
+    def fake_run_trial(world, mode, out, pedestrians=False, seed=0, time_limit=150.0, model=None, walkers="world",
+                       **overrides):
         calls.append((os.path.basename(out), pedestrians, walkers))
         os.makedirs(out, exist_ok=True)
         return dict(world=world, mode=mode, pedestrians=pedestrians, walkers=walkers, seed=seed, error="fake")
@@ -144,7 +145,8 @@ def test_evaluate_navigation_runs_a_candidate_model_and_does_not_mix_results(tmp
     ev = load_script("evaluate_navigation")
     calls = []
 
-    def fake_run_trial(world, mode, out, pedestrians=False, seed=0, time_limit=150.0, model=None, walkers="world"):
+    def fake_run_trial(world, mode, out, pedestrians=False, seed=0, time_limit=150.0, model=None, walkers="world",
+                       **overrides):
         calls.append(model)
         os.makedirs(out, exist_ok=True)
         with open(os.path.join(out, "trial.json"), "w") as f:
@@ -168,3 +170,61 @@ def test_evaluate_navigation_runs_a_candidate_model_and_does_not_mix_results(tmp
     monkeypatch.setattr("sys.argv", base + ["--model", str(tmp_path / "missing.onnx")])
     with pytest.raises(SystemExit):
         ev.main()
+
+
+def test_evaluate_navigation_runs_parameter_overrides_and_does_not_mix_results(tmp_path, monkeypatch):
+    """--planner-params / --costmap-params: every trial gets the YAML files (navigation.launch loads
+    them last); a kept result run without them (or with other files) is run again."""
+    ev = load_script("evaluate_navigation")
+    calls = []
+
+    def fake_run_trial(world, mode, out, pedestrians=False, seed=0, time_limit=150.0, model=None, walkers="world",
+                       planner_params=None, costmap_params=None):
+        calls.append((planner_params, costmap_params))
+        os.makedirs(out, exist_ok=True)
+        with open(os.path.join(out, "trial.json"), "w") as f:
+            f.write('{"world": "%s", "track": []}' % world)
+        return dict(world=world, mode=mode, pedestrians=pedestrians, seed=seed, error="fake",
+                    planner_params=planner_params or "shipped", costmap_params=costmap_params or "shipped")
+
+    monkeypatch.setattr(ev, "run_trial", fake_run_trial)
+    mine = tmp_path / "mine.yaml"
+    mine.write_text("TrajectoryPlannerROS:\n  walker_uncertainty: 1.0\n")
+    base = ["evaluate_navigation", "--out", str(tmp_path / "eval"), "--worlds", "indoor_glass", "--modes", "fused",
+            "--pedestrians", "no", "--trials", "1", "--no-plots"]
+    monkeypatch.setattr("sys.argv", base)
+    assert ev.main() == 0 and calls == [(None, None)]
+    monkeypatch.setattr("sys.argv", base + ["--planner-params", str(mine)])
+    assert ev.main() == 0 and calls[1] == (str(mine), None)
+    assert ev.main() == 0 and len(calls) == 2  # its own result is kept
+    monkeypatch.setattr("sys.argv", base + ["--costmap-params", str(mine)])
+    assert ev.main() == 0 and calls[2] == (None, str(mine))
+    monkeypatch.setattr("sys.argv", base + ["--planner-params", str(tmp_path / "missing.yaml")])
+    with pytest.raises(SystemExit):
+        ev.main()
+
+
+def test_run_trial_passes_the_override_files_to_the_launch(tmp_path, monkeypatch):
+    """run_trial gives roslaunch the files as planner_params:= / costmap_params:= (absolute paths) and
+    records them in the result."""
+    from footpath_nav.navigation_tools import trial as trial_module
+    seen = {}
+
+    class FakePopen:
+        def __init__(self, cmd, **kw):
+            seen["cmd"] = cmd
+            self.pid = 0
+
+        def wait(self, timeout=None):
+            return 0
+
+        def poll(self):
+            return 0
+
+    monkeypatch.setattr(trial_module.subprocess, "Popen", FakePopen)
+    mine = tmp_path / "mine.yaml"
+    mine.write_text("{}\n")
+    r = trial_module.run_trial("indoor_glass", "fused", str(tmp_path / "t"), planner_params=str(mine))
+    assert "planner_params:=" + str(mine) in seen["cmd"]
+    assert not any(c.startswith("costmap_params:=") for c in seen["cmd"])
+    assert r["planner_params"] == str(mine) and r["costmap_params"] == "shipped" and "error" in r

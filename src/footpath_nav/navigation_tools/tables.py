@@ -8,7 +8,7 @@ from .trial import MODES
 
 COLUMNS = ("world", "mode", "pedestrians", "walkers", "seed", "success", "goal_reached", "duration", "unsafe_time",
            "collisions", "assists", "least_pedestrian_gap", "least_glass_gap", "route_progress", "end", "wall_s",
-           "error")
+           "model", "planner_params", "costmap_params", "error")
 
 
 def least_pedestrian_gap(trial):

@@ -29,12 +29,13 @@ def result_line(r):
 
 
 def run_trial(world, mode, out, pedestrians=False, seed=0, time_limit=150.0, randomize=None, wall_limit=None,
-              model=None, record=False, walkers="world"):
+              model=None, record=False, walkers="world", planner_params=None, costmap_params=None):
     """Runs one trial into folder out and returns its result dict (trial.json plus the settings).
     randomize defaults to seed != 0 (seed 0 is the scenario as written). model: (onnx path,
     width, height) instead of the shipped model of the world's kind. record: also write
     out/trial.bag (costmap, walkers, plans, cmd_vel, odom, scan) to look into a failure. walkers:
-    world, scripted (blind to the robot) or reactive (social force; sim/social_force.py)."""
+    world, scripted (blind to the robot) or reactive (social force; sim/social_force.py).
+    planner_params / costmap_params: YAML files of parameter overrides (navigation.launch's args)."""
     os.makedirs(out, exist_ok=True)
     if randomize is None:
         randomize = seed != 0
@@ -47,6 +48,10 @@ def run_trial(world, mode, out, pedestrians=False, seed=0, time_limit=150.0, ran
            "time_limit:=%g" % time_limit, "record:=" + str(bool(record)).lower(), "walkers:=" + walkers]
     if model:
         cmd += ["model:=" + os.path.abspath(model[0]), "input_width:=%d" % model[1], "input_height:=%d" % model[2]]
+    overrides = {"planner_params": planner_params, "costmap_params": costmap_params}
+    for arg, path in overrides.items():
+        if path:
+            cmd.append("%s:=%s" % (arg, os.path.abspath(path)))
     for f in ("trial.json", "camera_strip.png", "sim_log.json", "trial.bag"):
         if os.path.exists(os.path.join(out, f)):
             os.remove(os.path.join(out, f))
@@ -67,7 +72,8 @@ def run_trial(world, mode, out, pedestrians=False, seed=0, time_limit=150.0, ran
                     os.killpg(p.pid, signal.SIGKILL)
                     p.wait()
     r = dict(world=world, mode=mode, pedestrians=bool(pedestrians), walkers=walkers, seed=seed,
-             randomize=bool(randomize), model=model[0] if model else "shipped", wall_s=round(time.time() - t0, 1))
+             randomize=bool(randomize), model=model[0] if model else "shipped", wall_s=round(time.time() - t0, 1),
+             **{k: os.path.abspath(v) if v else "shipped" for k, v in overrides.items()})
     path = os.path.join(out, "trial.json")
     if not os.path.exists(path):
         r["error"] = "no trial.json after %.0f s (see %s)" % (r["wall_s"], os.path.join(out, "launch.log"))
