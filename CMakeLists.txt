@@ -107,7 +107,7 @@ install(DIRECTORY launch config models worlds DESTINATION ${CATKIN_PACKAGE_SHARE
 catkin_install_python(PROGRAMS scripts/sim_node scripts/make_dataset scripts/trial_runner scripts/replay_monitor
   scripts/run_trial scripts/evaluate_navigation scripts/make_sim_bags
   scripts/train_segmentation scripts/export_onnx scripts/evaluate_segmentation
-  scripts/extract_frames scripts/import_labels scripts/prelabel_frames
+  scripts/extract_frames scripts/import_labels scripts/prelabel_frames scripts/make_photo_textures
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # Benchmarks (`make bench`): our cores against a straightforward PCL path in the same run. Not

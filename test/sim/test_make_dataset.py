@@ -90,3 +90,27 @@ def test_near_obstacle_views_of_furniture_and_panes(tmp_path):
     r = subprocess.run([sys.executable, SCRIPT, "--out", str(tmp_path / "c"), "--near-obstacles", "1.5"],
                        capture_output=True, text=True)
     assert r.returncode != 0 and "--near-obstacles must be a fraction in [0, 1]" in r.stderr
+
+
+def test_photo_textures_change_the_images_not_the_masks(tmp_path):
+    """--photo-textures: the outdoor paths wear the tiles (other pixels than without), the masks and
+    the worlds' layouts stay those of the same seed without them; a folder without tiles is refused."""
+    tiles = tmp_path / "tiles" / "pavement"
+    os.makedirs(tiles)
+    cv2.imwrite(str(tiles / "a_0.png"), np.full((16, 16, 3), (0, 0, 255), np.uint8))
+    args = ("--kind", "outdoor", "--count", "2", "--per-world", "2", "--seed", "6")
+    run(tmp_path / "plain", *args)
+    run(tmp_path / "photo", *args, "--photo-textures", str(tmp_path / "tiles"), "--photo-p", "1")
+    names = sorted(os.listdir(tmp_path / "plain" / "masks"))
+    changed = 0
+    for n in names:
+        m0 = cv2.imread(str(tmp_path / "plain" / "masks" / n), cv2.IMREAD_UNCHANGED)
+        m1 = cv2.imread(str(tmp_path / "photo" / "masks" / n), cv2.IMREAD_UNCHANGED)
+        assert (m0 == m1).all()
+        i0 = cv2.imread(str(tmp_path / "plain" / "images" / n)).astype(int)
+        i1 = cv2.imread(str(tmp_path / "photo" / "images" / n)).astype(int)
+        changed += int((np.abs(i0 - i1).sum(axis=2)[m0 == 255] > 30).mean() > 0.5)
+    assert changed == len(names)
+    r = subprocess.run([sys.executable, SCRIPT, "--out", str(tmp_path / "x"), "--photo-textures", str(tmp_path)],
+                       capture_output=True, text=True)
+    assert r.returncode == 2 and "make_photo_textures" in r.stderr

@@ -100,8 +100,11 @@ def compile_world(world, camera_width=424, camera_height=240, hfov_deg=69.0, nea
         rnd = max(m["noise"], 0.0)
         mark = (f' mark="random" random="{rnd:.3g}" '
                 f'markrgb="{_f(min(1, r * 1.3), min(1, g * 1.3), min(1, b * 1.3))}"' if rnd > 0 else "")
-        L.append(f'<texture name="t_{name}" type="2d" builtin="{builtin}" rgb1="{_f(r, g, b)}" rgb2="{dark}" '
-                 f'width="128" height="128"{mark}/>')
+        if m.get("texture_file"):  # a photograph's tile (sim/photo_textures.py)
+            L.append(f'<texture name="t_{name}" type="2d" file={quoteattr(m["texture_file"])}/>')
+        else:
+            L.append(f'<texture name="t_{name}" type="2d" builtin="{builtin}" rgb1="{_f(r, g, b)}" rgb2="{dark}" '
+                     f'width="128" height="128"{mark}/>')
         if name == "glass":
             L.append(f'<material name="m_{name}" rgba="{_f(r, g, b)} 0.18" specular="0.8" shininess="0.9" '
                      'reflectance="0"/>')
