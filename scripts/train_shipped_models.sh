@@ -2,7 +2,7 @@
 # Reproduces the shipped models/footpath_{outdoor,indoor}.onnx and every number of models/README.md:
 # the synthetic data sets, training, export (with its parity gate) and evaluation.
 #
-#   bash scripts/train_shipped_models.sh [datasets|real|recipes|indoor_levers|indoor_real|train|finetune|stage3|export|evaluate|sizes|all] [outdoor|indoor|both]
+#   bash scripts/train_shipped_models.sh [datasets|real|recipes|indoor_levers|indoor_real|photo_lever|train|finetune|stage3|export|evaluate|sizes|all] [outdoor|indoor|both]
 #
 # Work goes to $WORK (default output/shipped_models); models/ is written only by `export`.
 # Training is CPU-bound and long on 2 cores (about an hour per model): it runs at nice 10 with one
@@ -33,11 +33,18 @@ export MUJOCO_GL=egl
 
 kinds() { case $WHICH in both) echo outdoor indoor;; outdoor|indoor) echo "$WHICH";; *) echo "unknown: $WHICH" >&2; exit 2;; esac; }
 
+# mk NAME ARGS...: make_dataset into $D/NAME unless it is there.
+mk() { [ -f "$D/$1/splits.txt" ] || $PY scripts/make_dataset --out "$D/$1" "${@:2}"; }
+outdoor_sets() {
+  mk outdoor_train --kind outdoor --count 800 --seed 1 --val-fraction 0.1
+  mk outdoor_test --kind outdoor --count 240 --seed 101 --val-fraction 0
+  mk outdoor_scenarios_test --kind scenarios --scenarios outdoor --count 200 --per-world 25 --seed 201 --val-fraction 0
+}
+
 datasets() {
   # Training worlds (seeds 1, 2) and held-out test worlds (seeds 101, 102: other layouts, widths,
   # materials, shadows, patches), and the seven scenarios with random textures (never trained on).
-  mk() { [ -f "$D/$1/splits.txt" ] || $PY scripts/make_dataset --out "$D/$1" "${@:2}"; }
-  mk outdoor_train --kind outdoor --count 800 --seed 1 --val-fraction 0.1
+  outdoor_sets
   mk indoor_train --kind indoor --count 800 --seed 2 --val-fraction 0.1
   # Glass leaves across the corridor (three per world, half frameless): stage 2 of the indoor model.
   mk indoor_glass_train --kind indoor --count 480 --seed 3 --glass-doors 3 --val-fraction 0.1
@@ -47,9 +54,7 @@ datasets() {
      --near-obstacles 0.4 --val-fraction 0.05
   # More random outdoor worlds (seed 5, 320 worlds) for the outdoor model's stage 3.
   mk outdoor_extra --kind outdoor --count 3200 --seed 5 --val-fraction 0.05
-  mk outdoor_test --kind outdoor --count 240 --seed 101 --val-fraction 0
   mk indoor_test --kind indoor --count 240 --seed 102 --val-fraction 0
-  mk outdoor_scenarios_test --kind scenarios --scenarios outdoor --count 200 --per-world 25 --seed 201 --val-fraction 0
   mk indoor_scenarios_test --kind scenarios --scenarios indoor --count 210 --per-world 30 --seed 202 --val-fraction 0
   real_sets
 }
@@ -254,7 +259,7 @@ indoor_real() {
   for _ in 1 2 3; do cv+=(--data "$CAMVID;split=train;$CV_GROUND;horizon=0.45" --data "$CAMVID;split=val;$CV_GROUND;horizon=0.45"); done
   nice -n 10 scripts/train_segmentation --init-from models/footpath_indoor.onnx --height "$H" --width "$W" \
     --decoder-channels "$DECODER" --batch-size 8 --lr "${REAL_LR:-1e-3}" --warmup-steps 50 --dice-weight 1.0 \
-    --dice-per-image --seed 4 --threads "${REAL_THREADS:-2}" --steps "${REAL_STEPS:-2400}" --camera-p 0.5 \
+    --dice-per-image --seed 4 --threads "${REAL_THREADS:-2}" --steps "${REAL_STEPS:-1200}" --camera-p 0.5 \
     --viewpoint-p 0.5 --ckpt-every 50 --no-progress --resume auto --time-limit "$TIME_LIMIT" \
     --data "$D/indoor_train;split=train" --data "$D/indoor_glass_train;split=train" \
     --data "$D/indoor_furniture_train;split=train" "${cv[@]}" --val-data "$D/real_indoor" \
@@ -266,6 +271,37 @@ indoor_real() {
     scripts/evaluate_segmentation --model "$WORK/indoor_real.onnx" --data "$spec" "${by[@]}" --quiet \
       --json "$WORK/eval_indoor_real_on_$(spec_name "$spec").json" | tee "$WORK/eval_indoor_real_on_$(spec_name "$spec").txt"
   done
+}
+
+# Does dressing the simulator in real photographs move the outdoor model on real streets? The
+# shipped outdoor model fine-tuned side by side (one thread each, the same steps and seed) on
+# outdoor_train + CamVid without the held-out sequence, or on the same worlds dressed in tiles cut
+# from those CamVid frames (make_photo_textures; the held-out sequence is never cut), scored on
+# the held-out sequence and the synthetic test sets.
+photo_lever() {
+  local tiles=$WORK/photo_textures
+  [ -d "$tiles/pavement" ] || scripts/make_photo_textures --data "$CAMVID;split=train;exclude=0006R0" \
+      --data "$CAMVID;split=val" --out "$tiles"
+  outdoor_sets
+  mk outdoor_photo_train --kind outdoor --count 800 --seed 1 --val-fraction 0.1 --photo-textures "$tiles" --photo-p 0.7
+  local common=(--init-from models/footpath_outdoor.onnx --height "$H" --width "$W" --decoder-channels "$DECODER"
+                --batch-size 8 --lr 5e-4 --warmup-steps 20 --dice-weight 1.0 --seed 5 --threads 1
+                --steps "${PHOTO_STEPS:-400}" --ckpt-every 50 --no-progress --resume auto --time-limit "$TIME_LIMIT"
+                --val-data "$CV_HELDOUT")
+  for s in "${CV_TRAIN[@]}"; do common+=(--data "$s"); done
+  nice -n 10 scripts/train_segmentation "${common[@]}" --data "$D/outdoor_train;split=train" \
+    --output "$WORK/lever_outdoor_plain" > "$WORK/lever_outdoor_plain.train.out" 2>&1 &
+  local a=$!
+  nice -n 10 scripts/train_segmentation "${common[@]}" --data "$D/outdoor_photo_train;split=train" \
+    --output "$WORK/lever_outdoor_photo" > "$WORK/lever_outdoor_photo.train.out" 2>&1 &
+  local b=$!
+  wait $a; wait $b
+  for r in lever_outdoor_plain lever_outdoor_photo; do
+    scripts/export_onnx "$WORK/$r/last.pt" --output "$WORK/$r.onnx" --parity-data "$CV_HELDOUT" --parity-images 8
+    for spec in "$CV_HELDOUT" "$D/outdoor_test" "$D/outdoor_scenarios_test"; do
+      echo "$r $(spec_name "$spec"): $(scripts/evaluate_segmentation --model "$WORK/$r.onnx" --data "$spec" --quiet | grep '^overall')"
+    done
+  done | tee "$WORK/photo_lever.txt"
 }
 
 # A short name for a spec's result files: the folder, and for CamVid its part.
@@ -324,6 +360,7 @@ case $STAGE in
   recipes) recipes;;
   indoor_levers) indoor_levers;;
   indoor_real) indoor_real;;
+  photo_lever) photo_lever;;
   all) datasets; train; finetune; stage3; export_models; evaluate;;
-  *) echo "usage: $0 [datasets|real|recipes|indoor_levers|indoor_real|train|finetune|stage3|export|evaluate|sizes|all] [outdoor|indoor|both]" >&2; exit 2;;
+  *) echo "usage: $0 [datasets|real|recipes|indoor_levers|indoor_real|photo_lever|train|finetune|stage3|export|evaluate|sizes|all] [outdoor|indoor|both]" >&2; exit 2;;
 esac
