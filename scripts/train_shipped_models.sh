@@ -239,12 +239,21 @@ indoor_levers() {
     > "$WORK/lever_indoor_streets.train.out" 2>&1 &
   local b=$!
   wait $a; wait $b
-  for r in lever_indoor_synthetic lever_indoor_streets; do
-    scripts/export_onnx "$WORK/$r/last.pt" --output "$WORK/$r.onnx" --parity-data "$D/real_indoor" --parity-images 8
-    for spec in "$D/real_indoor" "$D/indoor_test" "$D/indoor_scenarios_test"; do
-      echo "$r $(basename "$spec"): $(scripts/evaluate_segmentation --model "$WORK/$r.onnx" --data "$spec" --quiet | grep '^overall')"
+  score_levers indoor_levers "$D/real_indoor" "$D/real_indoor $D/indoor_test $D/indoor_scenarios_test" \
+    lever_indoor_synthetic lever_indoor_streets
+}
+
+# score_levers TXT PARITY_SPEC "SPECS" RUN...: export each run's last checkpoint (parity on
+# PARITY_SPEC) and print its overall line on each of SPECS (space-separated), into $WORK/TXT.txt.
+score_levers() {
+  local txt=$1 parity=$2 specs=$3
+  shift 3
+  for r in "$@"; do
+    scripts/export_onnx "$WORK/$r/last.pt" --output "$WORK/$r.onnx" --parity-data "$parity" --parity-images 8
+    for spec in $specs; do
+      echo "$r $(spec_name "$spec"): $(scripts/evaluate_segmentation --model "$WORK/$r.onnx" --data "$spec" --quiet | grep '^overall')"
     done
-  done | tee "$WORK/indoor_levers.txt"
+  done | tee "$WORK/$txt.txt"
 }
 
 # The indoor model with real ground: the shipped indoor model fine-tuned on every synthetic indoor
@@ -296,12 +305,8 @@ photo_lever() {
     --output "$WORK/lever_outdoor_photo" > "$WORK/lever_outdoor_photo.train.out" 2>&1 &
   local b=$!
   wait $a; wait $b
-  for r in lever_outdoor_plain lever_outdoor_photo; do
-    scripts/export_onnx "$WORK/$r/last.pt" --output "$WORK/$r.onnx" --parity-data "$CV_HELDOUT" --parity-images 8
-    for spec in "$CV_HELDOUT" "$D/outdoor_test" "$D/outdoor_scenarios_test"; do
-      echo "$r $(spec_name "$spec"): $(scripts/evaluate_segmentation --model "$WORK/$r.onnx" --data "$spec" --quiet | grep '^overall')"
-    done
-  done | tee "$WORK/photo_lever.txt"
+  score_levers photo_lever "$CV_HELDOUT" "$CV_HELDOUT $D/outdoor_test $D/outdoor_scenarios_test" \
+    lever_outdoor_plain lever_outdoor_photo
 }
 
 # A short name for a spec's result files: the folder, and for CamVid its part.
