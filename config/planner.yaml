@@ -54,3 +54,7 @@ TrajectoryPlannerROS:         # Jackal limits; rotation capped so the camera's v
   walker_turn_back_time: 1.5  # s; 0: off
   pacer_sim_time: 6.0         # s: samples held against pacers, stopping at their end or driving through
   forward_point_distance: 0.325  # m: turns in place beside a walker face the path (dwa_local_planner's)
+  # Backing away from a walker while standing would be walked into: reversing samples at this
+  # speed, only over cells the sensors have seen and not lethal (the LiDAR sees all round, the
+  # camera only ahead). 0: never reverse.
+  escape_vel: -0.1            # m/s (base_local_planner's)

@@ -154,6 +154,7 @@ class PlannerNodelet : public nodelet::Nodelet {
     readParam(tnh, "walker_turn_back_time", t.walker_turn_back_time, t.walker_turn_back_time);
     readParam(tnh, "pacer_sim_time", t.pacer_sim_time, t.pacer_sim_time);
     readParam(tnh, "forward_point_distance", t.forward_point_distance, t.forward_point_distance);
+    readParam(tnh, "escape_vel", t.escape_vel, t.escape_vel);
     t.controller_frequency = controller_frequency_;
     rollout_ = std::make_unique<TrajectoryRollout>(t);
     forEachRuntimeParam(accepted_, t, [](auto& runtime, auto& rollout) { runtime = rollout; });

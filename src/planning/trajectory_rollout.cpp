@@ -128,6 +128,7 @@ TrajectoryRollout::TrajectoryRollout(const TrajectoryRolloutConfig& c) : config_
   require(c.walker_turn_back_time >= 0.0, "walker_turn_back_time must be >= 0 (0: off)");
   require(c.pacer_sim_time >= 0.0, "pacer_sim_time must be >= 0");
   require(c.min_vel_x <= c.max_vel_x, "min_vel_x must be <= max_vel_x");
+  require(c.escape_vel <= 0.0, "escape_vel must be <= 0 (a reversing speed, m/s; 0: never back away)");
   require(c.max_vel_theta > 0.0, "max_vel_theta must be > 0");
   require(c.min_in_place_vel_theta >= 0.0 && c.min_in_place_vel_theta <= c.max_vel_theta,
           "min_in_place_vel_theta must be in [0, max_vel_theta]");
@@ -180,9 +181,10 @@ Path TrajectoryRollout::simulate(const Pose2& pose, const Twist2& velocity) cons
 }
 
 double TrajectoryRollout::trajectoryCost(const costmap::CostmapGrid& costs, const costmap::Polygon& footprint,
-                                         const Path& trajectory) const {
+                                         const Path& trajectory, bool unknown_blocks) const {
+  const bool unknown_is_lethal = config_.unknown_is_lethal || unknown_blocks;
   const auto blocks = [&](std::uint8_t c) {
-    return c == costmap::LETHAL_OBSTACLE || (c == costmap::NO_INFORMATION && config_.unknown_is_lethal);
+    return c == costmap::LETHAL_OBSTACLE || (c == costmap::NO_INFORMATION && unknown_is_lethal);
   };
   double highest = 0.0;
   for (const Pose2& p : trajectory) {
@@ -425,31 +427,47 @@ Command TrajectoryRollout::compute(const costmap::CostmapGrid& costs, const cost
   double best_rank = std::numeric_limits<double>::infinity();  // headingRank of the best
   double best_turn_score = std::numeric_limits<double>::infinity();  // turns in place, alignment included
   Twist2 best_turn;
-  for (int i = 0; i < config_.vx_samples; ++i) {
-    const double speed = sample(v, i, config_.vx_samples);
-    for (double turn : turns) {
-      // Standing still or turning in place too slowly to move the base is no trajectory.
-      if (std::abs(speed) < 1e-9 && std::abs(turn) < std::max(config_.min_in_place_vel_theta, 1e-9)) continue;
-      Path trajectory = simulate(pose, {speed, turn});
-      const double occupancy = trajectoryCost(costs, footprint, trajectory);
-      if (occupancy < 0.0) continue;
-      const WalkerPolicy::Clearance clearance = policy.clearance({speed, turn});
-      if (policy.vetoes(clearance, {speed, turn}, trajectory)) continue;
-      const Candidate candidate{{speed, turn}, trajectory.back(), occupancy, clearance.comfort};
-      const double score = critics.cost(candidate);
-      if (std::abs(speed) < 1e-9 && score + aligned(candidate) < best_turn_score) {
-        best_turn_score = score + aligned(candidate);
-        best_turn = {speed, turn};
-      }
-      const double rank = headingRank(candidate.end);
-      if (rank < best_rank || (rank == best_rank && score < best_score)) {
-        best_rank = rank;
-        best_score = score;
-        result.status = Command::Status::kFollowing;
-        result.velocity = {speed, turn};
-        result.trajectory = std::move(trajectory);
-        result.score = score;
-      }
+  // Reversing is checked on a copy of the costs in which the cells the robot stands on count as
+  // seen (it is on them; the camera's blind zone under its front would block every reverse).
+  costmap::CostmapGrid seen_behind;
+  auto consider = [&](double speed, double turn) {
+    // Standing still or turning in place too slowly to move the base is no trajectory.
+    if (std::abs(speed) < 1e-9 && std::abs(turn) < std::max(config_.min_in_place_vel_theta, 1e-9)) return;
+    const bool backing = speed < 0.0;
+    Path trajectory = simulate(pose, {speed, turn});
+    const double occupancy = trajectoryCost(backing ? seen_behind : costs, footprint, trajectory, backing);
+    if (occupancy < 0.0) return;
+    const WalkerPolicy::Clearance clearance = policy.clearance({speed, turn});
+    if (policy.vetoes(clearance, {speed, turn}, trajectory)) return;
+    const Candidate candidate{{speed, turn}, trajectory.back(), occupancy, clearance.comfort};
+    const double score = critics.cost(candidate);
+    if (std::abs(speed) < 1e-9 && score + aligned(candidate) < best_turn_score) {
+      best_turn_score = score + aligned(candidate);
+      best_turn = {speed, turn};
+    }
+    const double rank = headingRank(candidate.end);
+    if (rank < best_rank || (rank == best_rank && score < best_score)) {
+      best_rank = rank;
+      best_score = score;
+      result.status = backing ? Command::Status::kEvading : Command::Status::kFollowing;
+      result.velocity = {speed, turn};
+      result.trajectory = std::move(trajectory);
+      result.score = score;
+    }
+  };
+  for (int i = 0; i < config_.vx_samples; ++i)
+    for (double turn : turns) consider(sample(v, i, config_.vx_samples), turn);
+  // Backing away, while standing would be walked into: at escape_vel, or as near it as one
+  // control period reaches from the current speed.
+  if (config_.escape_vel < 0.0 && policy.walkerComing()) {
+    const double back = window(current_velocity.linear, config_.acc_lim_x, dt, config_.escape_vel, 0.0).lo;
+    if (back < 0.0) {
+      seen_behind = costs;
+      for (const auto& cell :
+           costmap::footprintCells(costs, costmap::placeFootprint(footprint, pose.x, pose.y, pose.yaw)))
+        if (costs.cost(cell.first, cell.second) == costmap::NO_INFORMATION)
+          seen_behind.setCost(cell.first, cell.second, costmap::FREE_SPACE);
+      for (double turn : turns) consider(back, turn);
     }
   }
   // Ties go to standing: near a walker, waiting is the safe choice.

@@ -407,6 +407,9 @@ TEST(TrajectoryRollout, RejectsBadConfigNamingTheParameter) {
   c.min_vel_x = 1.0;
   EXPECT_NE(message(c).find("min_vel_x"), std::string::npos);
   c = {};
+  c.escape_vel = 0.1;
+  EXPECT_NE(message(c).find("escape_vel"), std::string::npos);
+  c = {};
   c.min_in_place_vel_theta = 2.0;
   EXPECT_NE(message(c).find("min_in_place_vel_theta"), std::string::npos);
   c = {};
@@ -622,18 +625,96 @@ TEST(TrajectoryRollout, YieldsToAWalkerCrossingAhead) {
   EXPECT_LT(blind_least, 0.0);
 }
 
-TEST(TrajectoryRollout, StepsOutOfTheLaneOfAWalkerComingHeadOn) {
-  // A 3 m wide corridor; a blind walker comes straight down the robot's lane at 1.3 m/s.
+// A 3 m wide corridor and a blind walker along the robot's lane at 1.3 m/s, from `start_x` (the
+// Velodyne sees all round, so the tracker has one behind too): the robot steps out of its lane,
+// keeps to the corridor and goes on.
+namespace {
+void stepsOutOfTheLaneOfAWalkerAlongIt(double start_x, double vx) {
   CostmapGrid g(300, 120, kRes, -3.0, -3.0, cv::FREE_SPACE);
   addObstacle(g, [](double, double y) { return std::abs(y) >= 1.5; });
   const Path path = polyline({{0, 0}, {10, 0}});
   Pose2 pose{0, 0, 0};
   double widest = 0.0;
-  const double least = closedLoopWithWalker(g, path, {7.0, 0.0, -1.3, 0.0, 0.25, {}}, 14.0, pose, nullptr, &widest);
+  const double least = closedLoopWithWalker(g, path, {start_x, 0.0, vx, 0.0, 0.25, {}}, 14.0, pose, nullptr, &widest);
   EXPECT_GT(least, 0.0) << "the walker came within " << least << " m";
   EXPECT_GT(widest, 0.3) << "it left the walker's lane";
   EXPECT_LT(widest, 1.5 - 0.165);
   EXPECT_GT(pose.x, 4.0) << "and went on";
+}
+}  // namespace
+
+TEST(TrajectoryRollout, StepsOutOfTheLaneOfAWalkerComingHeadOn) { stepsOutOfTheLaneOfAWalkerAlongIt(7.0, -1.3); }
+
+TEST(TrajectoryRollout, StepsAsideForAWalkerOvertakingFromBehind) { stepsOutOfTheLaneOfAWalkerAlongIt(-2.5, 1.3); }
+
+// A T-junction: the robot stands at a side corridor's mouth, facing the main corridor's far wall
+// 0.9 m ahead, about to turn left, and a blind walker comes along the main corridor at 1 m/s,
+// 0.4 m ahead of the robot's centre: its disc sweeps over the robot's front, and neither
+// standing, turning nor crossing ahead stays clear. Backing away at escape_vel clears its sweep,
+// where the cells behind have been seen; where they have not (the camera looks forward), the
+// robot does not reverse into them.
+namespace {
+struct BackAway {
+  double least = 1e9;  // m, the least gap to the walker
+  double rearmost = 0.0;  // m, the least x the robot's centre reached
+  bool evading_backwards = false;  // some command reversed with status kEvading
+};
+BackAway crossedInFront(const CostmapGrid& g, const TrajectoryRolloutConfig& config) {
+  TrajectoryRollout rollout(config);
+  const Path path = polyline({{0, 0}, {0.5, 0}, {0.5, 2.5}});
+  Pose2 pose{0, 0, 0};
+  Twist2 v;
+  MovingDisc w{0.4, -2.0, 0.0, 1.0, 0.25, {}};
+  BackAway out;
+  for (int step = 0; step < 60; ++step) {
+    const Command cmd = rollout.compute(g, jackalFootprint(), pose, v, path, {w});
+    if (cmd.velocity.linear < 0.0 && cmd.status == Command::Status::kEvading) out.evading_backwards = true;
+    EXPECT_GE(cmd.velocity.linear, config.escape_vel - 1e-9) << "never faster backwards than escape_vel";
+    v = cmd.velocity;
+    pose = drive(pose, v, 0.1);
+    w.y += w.vy * 0.1;
+    out.least = std::min(out.least, gap(jackalFootprint(), pose, w.x, w.y, w.radius));
+    out.rearmost = std::min(out.rearmost, pose.x);
+  }
+  return out;
+}
+}  // namespace
+
+TEST(TrajectoryRollout, BacksOutOfACrossingWalkersSweepOnlyOverSeenCells) {
+  TrajectoryRolloutConfig config;
+  ASSERT_LT(config.escape_vel, 0.0) << "backing away ships on";
+  CostmapGrid seen(160, 120, kRes, -2.0, -3.0, cv::FREE_SPACE);
+  addObstacle(seen, [](double x, double y) { return x > 0.9 || (x < -0.3 && std::abs(y) > 0.5); });
+  const BackAway backed = crossedInFront(seen, config);
+  EXPECT_TRUE(backed.evading_backwards);
+  EXPECT_LT(backed.rearmost, -0.1) << "it backed away";
+  EXPECT_GT(backed.least, 0.05) << "and the walker passed clear of it";
+
+  // The same robot that may not reverse is walked into.
+  TrajectoryRolloutConfig forward_only = config;
+  forward_only.escape_vel = 0.0;
+  const BackAway stood = crossedInFront(seen, forward_only);
+  EXPECT_GE(stood.rearmost, -1e-9);
+  EXPECT_LT(stood.least, 0.0) << "the walker's disc crossed the robot";
+
+  // Unseen behind the robot (the cells it stands on excepted): it does not back into them.
+  CostmapGrid unseen = seen;
+  for (unsigned y = 0; y < unseen.sizeY(); ++y)
+    for (unsigned x = 0; x < unseen.sizeX(); ++x) {
+      double wx, wy;
+      unseen.mapToWorld(x, y, wx, wy);
+      if (wx < -0.25) unseen.setCost(x, y, cv::NO_INFORMATION);
+    }
+  const BackAway blind = crossedInFront(unseen, config);
+  EXPECT_GT(blind.rearmost, -0.25 + 0.21) << "its rear never entered an unseen cell";
+  EXPECT_LT(blind.least, backed.least);
+
+  // Nor over a lethal cell the LiDAR marked behind it.
+  CostmapGrid wall = seen;
+  addObstacle(
+      wall, [](double x, double y) { return x > 0.9 || (x < -0.3 && std::abs(y) > 0.5) || (x < -0.35 && x > -0.45); });
+  const BackAway walled = crossedInFront(wall, config);
+  EXPECT_GT(walled.rearmost, -0.45 + 0.21);
 }
 
 // indoor_glass: a blind walker paces across a 2.8 m corridor between y = -0.9 and 0.9 at 0.8 m/s,

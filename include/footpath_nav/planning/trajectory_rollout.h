@@ -37,7 +37,8 @@ struct MovingDisc {
 
 // base_local_planner's parameter names. Limits after jackal_navigation's
 // base_local_planner_params.yaml, except where footpath following asks for less: no reversing
-// (the camera looks forward) and turns capped at 1 rad/s so the segmentation keeps up.
+// along the path (the camera looks forward; escape_vel backs away from walkers only) and turns
+// capped at 1 rad/s so the segmentation keeps up.
 struct TrajectoryRolloutConfig {
   double max_vel_x = 0.5;  // m/s (Jackal)
   double min_vel_x = 0.0;  // m/s; 0 = never reverse (Jackal: 0.1)
@@ -117,13 +118,20 @@ struct TrajectoryRolloutConfig {
   // ahead drew the robot aside 4 m short of its lane, past indoor_glass's door leaf at 0.085 m).
   // 0: stopping only, over dynamic_sim_time, costed too (the rule before).
   double pacer_sim_time = 6.0;  // s
+  // Backing away (base_local_planner's escape speed, negative): while standing still would be
+  // walked into, samples reversing at this speed are tried too, only where every cell the
+  // footprint crosses has been seen (the 360 degree LiDAR's and the camera's rays freed it) and
+  // none is lethal. Forward samples keep their place; reversing wins only on the critics' sum
+  // (it ends further from the goal), so it is taken when every way forward is vetoed or closer
+  // to a walker. 0 disables (the robot only stands, steps aside or evades forward).
+  double escape_vel = -0.1;  // m/s
 };
 
 struct Command {
   enum class Status {
     kFollowing,  // driving along the path
     kYielding,  // standing still while a walker crosses ahead
-    kEvading,  // leaving a walker's way (every sample would meet it; this one least)
+    kEvading,  // leaving a walker's way (every sample would meet it; this one least), or backing away from it
     kRotatingToPath,  // turning in place towards the path's heading
     kArcingToPath,  // the path far aside and no room to turn in place: arcing towards it
     kRotatingToGoalYaw,  // at the goal position, turning to the goal's yaw
@@ -185,9 +193,10 @@ class TrajectoryRollout {
 
   // Highest cell cost under the footprint along the trajectory, or -1 when a pose collides
   // (footprint on a lethal cell, centre on an inscribed one, centre outside the costmap, or an
-  // unknown cell with unknown_is_lethal).
-  double trajectoryCost(const costmap::CostmapGrid& costs, const costmap::Polygon& footprint,
-                        const Path& trajectory) const;
+  // unknown cell with unknown_is_lethal or `unknown_blocks`: reversing, where the camera does not
+  // look, goes only where the sensors have seen).
+  double trajectoryCost(const costmap::CostmapGrid& costs, const costmap::Polygon& footprint, const Path& trajectory,
+                        bool unknown_blocks = false) const;
 
  private:
   TrajectoryRolloutConfig config_;
