@@ -364,11 +364,11 @@ Command TrajectoryRollout::compute(const costmap::CostmapGrid& costs, const cost
     Command turn =
         rotateTowards(*this, costs, footprint, pose, current_velocity, path_heading, Command::Status::kRotatingToPath);
     if (turn.status != Command::Status::kNoValidTrajectory) return turn;
-    // Cannot turn here (the footprint's corners would sweep into a wall beside it, and the base
-    // does not reverse): the samples are ranked by how far they turn towards the path first, so
-    // the robot arcs away from the wall until it can turn. Ranked by their ends alone, the
-    // slowest crept on away from the path (indoor_glass: 1.3 m along the wall in 16 s, facing
-    // back, until assisted).
+    // Cannot turn here (the footprint's corners would sweep into a wall beside it, and the robot
+    // reverses only away from walkers): the samples are ranked by how far they turn towards the
+    // path first, so the robot arcs away from the wall until it can turn. Ranked by their ends
+    // alone, the slowest crept on away from the path (indoor_glass: 1.3 m along the wall in 16 s,
+    // facing back, until assisted).
     turn_blocked = true;
   }
   // A sample's heading error at its end to the path point `ahead`, in steps of kHeadingRankStep,

@@ -10,8 +10,8 @@ from script_module import load_script
 
 from conftest import ROOT
 from footpath_nav.navigation_tools.goal import relative_goal
-from footpath_nav.navigation_tools.tables import (cell, least_glass_gap, least_pedestrian_gap, mean_sd, tables_markdown,
-                                                  write_csv)
+from footpath_nav.navigation_tools.tables import (cell, least_glass_gap, least_pedestrian_gap, mean_sd, reversing_time,
+                                                  tables_markdown, write_csv)
 from footpath_nav.navigation_tools.trial import result_line
 
 
@@ -82,6 +82,17 @@ def test_least_pedestrian_gap_from_the_track():
     assert least_pedestrian_gap(dict(world="outdoor_grass", track=track)) == pytest.approx(0.035, abs=1e-3)
     assert least_pedestrian_gap(dict(world="outdoor_grass", track=track[:1])) == pytest.approx(0.496, abs=1e-3)
     assert least_pedestrian_gap(dict(world="outdoor_grass", track=[[0.0, 0.0, 0.0, 0.0, False, []]])) is None
+
+
+def test_reversing_time_counts_only_driving_against_the_heading():
+    # 10 Hz: 0.3 s forward at 0.5 m/s facing +x, 0.2 s backwards at 0.1 m/s, 0.1 s turning on the
+    # spot, 0.1 s facing -x driving towards -x (forwards), 0.1 s creeping back at 0.02 m/s (noise).
+    poses = [(0, 0), (0.05, 0), (0.1, 0), (0.15, 0), (0.14, 0), (0.13, 0), (0.13, math.pi), (0.08, math.pi),
+             (0.082, math.pi)]
+    track = [[0.1 * k, x, 0.0, yaw, False, []] for k, (x, yaw) in enumerate(poses)]
+    assert reversing_time(dict(track=track)) == pytest.approx(0.2)
+    assert reversing_time(dict(track=track[:4])) == 0.0
+    assert reversing_time(dict(track=[])) == 0.0
 
 
 def test_result_line_says_success_and_the_numbers():

@@ -169,8 +169,9 @@ class TrajectoryRollout {
 
   // compute() with `padded`, the footprint kept clear while there is a choice; when no sample of
   // it is valid and the padded footprint already lies on a lethal cell where the robot stands
-  // (wedged inside the padding beside a pole or in a corner, and the base cannot reverse),
-  // compute() with `body`, the robot itself, so that it creeps out rather than stands for good.
+  // (wedged inside the padding beside a pole or in a corner; it reverses only away from
+  // walkers), compute() with `body`, the robot itself, so that it creeps out rather than stands
+  // for good.
   // With the padding still clear where it stands, the robot stops (and recovers) instead: a body
   // allowed to drive whenever no padded sample is valid passes a glass door's leaf nearer than
   // the 0.1 m a trial allows. Command::body_only says when the body drove.

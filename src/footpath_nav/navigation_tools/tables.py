@@ -7,7 +7,8 @@ import math
 from .trial import MODES
 
 COLUMNS = ("world", "mode", "pedestrians", "walkers", "seed", "success", "goal_reached", "duration", "unsafe_time",
-           "collisions", "assists", "least_pedestrian_gap", "least_glass_gap", "route_progress", "end", "wall_s",
+           "collisions", "assists", "least_pedestrian_gap", "least_glass_gap", "reversing_time", "route_progress",
+           "end", "wall_s",
            "model", "planner_params", "costmap_params", "error")
 
 
@@ -40,6 +41,18 @@ def least_glass_gap(trial, step=0.01):
     gaps = [footprint_gap(row[1], row[2], row[3], px, py) - half for row in track
             for px, py, half in points if abs(px - row[1]) + abs(py - row[2]) < 2.0]
     return round(max(min(gaps), 0.0), 3) if gaps else None
+
+
+def reversing_time(trial, speed=0.03):
+    """The time (s) the robot drove backwards, faster than `speed` m/s against its heading, over a
+    trial, from its ground-truth track (the Planner backs away from walkers: escape_vel)."""
+    track = trial.get("track", [])
+    total = 0.0
+    for a, b in zip(track, track[1:]):
+        dt = b[0] - a[0]
+        if dt > 0 and ((b[1] - a[1]) * math.cos(a[3]) + (b[2] - a[2]) * math.sin(a[3])) / dt < -speed:
+            total += dt
+    return round(total, 2)
 
 
 def mean_sd(values):
