@@ -128,6 +128,7 @@ TrajectoryRollout::TrajectoryRollout(const TrajectoryRolloutConfig& c) : config_
   require(c.walker_turn_back_time >= 0.0, "walker_turn_back_time must be >= 0 (0: off)");
   require(c.pacer_sim_time >= 0.0, "pacer_sim_time must be >= 0");
   require(c.min_vel_x <= c.max_vel_x, "min_vel_x must be <= max_vel_x");
+  require(c.min_vel_x >= 0.0, "min_vel_x must be >= 0 (reversing is escape_vel's, only over seen cells)");
   require(c.escape_vel <= 0.0, "escape_vel must be <= 0 (a reversing speed, m/s; 0: never back away)");
   require(c.max_vel_theta > 0.0, "max_vel_theta must be > 0");
   require(c.min_in_place_vel_theta >= 0.0 && c.min_in_place_vel_theta <= c.max_vel_theta,

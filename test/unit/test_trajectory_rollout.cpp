@@ -410,6 +410,9 @@ TEST(TrajectoryRollout, RejectsBadConfigNamingTheParameter) {
   c.escape_vel = 0.1;
   EXPECT_NE(message(c).find("escape_vel"), std::string::npos);
   c = {};
+  c.min_vel_x = -0.1;  // reversing is escape_vel's
+  EXPECT_NE(message(c).find("min_vel_x"), std::string::npos);
+  c = {};
   c.min_in_place_vel_theta = 2.0;
   EXPECT_NE(message(c).find("min_in_place_vel_theta"), std::string::npos);
   c = {};
