@@ -712,12 +712,12 @@ TEST(TrajectoryRollout, BacksOutOfACrossingWalkersSweepOnlyOverSeenCells) {
   EXPECT_GT(blind.rearmost, -0.25 + 0.21) << "its rear never entered an unseen cell";
   EXPECT_LT(blind.least, backed.least);
 
-  // Nor over a lethal cell the LiDAR marked behind it.
+  // Nor over a lethal line the LiDAR marked behind it (0.35-0.45 m back).
   CostmapGrid wall = seen;
-  addObstacle(
-      wall, [](double x, double y) { return x > 0.9 || (x < -0.3 && std::abs(y) > 0.5) || (x < -0.35 && x > -0.45); });
+  addObstacle(wall, [](double x, double) { return x < -0.35 && x > -0.45; });
   const BackAway walled = crossedInFront(wall, config);
   EXPECT_GT(walled.rearmost, -0.45 + 0.21);
+  EXPECT_GT(walled.rearmost, -0.35 + 0.21) << "its rear never reached the line";
 }
 
 // indoor_glass: a blind walker paces across a 2.8 m corridor between y = -0.9 and 0.9 at 0.8 m/s,
