@@ -2,7 +2,7 @@
 # Reproduces the shipped models/footpath_{outdoor,indoor}.onnx and every number of models/README.md:
 # the synthetic data sets, training, export (with its parity gate) and evaluation.
 #
-#   bash scripts/train_shipped_models.sh [datasets|real|recipes|indoor_levers|indoor_real|photo_lever|train|finetune|stage3|export|evaluate|sizes|all] [outdoor|indoor|both]
+#   bash scripts/train_shipped_models.sh [datasets|real|recipes|indoor_levers|indoor_real|indoor_balanced|photo_lever|train|finetune|stage3|export|evaluate|sizes|all] [outdoor|indoor|both]
 #
 # Work goes to $WORK (default output/shipped_models); models/ is written only by `export`.
 # Training is CPU-bound and long on 2 cores (about an hour per model): it runs at nice 10 with one
@@ -273,13 +273,37 @@ indoor_real() {
     --data "$D/indoor_train;split=train" --data "$D/indoor_glass_train;split=train" \
     --data "$D/indoor_furniture_train;split=train" "${cv[@]}" --val-data "$D/real_indoor" \
     --output "$WORK/indoor_real" > "$WORK/indoor_real.train.out" 2>&1
-  scripts/export_onnx "$WORK/indoor_real/last.pt" --output "$WORK/indoor_real.onnx" \
-    --parity-data "$CAMVID;split=val;$CV" --parity-images 16 --report "$WORK/indoor_real.export.json"
+  export_and_score_indoor indoor_real
+}
+
+# export_and_score_indoor NAME: $WORK/NAME/last.pt to $WORK/NAME.onnx (parity-gated), scored on
+# the indoor test sets and the real corridors.
+export_and_score_indoor() {
+  scripts/export_onnx "$WORK/$1/last.pt" --output "$WORK/$1.onnx" \
+    --parity-data "$CAMVID;split=val;$CV" --parity-images 16 --report "$WORK/$1.export.json"
   for spec in $(test_specs indoor); do
     local by=(); [ -f "$spec/sources.txt" ] && by=(--by-source)
-    scripts/evaluate_segmentation --model "$WORK/indoor_real.onnx" --data "$spec" "${by[@]}" --quiet \
-      --json "$WORK/eval_indoor_real_on_$(spec_name "$spec").json" | tee "$WORK/eval_indoor_real_on_$(spec_name "$spec").txt"
+    scripts/evaluate_segmentation --model "$WORK/$1.onnx" --data "$spec" "${by[@]}" --quiet \
+      --json "$WORK/eval_$1_on_$(spec_name "$spec").json" | tee "$WORK/eval_$1_on_$(spec_name "$spec").txt"
   done
+}
+
+# indoor_real weighed back towards the synthetic views it got wrong (floor seen through glass side
+# walls, blank walls up close): its last checkpoint fine-tuned at a third of its learning rate with
+# the corridors twice, the glass set three times and the streets twice over (16 % of the images).
+indoor_balanced() {
+  real_sets
+  local cv=()
+  for _ in 1 2; do cv+=(--data "$CAMVID;split=train;$CV_GROUND;horizon=0.45" --data "$CAMVID;split=val;$CV_GROUND;horizon=0.45"); done
+  nice -n 10 scripts/train_segmentation --init-from "$WORK/indoor_real/last.pt" --height "$H" --width "$W" \
+    --decoder-channels "$DECODER" --batch-size 8 --lr "${BALANCED_LR:-3e-4}" --warmup-steps 20 --dice-weight 1.0 \
+    --dice-per-image --seed 6 --threads "${REAL_THREADS:-2}" --steps "${BALANCED_STEPS:-500}" --camera-p 0.5 \
+    --viewpoint-p 0.5 --ckpt-every 50 --no-progress --resume auto --time-limit "$TIME_LIMIT" \
+    --data "$D/indoor_train;split=train" --data "$D/indoor_train;split=train" \
+    --data "$D/indoor_glass_train;split=train" --data "$D/indoor_glass_train;split=train" \
+    --data "$D/indoor_glass_train;split=train" --data "$D/indoor_furniture_train;split=train" "${cv[@]}" \
+    --val-data "$D/real_indoor" --output "$WORK/indoor_balanced" > "$WORK/indoor_balanced.train.out" 2>&1
+  export_and_score_indoor indoor_balanced
 }
 
 # Does dressing the simulator in real photographs move the outdoor model on real streets? The
@@ -365,7 +389,8 @@ case $STAGE in
   recipes) recipes;;
   indoor_levers) indoor_levers;;
   indoor_real) indoor_real;;
+  indoor_balanced) indoor_balanced;;
   photo_lever) photo_lever;;
   all) datasets; train; finetune; stage3; export_models; evaluate;;
-  *) echo "usage: $0 [datasets|real|recipes|indoor_levers|indoor_real|photo_lever|train|finetune|stage3|export|evaluate|sizes|all] [outdoor|indoor|both]" >&2; exit 2;;
+  *) echo "usage: $0 [datasets|real|recipes|indoor_levers|indoor_real|indoor_balanced|photo_lever|train|finetune|stage3|export|evaluate|sizes|all] [outdoor|indoor|both]" >&2; exit 2;;
 esac
