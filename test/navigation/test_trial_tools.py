@@ -84,6 +84,16 @@ def test_least_pedestrian_gap_from_the_track():
     assert least_pedestrian_gap(dict(world="outdoor_grass", track=[[0.0, 0.0, 0.0, 0.0, False, []]])) is None
 
 
+def test_least_pedestrian_gap_counts_only_while_the_trial_runs():
+    # A walker on the robot's start before the goal is given (t < start) or after the trial ended
+    # (t > start + duration) is not a pass; without `start` (older trials) the whole track counts.
+    track = [[0.0, 0.0, 0.0, 0.0, False, [[0.1, 0.0]]], [3.5, 0.0, 0.0, 0.0, False, [[1.0, 0.0]]],
+             [9.0, 0.0, 0.0, 0.0, False, [[0.0, 0.3]]]]
+    running = dict(world="outdoor_grass", track=track, start=3.2, duration=5.0)
+    assert least_pedestrian_gap(running) == pytest.approx(1.0 - 0.254 - 0.25, abs=1e-3)
+    assert least_pedestrian_gap(dict(world="outdoor_grass", track=track)) < 0.0
+
+
 def test_reversing_time_counts_only_driving_against_the_heading():
     # 10 Hz: 0.3 s forward at 0.5 m/s facing +x, 0.2 s backwards at 0.1 m/s, 0.1 s turning on the
     # spot, 0.1 s facing -x driving towards -x (forwards), 0.1 s creeping back at 0.02 m/s (noise).

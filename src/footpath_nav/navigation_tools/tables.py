@@ -14,12 +14,17 @@ COLUMNS = ("world", "mode", "pedestrians", "walkers", "seed", "success", "goal_r
 
 def least_pedestrian_gap(trial):
     """The least distance (m) between the robot's footprint and a pedestrian's disc over a trial,
-    from its ground-truth track (10 Hz); None without pedestrians. Under 0.1 m counts as a collision."""
+    from its ground-truth track (10 Hz); None without pedestrians. Under 0.1 m counts as a collision.
+    Only while the trial runs (from its `start`, the goal given, for its `duration`), as collisions
+    are counted: before the goal a generated walker may set off from where the robot waits."""
     from footpath_nav.sim.groundtruth import footprint_gap
     from footpath_nav.sim.world import load_world
     radii = [p["radius"] for p in load_world(trial["world"])["pedestrians"]]
+    start = trial.get("start")
+    end = start + trial["duration"] if start is not None and trial.get("duration") is not None else None
     gaps = [footprint_gap(row[1], row[2], row[3], p[0], p[1]) - r
-            for row in trial.get("track", []) for p, r in zip(row[5] or [], radii)]
+            for row in trial.get("track", []) if start is None or start <= row[0] <= end
+            for p, r in zip(row[5] or [], radii)]
     return round(min(gaps), 3) if gaps else None
 
 

@@ -235,6 +235,7 @@ class TrialMetrics:
     def summary(self, t):
         success = (self.goal_reached and self.collisions == 0 and self.assists == 0 and self.unsafe_time == 0.0)
         return dict(world=self.world["name"], success=bool(success), goal_reached=self.goal_reached,
+                    start=round(self.start_time, 3) if self.started else None,
                     duration=round(self.duration(t), 3), unsafe_time=round(self.unsafe_time, 3),
                     collisions=self.collisions, contacts=self.contacts, near_contacts=self.near_contacts,
                     assists=self.assists, collision_events=self.collision_events,
