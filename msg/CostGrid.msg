@@ -4,6 +4,3 @@
 Header header              # frame_id: the Costmap's global_frame
 nav_msgs/MapMetaData info  # cell (0, 0) has its lower-left corner at info.origin; rows along x
 uint8[] data               # info.width * info.height cells, row-major as OccupancyGrid's
-# Per cell, 1 where the camera has seen footpath since the cell was last marked, else 0 (the cells
-# unseen_footpath_cost prices); empty when no camera source sees footpath (lidar_only).
-uint8[] footpath

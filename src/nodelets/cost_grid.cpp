@@ -20,18 +20,16 @@ nav_msgs::MapMetaData mapMetaData(const costmap::CostmapGrid& grid, const ros::T
   return info;
 }
 
-CostGrid::Ptr toCostGrid(const costmap::CostmapGrid& grid, const std::string& frame, const ros::Time& stamp,
-                         const std::vector<std::uint8_t>* footpath) {
+CostGrid::Ptr toCostGrid(const costmap::CostmapGrid& grid, const std::string& frame, const ros::Time& stamp) {
   auto msg = boost::make_shared<CostGrid>();
   msg->header.frame_id = frame;
   msg->header.stamp = stamp;
   msg->info = mapMetaData(grid, stamp);
   msg->data = grid.cells();
-  if (footpath) msg->footpath = *footpath;
   return msg;
 }
 
-bool fromCostGrid(const CostGrid& msg, costmap::CostmapGrid& grid, std::string& error, costmap::CostmapGrid* footpath) {
+bool fromCostGrid(const CostGrid& msg, costmap::CostmapGrid& grid, std::string& error) {
   const auto& info = msg.info;
   if (info.width == 0 || info.height == 0) return error = "it has no cells", false;
   if (!(info.resolution > 0.f) || !std::isfinite(info.resolution))
@@ -42,22 +40,9 @@ bool fromCostGrid(const CostGrid& msg, costmap::CostmapGrid& grid, std::string& 
            false;
   if (!std::isfinite(info.origin.position.x) || !std::isfinite(info.origin.position.y))
     return error = "its origin is not finite", false;
-  if (!msg.footpath.empty() && msg.footpath.size() != msg.data.size())
-    return error = std::to_string(msg.footpath.size()) + " footpath flags for " + std::to_string(msg.data.size()) +
-                   " cells",
-           false;
   grid = costmap::CostmapGrid(info.width, info.height, info.resolution, info.origin.position.x, info.origin.position.y,
                               costmap::NO_INFORMATION);
   grid.cells() = msg.data;
-  if (footpath) {
-    *footpath = costmap::CostmapGrid();
-    if (!msg.footpath.empty()) {
-      *footpath = costmap::CostmapGrid(info.width, info.height, info.resolution, info.origin.position.x,
-                                       info.origin.position.y, costmap::LETHAL_OBSTACLE);
-      for (std::size_t i = 0; i < msg.footpath.size(); ++i)
-        if (msg.footpath[i]) footpath->cells()[i] = costmap::FREE_SPACE;
-    }
-  }
   return true;
 }
 

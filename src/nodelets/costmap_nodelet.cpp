@@ -467,10 +467,7 @@ class CostmapNodelet : public nodelet::Nodelet {
     grid->data.resize(master.cells().size());
     for (std::size_t i = 0; i < grid->data.size(); ++i) grid->data[i] = occupancyOf(master.cells()[i]);
     costmap_pub_.publish(grid);
-    // The footpath flags go along where the camera prices unseen footpath (the planner's evasion
-    // keeps to seen footpath); with the LiDAR alone there are none.
-    costs_pub_.publish(
-        toCostGrid(master, global_frame_, now, unseen_footpath_cost_ > 0 ? &obstacles_->footpathSeen() : nullptr));
+    costs_pub_.publish(toCostGrid(master, global_frame_, now));
   }
 
   void publishFootprint(const geometry_msgs::TransformStamped& robot, const ros::Time& now) {

@@ -204,16 +204,15 @@ class PlannerNodelet : public nodelet::Nodelet {
                              grid->header.frame_id.c_str(), global_frame_.c_str());
       return;
     }
-    costmap::CostmapGrid costs, footpath;
+    costmap::CostmapGrid costs;
     std::string error;
-    if (!fromCostGrid(*grid, costs, error, &footpath)) {
+    if (!fromCostGrid(*grid, costs, error)) {
       NODELET_ERROR_THROTTLE(5.0, "Planner: the costmap on %s is malformed (%s); ignoring it",
                              costmap_sub_.getTopic().c_str(), error.c_str());
       return;
     }
     std::lock_guard<std::mutex> lock(mutex_);
     costs_ = std::move(costs);
-    footpath_ = std::move(footpath);
     costmap_stamp_ = grid->header.stamp;
   }
 
@@ -352,8 +351,8 @@ class PlannerNodelet : public nodelet::Nodelet {
       in.plan_usable = plan_usable_;
       in.plan_problem = plan_problem_;
       if (!in.goal_reached) {
-        in.command = rollout_->computePreferringPadding(costs_, footprint_, body_, in.pose, velocity(), path_,
-                                                        walkers(now), footpath_.sizeX() ? &footpath_ : nullptr);
+        in.command =
+            rollout_->computePreferringPadding(costs_, footprint_, body_, in.pose, velocity(), path_, walkers(now));
         if (in.command.body_only)
           NODELET_WARN_THROTTLE(5.0,
                                 "Planner: wedged inside footprint_padding (an obstacle within it where the robot "
@@ -549,7 +548,6 @@ class PlannerNodelet : public nodelet::Nodelet {
   ros::Timer control_timer_;
 
   costmap::CostmapGrid costs_;
-  costmap::CostmapGrid footpath_;  // FREE_SPACE where the camera has seen footpath (empty: no camera)
   ros::Time costmap_stamp_, last_plan_, last_control_;
   Command::Status last_status_ = Command::Status::kEmptyPath;
   std::vector<MovingDisc> moving_;  // the latest moving obstacles, at moving_stamp_

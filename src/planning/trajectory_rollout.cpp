@@ -308,13 +308,12 @@ double TrajectoryRollout::walkerClearance(const costmap::Polygon& footprint, con
 Command TrajectoryRollout::computePreferringPadding(const costmap::CostmapGrid& costs, const costmap::Polygon& padded,
                                                     const costmap::Polygon& body, const Pose2& pose,
                                                     const Twist2& current_velocity, const Path& global_path,
-                                                    const std::vector<MovingDisc>& walkers,
-                                                    const costmap::CostmapGrid* footpath) const {
-  Command command = compute(costs, padded, pose, current_velocity, global_path, walkers, footpath);
+                                                    const std::vector<MovingDisc>& walkers) const {
+  Command command = compute(costs, padded, pose, current_velocity, global_path, walkers);
   // Only once the padding is already broken where the robot stands: ahead of a narrowing (a glass
   // door's leaf) the robot stops and recovers rather than creeps past nearer than the padding.
   if (command.status == Command::Status::kNoValidTrajectory && trajectoryCost(costs, padded, {pose}) < 0.0) {
-    command = compute(costs, body, pose, current_velocity, global_path, walkers, footpath);
+    command = compute(costs, body, pose, current_velocity, global_path, walkers);
     command.body_only = true;
   }
   return command;
@@ -322,7 +321,7 @@ Command TrajectoryRollout::computePreferringPadding(const costmap::CostmapGrid& 
 
 Command TrajectoryRollout::compute(const costmap::CostmapGrid& costs, const costmap::Polygon& footprint,
                                    const Pose2& pose, const Twist2& current_velocity, const Path& global_path,
-                                   const std::vector<MovingDisc>& walkers, const costmap::CostmapGrid* footpath) const {
+                                   const std::vector<MovingDisc>& walkers) const {
   Command result;
   if (global_path.empty()) return result;  // kEmptyPath
 
@@ -432,20 +431,6 @@ Command TrajectoryRollout::compute(const costmap::CostmapGrid& costs, const cost
   // Reversing is checked on a copy of the costs in which the cells the robot stands on count as
   // seen (it is on them; the camera's blind zone under its front would block every reverse).
   costmap::CostmapGrid seen_behind;
-  // Where an evasion may go on the footpath: the seen footpath, and the cells the robot stands
-  // on (under and beside it the camera cannot look). Made at the first vetoed sample.
-  if (footpath && (footpath->sizeX() != costs.sizeX() || footpath->sizeY() != costs.sizeY())) footpath = nullptr;
-  costmap::CostmapGrid footpath_here;
-  auto onFootpath = [&](const Path& trajectory) {
-    if (!footpath) return true;
-    if (!footpath_here.sizeX()) {
-      footpath_here = *footpath;
-      for (const auto& cell :
-           costmap::footprintCells(costs, costmap::placeFootprint(footprint, pose.x, pose.y, pose.yaw)))
-        footpath_here.setCost(cell.first, cell.second, costmap::FREE_SPACE);
-    }
-    return trajectoryCost(footpath_here, footprint, trajectory) >= 0.0;
-  };
   auto consider = [&](double speed, double turn) {
     // Standing still or turning in place too slowly to move the base is no trajectory.
     if (std::abs(speed) < 1e-9 && std::abs(turn) < std::max(config_.min_in_place_vel_theta, 1e-9)) return;
@@ -454,8 +439,7 @@ Command TrajectoryRollout::compute(const costmap::CostmapGrid& costs, const cost
     const double occupancy = trajectoryCost(backing ? seen_behind : costs, footprint, trajectory, backing);
     if (occupancy < 0.0) return;
     const WalkerPolicy::Clearance clearance = policy.clearance({speed, turn});
-    const bool on_footpath = clearance.allowed >= config_.walker_clearance || onFootpath(trajectory);
-    if (policy.vetoes(clearance, {speed, turn}, trajectory, on_footpath)) return;
+    if (policy.vetoes(clearance, {speed, turn}, trajectory)) return;
     const Candidate candidate{{speed, turn}, trajectory.back(), occupancy, clearance.comfort};
     const double score = critics.cost(candidate);
     if (std::abs(speed) < 1e-9 && score + aligned(candidate) < best_turn_score) {

@@ -12,7 +12,7 @@ namespace planning {
 WalkerPolicy::WalkerPolicy(const TrajectoryRollout& rollout, const costmap::Polygon& footprint, const Pose2& pose,
                            const std::vector<MovingDisc>& walkers)
     : rollout_(rollout), config_(rollout.config()), footprint_(footprint), pose_(pose), walkers_(walkers),
-      standing_(0.0), evade_{{}, -std::numeric_limits<double>::infinity()}, evade_on_footpath_(evade_) {
+      standing_(0.0), evade_clearance_(-std::numeric_limits<double>::infinity()) {
   if (walkers_.empty()) return;
   standing_ = rollout_.walkerClearance(footprint_, pose_, {0.0, 0.0}, walkers_);
   for (const auto& w : walkers_)
@@ -62,34 +62,26 @@ WalkerPolicy::Clearance WalkerPolicy::clearance(const Twist2& v) const {
   return {clearance, allowed};
 }
 
-void WalkerPolicy::Evasion::keep(double c, const Twist2& velocity, const Path& trajectory) {
-  if (!(c > clearance)) return;
-  clearance = c;
-  command.status = Command::Status::kEvading;
-  command.velocity = velocity;
-  command.trajectory = trajectory;
-  command.score = c;
-}
-
-bool WalkerPolicy::vetoes(const Clearance& c, const Twist2& velocity, const Path& trajectory, bool on_footpath) {
+bool WalkerPolicy::vetoes(const Clearance& c, const Twist2& velocity, const Path& trajectory) {
   if (walkers_.empty()) return false;
   if (c.allowed < config_.walker_comfort) in_the_way_ = true;
   if (c.allowed >= config_.walker_clearance) return false;
-  evade_.keep(c.allowed, velocity, trajectory);
-  if (on_footpath) evade_on_footpath_.keep(c.allowed, velocity, trajectory);
+  if (c.allowed > evade_clearance_) {
+    evade_clearance_ = c.allowed;
+    evade_.status = Command::Status::kEvading;
+    evade_.velocity = velocity;
+    evade_.trajectory = trajectory;
+    evade_.score = c.allowed;
+  }
   return true;
 }
 
 Command WalkerPolicy::whenNoneMayBeDriven(const Pose2& pose) const {
   Command out;
   out.status = Command::Status::kNoValidTrajectory;
-  if (evade_.command.status != Command::Status::kEvading) return out;
-  // Standing still would be walked into: a sample keeping more clearance than that beats it, one
-  // on seen footpath first where the walker is not predicted to touch it there (stepping off onto
-  // unseen ground, the robot left the path beside walkers that would have passed it; a footpath
-  // too narrow to share with a walker that does not give way is left).
-  if (evade_on_footpath_.clearance > std::max(standing_, 0.0)) return evade_on_footpath_.command;
-  if (evade_.clearance > standing_) return evade_.command;
+  if (evade_.status != Command::Status::kEvading) return out;
+  // Standing still would be walked into: a sample keeping more clearance than that beats it.
+  if (evade_clearance_ > standing_) return evade_;
   out.status = Command::Status::kYielding;
   out.trajectory = {pose};
   return out;

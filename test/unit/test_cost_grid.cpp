@@ -48,27 +48,3 @@ TEST(CostGrid, AGridThatCannotBeOneIsRefusedWithTheReason) {
   msg->info.width = 0, msg->data.clear();
   EXPECT_FALSE(fromCostGrid(*msg, out, error));
 }
-
-// The footpath flags travel beside the costs: to the planner a grid, free where the camera saw
-// footpath; none from a costmap without a camera; a count other than the cells' is refused.
-TEST(CostGrid, FootpathFlagsArriveAsAGridOfTheSameGeometry) {
-  CostmapGrid grid(4, 3, 0.05, 1.0, -2.0, 0);
-  std::vector<std::uint8_t> flags(12, 0);
-  flags[5] = flags[6] = 1;
-  auto msg = toCostGrid(grid, "odom", ros::Time(1), &flags);
-  CostmapGrid back, footpath;
-  std::string error;
-  ASSERT_TRUE(fromCostGrid(*msg, back, error, &footpath)) << error;
-  ASSERT_EQ(footpath.sizeX(), 4u);
-  ASSERT_EQ(footpath.sizeY(), 3u);
-  EXPECT_DOUBLE_EQ(footpath.originX(), 1.0);
-  for (std::size_t i = 0; i < flags.size(); ++i)
-    EXPECT_EQ(footpath.cells()[i],
-              flags[i] ? footpath_nav::costmap::FREE_SPACE : footpath_nav::costmap::LETHAL_OBSTACLE)
-        << "cell " << i;
-  ASSERT_TRUE(fromCostGrid(*toCostGrid(grid, "odom", ros::Time(1)), back, error, &footpath)) << error;
-  EXPECT_EQ(footpath.sizeX(), 0u) << "no flags, no grid";
-  flags.pop_back();
-  EXPECT_FALSE(fromCostGrid(*toCostGrid(grid, "odom", ros::Time(1), &flags), back, error, &footpath));
-  EXPECT_NE(error.find("11 footpath flags for 12 cells"), std::string::npos) << error;
-}

@@ -650,65 +650,6 @@ TEST(TrajectoryRollout, StepsOutOfTheLaneOfAWalkerComingHeadOn) { stepsOutOfTheL
 
 TEST(TrajectoryRollout, StepsAsideForAWalkerOvertakingFromBehind) { stepsOutOfTheLaneOfAWalkerAlongIt(-2.5, 1.3); }
 
-// An open place (a plaza, a lawn the LiDAR saw free) with a 1 m footpath across it, and a blind
-// walker 2.5 m ahead coming head-on at 1.3 m/s along it, `wy` off its middle: every sample is
-// vetoed, so the robot evades. The costs are free everywhere; only the footpath flags say where
-// the footpath is.
-namespace {
-struct Evasion {
-  double least = 1e9;  // m, the least gap to the walker
-  double widest = 0.0;  // m, the farthest a footprint corner got from the footpath's middle
-  bool evaded = false;  // some command had status kEvading
-};
-Evasion evadesOnAFootpath(const CostmapGrid* footpath, double wy) {
-  const CostmapGrid g(300, 120, kRes, -3.0, -3.0, cv::FREE_SPACE);
-  TrajectoryRollout rollout;
-  const Path path = polyline({{0, 0}, {10, 0}});
-  Pose2 pose{0, 0, 0};
-  Twist2 v;
-  MovingDisc w{2.5, wy, -1.3, 0.0, 0.25, {}};
-  Evasion out;
-  for (int step = 0; step < 100; ++step) {
-    const Command cmd = rollout.compute(g, jackalFootprint(), pose, v, path, {w}, footpath);
-    if (cmd.status == Command::Status::kEvading) out.evaded = true;
-    v = cmd.velocity;
-    pose = drive(pose, v, 0.1);
-    w.x += w.vx * 0.1;
-    out.least = std::min(out.least, gap(jackalFootprint(), pose, w.x, w.y, w.radius));
-    for (const auto& c : cv::placeFootprint(jackalFootprint(), pose.x, pose.y, pose.yaw))
-      out.widest = std::max(out.widest, std::abs(c.y));
-  }
-  return out;
-}
-}  // namespace
-
-TEST(TrajectoryRollout, EvadesAWalkerOnTheSeenFootpath) {
-  CostmapGrid footpath(300, 120, kRes, -3.0, -3.0, cv::LETHAL_OBSTACLE);
-  for (unsigned y = 0; y < footpath.sizeY(); ++y)
-    for (unsigned x = 0; x < footpath.sizeX(); ++x) {
-      double wx, wy;
-      footpath.mapToWorld(x, y, wx, wy);
-      if (std::abs(wy) < 0.5) footpath.setCost(x, y, cv::FREE_SPACE);
-    }
-  // The walker 0.15 m left of the middle: there is room on the footpath to its right.
-  const Evasion kept = evadesOnAFootpath(&footpath, 0.15);
-  EXPECT_TRUE(kept.evaded);
-  EXPECT_GT(kept.least, 0.0) << "the walker passed clear of it";
-  EXPECT_LT(kept.widest, 0.5 + 0.025) << "no corner left the footpath (by more than half a cell)";
-  // Told nothing of the footpath, the same robot evades off it.
-  const Evasion free = evadesOnAFootpath(nullptr, 0.15);
-  EXPECT_TRUE(free.evaded);
-  EXPECT_GT(free.widest, 0.6);
-  // Down the middle the footpath is too narrow to share with a walker that does not give way
-  // (every evasion on it is predicted to be touched): the robot evades as without the flags.
-  const Evasion narrow = evadesOnAFootpath(&footpath, 0.0), narrow_free = evadesOnAFootpath(nullptr, 0.0);
-  EXPECT_NEAR(narrow.widest, narrow_free.widest, 1e-9);
-  EXPECT_NEAR(narrow.least, narrow_free.least, 1e-9);
-  // Flags of another geometry are ignored, not read out of bounds.
-  const CostmapGrid small(10, 10, kRes, -3.0, -3.0, cv::FREE_SPACE);
-  EXPECT_NEAR(evadesOnAFootpath(&small, 0.15).widest, free.widest, 1e-9);
-}
-
 // A T-junction: the robot stands at a side corridor's mouth, facing the main corridor's far wall
 // 0.9 m ahead, about to turn left, and a blind walker comes along the main corridor at 1 m/s,
 // 0.4 m ahead of the robot's centre: its disc sweeps over the robot's front, and neither

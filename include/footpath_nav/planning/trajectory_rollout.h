@@ -163,14 +163,9 @@ class TrajectoryRollout {
 
   // The velocity to command now. `global_path` is in the costmap's frame; the part used runs from
   // the point nearest the robot to the last point before it leaves the costmap (the local goal).
-  // `footpath`, when given (a grid of the costs' geometry, FREE_SPACE where the camera has seen
-  // footpath, anything else elsewhere), keeps evasion on the footpath: a walker is evaded over
-  // seen footpath (and the cells the robot stands on) where some such sample keeps more
-  // clearance than standing and more than none, and off it only where none does (walker_policy.h).
-  // Another geometry is ignored.
   Command compute(const costmap::CostmapGrid& costs, const costmap::Polygon& footprint, const Pose2& pose,
-                  const Twist2& current_velocity, const Path& global_path, const std::vector<MovingDisc>& walkers = {},
-                  const costmap::CostmapGrid* footpath = nullptr) const;
+                  const Twist2& current_velocity, const Path& global_path,
+                  const std::vector<MovingDisc>& walkers = {}) const;
 
   // compute() with `padded`, the footprint kept clear while there is a choice; when no sample of
   // it is valid and the padded footprint already lies on a lethal cell where the robot stands
@@ -182,8 +177,7 @@ class TrajectoryRollout {
   // the 0.1 m a trial allows. Command::body_only says when the body drove.
   Command computePreferringPadding(const costmap::CostmapGrid& costs, const costmap::Polygon& padded,
                                    const costmap::Polygon& body, const Pose2& pose, const Twist2& current_velocity,
-                                   const Path& global_path, const std::vector<MovingDisc>& walkers = {},
-                                   const costmap::CostmapGrid* footpath = nullptr) const;
+                                   const Path& global_path, const std::vector<MovingDisc>& walkers = {}) const;
 
   // The least distance (m) between the footprint and any walker's disc over dynamic_sim_time (or
   // `horizon` s, when > 0) from `pose`, (v, w) held for sim_time and then v straight on (or, with

@@ -45,8 +45,8 @@ class WalkerPolicy {
   Clearance clearance(const Twist2& velocity) const;
 
   // Sees a valid sample's clearance; true when it may not be driven (the veto). Keeps the one
-  // keeping the most clearance, for evading, and the one among those on seen footpath.
-  bool vetoes(const Clearance& c, const Twist2& velocity, const Path& trajectory, bool on_footpath = true);
+  // keeping the most clearance, for evading.
+  bool vetoes(const Clearance& c, const Twist2& velocity, const Path& trajectory);
   // Some valid sample passed a walker nearer than walker_comfort.
   bool walkerInTheWay() const { return in_the_way_; }
 
@@ -58,8 +58,7 @@ class WalkerPolicy {
   bool standsRatherThanTurn(double standing_cost, double turning_cost) const {
     return standing_ >= config_.walker_clearance && standing_cost <= turning_cost;
   }
-  // No sample may be driven: evade when a vetoed one keeps more clearance than standing would (on
-  // seen footpath where one there does and the walker is not predicted to touch it; else off it),
+  // No sample may be driven: evade when a vetoed one keeps more clearance than standing would,
   // else yield. Empty (kNoValidTrajectory) with no walkers or nothing vetoed.
   Command whenNoneMayBeDriven(const Pose2& pose) const;
 
@@ -72,12 +71,8 @@ class WalkerPolicy {
   std::vector<WalkerLaneCritic::Lane> lanes_;
   double standing_;
   bool in_the_way_ = false;
-  struct Evasion {
-    Command command;
-    double clearance;
-    void keep(double clearance, const Twist2& velocity, const Path& trajectory);
-  };
-  Evasion evade_, evade_on_footpath_;
+  Command evade_;
+  double evade_clearance_;
 };
 
 }  // namespace planning

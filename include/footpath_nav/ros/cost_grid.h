@@ -2,9 +2,7 @@
 // ROS-free grid.
 #pragma once
 
-#include <cstdint>
 #include <string>
-#include <vector>
 
 #include <ros/time.h>
 
@@ -16,15 +14,10 @@ namespace footpath_nav {
 // The grid's geometry as nav_msgs/MapMetaData (what CostGrid and OccupancyGrid both carry).
 nav_msgs::MapMetaData mapMetaData(const costmap::CostmapGrid& grid, const ros::Time& stamp);
 
-// `footpath`, when given, the per-cell seen-as-footpath flags (the grid's size).
-CostGrid::Ptr toCostGrid(const costmap::CostmapGrid& grid, const std::string& frame, const ros::Time& stamp,
-                         const std::vector<std::uint8_t>* footpath = nullptr);
+CostGrid::Ptr toCostGrid(const costmap::CostmapGrid& grid, const std::string& frame, const ros::Time& stamp);
 
 // The grid of `msg`, or false with `error` naming what is wrong (no cells, a resolution not > 0,
-// a cell count other than width * height, an origin not finite, footpath flags of another count).
-// `footpath`, when given, gets the footpath flags as a grid of the same geometry: FREE_SPACE where
-// the camera has seen footpath, LETHAL_OBSTACLE elsewhere; no cells when the message has none.
-bool fromCostGrid(const CostGrid& msg, costmap::CostmapGrid& grid, std::string& error,
-                  costmap::CostmapGrid* footpath = nullptr);
+// a cell count other than width * height, an origin not finite).
+bool fromCostGrid(const CostGrid& msg, costmap::CostmapGrid& grid, std::string& error);
 
 }  // namespace footpath_nav
