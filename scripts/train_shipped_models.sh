@@ -264,16 +264,24 @@ score_levers() {
 # exported, never the best on them.
 indoor_real() {
   real_sets
-  local cv=()
-  for _ in 1 2 3; do cv+=(--data "$CAMVID;split=train;$CV_GROUND;horizon=0.45" --data "$CAMVID;split=val;$CV_GROUND;horizon=0.45"); done
-  nice -n 10 scripts/train_segmentation --init-from models/footpath_indoor.onnx --height "$H" --width "$W" \
-    --decoder-channels "$DECODER" --batch-size 8 --lr "${REAL_LR:-1e-3}" --warmup-steps 50 --dice-weight 1.0 \
-    --dice-per-image --seed 4 --threads "${REAL_THREADS:-2}" --steps "${REAL_STEPS:-1200}" --camera-p 0.5 \
-    --viewpoint-p 0.5 --ckpt-every 50 --no-progress --resume auto --time-limit "$TIME_LIMIT" \
-    --data "$D/indoor_train;split=train" --data "$D/indoor_glass_train;split=train" \
-    --data "$D/indoor_furniture_train;split=train" "${cv[@]}" --val-data "$D/real_indoor" \
-    --output "$WORK/indoor_real" > "$WORK/indoor_real.train.out" 2>&1
-  export_and_score_indoor indoor_real
+  local data=(--data "$D/indoor_train;split=train" --data "$D/indoor_glass_train;split=train"
+              --data "$D/indoor_furniture_train;split=train")
+  for _ in 1 2 3; do data+=(--data "$CAMVID;split=train;$CV_GROUND;horizon=0.45" --data "$CAMVID;split=val;$CV_GROUND;horizon=0.45"); done
+  finetune_indoor indoor_real models/footpath_indoor.onnx "${REAL_LR:-1e-3}" 50 4 "${REAL_STEPS:-1200}" "${data[@]}"
+}
+
+# finetune_indoor NAME INIT LR WARMUP SEED STEPS --data ...: the indoor real-ground fine-tune
+# (camera effects, low-camera warp, Dice per image, the real corridors as per-epoch validation)
+# into $WORK/NAME, then exported and scored (export_and_score_indoor).
+finetune_indoor() {
+  local name=$1 init=$2 lr=$3 warmup=$4 seed=$5 steps=$6
+  shift 6
+  nice -n 10 scripts/train_segmentation --init-from "$init" --height "$H" --width "$W" \
+    --decoder-channels "$DECODER" --batch-size 8 --lr "$lr" --warmup-steps "$warmup" --dice-weight 1.0 \
+    --dice-per-image --seed "$seed" --threads "${REAL_THREADS:-2}" --steps "$steps" --camera-p 0.5 \
+    --viewpoint-p 0.5 --ckpt-every 50 --no-progress --resume auto --time-limit "$TIME_LIMIT" "$@" \
+    --val-data "$D/real_indoor" --output "$WORK/$name" > "$WORK/$name.train.out" 2>&1
+  export_and_score_indoor "$name"
 }
 
 # export_and_score_indoor NAME: $WORK/NAME/last.pt to $WORK/NAME.onnx (parity-gated), scored on
@@ -293,17 +301,11 @@ export_and_score_indoor() {
 # the corridors twice, the glass set three times and the streets twice over (16 % of the images).
 indoor_balanced() {
   real_sets
-  local cv=()
-  for _ in 1 2; do cv+=(--data "$CAMVID;split=train;$CV_GROUND;horizon=0.45" --data "$CAMVID;split=val;$CV_GROUND;horizon=0.45"); done
-  nice -n 10 scripts/train_segmentation --init-from "$WORK/indoor_real/last.pt" --height "$H" --width "$W" \
-    --decoder-channels "$DECODER" --batch-size 8 --lr "${BALANCED_LR:-3e-4}" --warmup-steps 20 --dice-weight 1.0 \
-    --dice-per-image --seed 6 --threads "${REAL_THREADS:-2}" --steps "${BALANCED_STEPS:-500}" --camera-p 0.5 \
-    --viewpoint-p 0.5 --ckpt-every 50 --no-progress --resume auto --time-limit "$TIME_LIMIT" \
-    --data "$D/indoor_train;split=train" --data "$D/indoor_train;split=train" \
-    --data "$D/indoor_glass_train;split=train" --data "$D/indoor_glass_train;split=train" \
-    --data "$D/indoor_glass_train;split=train" --data "$D/indoor_furniture_train;split=train" "${cv[@]}" \
-    --val-data "$D/real_indoor" --output "$WORK/indoor_balanced" > "$WORK/indoor_balanced.train.out" 2>&1
-  export_and_score_indoor indoor_balanced
+  local data=(--data "$D/indoor_train;split=train" --data "$D/indoor_train;split=train"
+              --data "$D/indoor_glass_train;split=train" --data "$D/indoor_glass_train;split=train"
+              --data "$D/indoor_glass_train;split=train" --data "$D/indoor_furniture_train;split=train")
+  for _ in 1 2; do data+=(--data "$CAMVID;split=train;$CV_GROUND;horizon=0.45" --data "$CAMVID;split=val;$CV_GROUND;horizon=0.45"); done
+  finetune_indoor indoor_balanced "$WORK/indoor_real/last.pt" "${BALANCED_LR:-3e-4}" 20 6 "${BALANCED_STEPS:-500}" "${data[@]}"
 }
 
 # Does dressing the simulator in real photographs move the outdoor model on real streets? The
