@@ -92,6 +92,10 @@ def test_least_pedestrian_gap_counts_only_while_the_trial_runs():
     running = dict(world="outdoor_grass", track=track, start=3.2, duration=5.0)
     assert least_pedestrian_gap(running) == pytest.approx(1.0 - 0.254 - 0.25, abs=1e-3)
     assert least_pedestrian_gap(dict(world="outdoor_grass", track=track)) < 0.0
+    assert least_pedestrian_gap(dict(world="outdoor_grass", track=track, duration=5.0)) < 0.0
+    # A start without a duration (a trial cut short before its result) counts to the track's end.
+    assert least_pedestrian_gap(dict(world="outdoor_grass", track=track, start=3.2)) == pytest.approx(
+        0.3 - 0.215 - 0.25, abs=1e-3)
 
 
 def test_reversing_time_counts_only_driving_against_the_heading():

@@ -20,10 +20,13 @@ def least_pedestrian_gap(trial):
     from footpath_nav.sim.groundtruth import footprint_gap
     from footpath_nav.sim.world import load_world
     radii = [p["radius"] for p in load_world(trial["world"])["pedestrians"]]
-    start = trial.get("start")
-    end = start + trial["duration"] if start is not None and trial.get("duration") is not None else None
+    start, end = trial.get("start"), float("inf")
+    if start is None:
+        start = float("-inf")  # older trials: the whole track
+    elif trial.get("duration") is not None:
+        end = start + trial["duration"]
     gaps = [footprint_gap(row[1], row[2], row[3], p[0], p[1]) - r
-            for row in trial.get("track", []) if start is None or start <= row[0] <= end
+            for row in trial.get("track", []) if start <= row[0] <= end
             for p, r in zip(row[5] or [], radii)]
     return round(min(gaps), 3) if gaps else None
 
