@@ -2,7 +2,7 @@
 # Reproduces the shipped models/footpath_{outdoor,indoor}.onnx and every number of models/README.md:
 # the synthetic data sets, training, export (with its parity gate) and evaluation.
 #
-#   bash scripts/train_shipped_models.sh [datasets|real|recipes|indoor_levers|indoor_real|indoor_balanced|photo_lever|train|finetune|stage3|export|evaluate|sizes|all] [outdoor|indoor|both]
+#   bash scripts/train_shipped_models.sh [datasets|real|recipes|indoor_levers|indoor_real|indoor_balanced|indoor_glass_weighted|photo_lever|train|finetune|stage3|export|evaluate|sizes|all] [outdoor|indoor|both]
 #
 # Work goes to $WORK (default output/shipped_models); models/ is written only by `export`.
 # Training is CPU-bound and long on 2 cores (about an hour per model): it runs at nice 10 with one
@@ -176,18 +176,28 @@ train_stage3() {
     --time-limit "$TIME_LIMIT" --ckpt-every 50 --no-progress --resume auto > "$WORK/${kind}_ft3.train.out" 2>&1
 }
 
+# Stage 2 of the indoor model as ONNX, where the later indoor runs start: exported from its run
+# here, or without that run the file as committed in 4c24c6e (the indoor model shipped before).
+indoor_stage2_onnx() {
+  local s2=$WORK/indoor_ft.onnx
+  if [ ! -f "$s2" ]; then
+    if [ -f "$WORK/indoor_ft/last.pt" ]; then
+      scripts/export_onnx "$WORK/indoor_ft/last.pt" --output "$s2" --parity-data "$CAMVID;split=val;$CV" \
+        --parity-images 16 >&2
+    else
+      git show 4c24c6e:models/footpath_indoor.onnx > "$s2.tmp" && mv "$s2.tmp" "$s2"
+    fi
+  fi
+  echo "$s2"
+}
+
 # Stage 3 of the indoor model: stage 2 lost the table and chair legs of indoor_corners (96.7 %)
 # and indoor_glass's leaf at close range; random corridors had no furniture at all. Fine-tuned
-# from stage 2's export (models/footpath_indoor.onnx holds the same weights) with
-# indoor_furniture_train added. NOT SHIPPED (models/README.md, "Not shipped"): this stage is
+# from stage 2's export with indoor_furniture_train added. NOT SHIPPED (models/README.md, "Not shipped"): this stage is
 # exported to $WORK/indoor_ft3.onnx and evaluated there, never written to models/.
 indoor_stage3() {
-  local s2=$WORK/indoor_ft.onnx
-  if [ ! -f "$s2" ] && [ -f "$WORK/indoor_ft/last.pt" ]; then
-    scripts/export_onnx "$WORK/indoor_ft/last.pt" --output "$s2" --parity-data "$CAMVID;split=val;$CV" --parity-images 16
-  fi
-  # Without stage 2's run here: the shipped indoor model, which is stage 2 while stage 3 is not shipped.
-  [ -f "$s2" ] || s2=models/footpath_indoor.onnx
+  local s2
+  s2=$(indoor_stage2_onnx)
   train_stage3 indoor "$s2" \
     --data "$D/indoor_train;split=train" --data "$D/indoor_glass_train;split=train" \
     --data "$D/indoor_furniture_train;split=train" \
@@ -207,7 +217,7 @@ indoor_stage3() {
 shipped_checkpoint() {
   case $1 in
     outdoor) echo "$WORK/outdoor_ft3/last.pt";;
-    indoor) echo "$WORK/indoor_ft/last.pt";;
+    indoor) echo "$WORK/indoor_glass_weighted/last.pt";;
   esac
 }
 
@@ -227,7 +237,7 @@ test_specs() {
 # trained on) and the synthetic test sets.
 CV_GROUND='labels=3:1,4:1,11:ignore,*:0'
 indoor_levers() {
-  local common=(--init-from models/footpath_indoor.onnx --height "$H" --width "$W" --decoder-channels "$DECODER"
+  local common=(--init-from "$(indoor_stage2_onnx)" --height "$H" --width "$W" --decoder-channels "$DECODER"
                 --batch-size 8 --lr 1e-3 --warmup-steps 20 --dice-weight 1.0 --dice-per-image --seed 3 --threads 1
                 --steps "${LEVER_STEPS:-250}" --camera-p 0.5 --viewpoint-p 0.5 --ckpt-every 50
                 --no-progress --resume auto --data "$D/indoor_train;split=train" --data "$D/indoor_glass_train;split=train")
@@ -267,7 +277,9 @@ indoor_real() {
   local data=(--data "$D/indoor_train;split=train" --data "$D/indoor_glass_train;split=train"
               --data "$D/indoor_furniture_train;split=train")
   for _ in 1 2 3; do data+=(--data "$CAMVID;split=train;$CV_GROUND;horizon=0.45" --data "$CAMVID;split=val;$CV_GROUND;horizon=0.45"); done
-  finetune_indoor indoor_real models/footpath_indoor.onnx "${REAL_LR:-1e-3}" 50 4 "${REAL_STEPS:-1200}" "${data[@]}"
+  local s2
+  s2=$(indoor_stage2_onnx)
+  finetune_indoor indoor_real "$s2" "${REAL_LR:-1e-3}" 50 4 "${REAL_STEPS:-1200}" "${data[@]}"
 }
 
 # finetune_indoor NAME INIT LR WARMUP SEED STEPS --data ...: the indoor real-ground fine-tune
@@ -306,6 +318,18 @@ indoor_balanced() {
               --data "$D/indoor_glass_train;split=train" --data "$D/indoor_furniture_train;split=train")
   for _ in 1 2; do data+=(--data "$CAMVID;split=train;$CV_GROUND;horizon=0.45" --data "$CAMVID;split=val;$CV_GROUND;horizon=0.45"); done
   finetune_indoor indoor_balanced "$WORK/indoor_real/last.pt" "${BALANCED_LR:-3e-4}" 20 6 "${BALANCED_STEPS:-500}" "${data[@]}"
+}
+
+# indoor_balanced passed indoor_glass's door leaf nearer than 0.1 m in 3 of its 6 closed-loop trials
+# with walkers (models/README.md): it marks the leaf less from 2-2.5 m than the shipped model. Its
+# last checkpoint fine-tuned at a lower rate with the glass-leaf corridors four times over (34 %)
+# and the streets once (9 %).
+indoor_glass_weighted() {
+  real_sets
+  local data=(--data "$D/indoor_train;split=train" --data "$D/indoor_furniture_train;split=train")
+  for _ in 1 2 3 4; do data+=(--data "$D/indoor_glass_train;split=train"); done
+  data+=(--data "$CAMVID;split=train;$CV_GROUND;horizon=0.45" --data "$CAMVID;split=val;$CV_GROUND;horizon=0.45")
+  finetune_indoor indoor_glass_weighted "$WORK/indoor_balanced/last.pt" "${GLASS_LR:-2e-4}" 20 7 "${GLASS_STEPS:-300}" "${data[@]}"
 }
 
 # Does dressing the simulator in real photographs move the outdoor model on real streets? The
@@ -378,6 +402,12 @@ sizes() {
   done | tee "$WORK/sizes.txt"
 }
 
+# The shipped indoor model's last stages: stage 2's export -> indoor_real -> indoor_balanced ->
+# indoor_glass_weighted (shipped_checkpoint).
+indoor_last_stages() {
+  [ "$WHICH" = outdoor ] || { indoor_real; indoor_balanced; indoor_glass_weighted; }
+}
+
 mkdir -p "$WORK"
 case $STAGE in
   datasets) datasets;;
@@ -392,7 +422,8 @@ case $STAGE in
   indoor_levers) indoor_levers;;
   indoor_real) indoor_real;;
   indoor_balanced) indoor_balanced;;
+  indoor_glass_weighted) indoor_glass_weighted;;
   photo_lever) photo_lever;;
-  all) datasets; train; finetune; stage3; export_models; evaluate;;
-  *) echo "usage: $0 [datasets|real|recipes|indoor_levers|indoor_real|indoor_balanced|photo_lever|train|finetune|stage3|export|evaluate|sizes|all] [outdoor|indoor|both]" >&2; exit 2;;
+  all) datasets; train; finetune; stage3; indoor_last_stages; export_models; evaluate;;
+  *) echo "usage: $0 [datasets|real|recipes|indoor_levers|indoor_real|indoor_balanced|indoor_glass_weighted|photo_lever|train|finetune|stage3|export|evaluate|sizes|all] [outdoor|indoor|both]" >&2; exit 2;;
 esac
