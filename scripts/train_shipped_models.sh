@@ -193,8 +193,8 @@ indoor_stage2_onnx() {
 
 # Stage 3 of the indoor model: stage 2 lost the table and chair legs of indoor_corners (96.7 %)
 # and indoor_glass's leaf at close range; random corridors had no furniture at all. Fine-tuned
-# from stage 2's export with indoor_furniture_train added. NOT SHIPPED (models/README.md, "Not shipped"): this stage is
-# exported to $WORK/indoor_ft3.onnx and evaluated there, never written to models/.
+# from stage 2's export with indoor_furniture_train added. NOT SHIPPED (models/README.md, "Not
+# shipped"): it is exported to $WORK/indoor_ft3.onnx and evaluated there, never written to models/.
 indoor_stage3() {
   local s2
   s2=$(indoor_stage2_onnx)
@@ -320,10 +320,10 @@ indoor_balanced() {
   finetune_indoor indoor_balanced "$WORK/indoor_real/last.pt" "${BALANCED_LR:-3e-4}" 20 6 "${BALANCED_STEPS:-500}" "${data[@]}"
 }
 
-# indoor_balanced passed indoor_glass's door leaf nearer than 0.1 m in 3 of its 6 closed-loop trials
-# with walkers (models/README.md): it marks the leaf less from 2-2.5 m than the shipped model. Its
-# last checkpoint fine-tuned at a lower rate with the glass-leaf corridors four times over (34 %)
-# and the streets once (9 %).
+# The shipped indoor model's last stage: indoor_balanced passed indoor_glass's door leaf nearer
+# than 0.1 m in 3 of its 6 closed-loop trials with walkers (models/README.md), marking the leaf
+# less from 2-2.5 m than stage 2. Its last checkpoint fine-tuned at a lower rate with the
+# glass-leaf corridors four times over (34 %) and the streets once (9 %).
 indoor_glass_weighted() {
   real_sets
   local data=(--data "$D/indoor_train;split=train" --data "$D/indoor_furniture_train;split=train")
