@@ -236,16 +236,19 @@ test_specs() {
 # real photographs of what is ground and what stands on it. Scored on the real corridors (never
 # trained on) and the synthetic test sets.
 CV_GROUND='labels=3:1,4:1,11:ignore,*:0'
+# All of CamVid (train + val) with its ground as floor, seen from a low camera: the indoor stages' streets.
+CV_FLOOR=(--data "$CAMVID;split=train;$CV_GROUND;horizon=0.45" --data "$CAMVID;split=val;$CV_GROUND;horizon=0.45")
 indoor_levers() {
-  local common=(--init-from "$(indoor_stage2_onnx)" --height "$H" --width "$W" --decoder-channels "$DECODER"
+  local s2
+  s2=$(indoor_stage2_onnx)
+  local common=(--init-from "$s2" --height "$H" --width "$W" --decoder-channels "$DECODER"
                 --batch-size 8 --lr 1e-3 --warmup-steps 20 --dice-weight 1.0 --dice-per-image --seed 3 --threads 1
                 --steps "${LEVER_STEPS:-250}" --camera-p 0.5 --viewpoint-p 0.5 --ckpt-every 50
                 --no-progress --resume auto --data "$D/indoor_train;split=train" --data "$D/indoor_glass_train;split=train")
   nice -n 10 scripts/train_segmentation "${common[@]}" --output "$WORK/lever_indoor_synthetic" \
     > "$WORK/lever_indoor_synthetic.train.out" 2>&1 &
   local a=$!
-  nice -n 10 scripts/train_segmentation "${common[@]}" --output "$WORK/lever_indoor_streets" \
-    --data "$CAMVID;split=train;$CV_GROUND;horizon=0.45" --data "$CAMVID;split=val;$CV_GROUND;horizon=0.45" \
+  nice -n 10 scripts/train_segmentation "${common[@]}" --output "$WORK/lever_indoor_streets" "${CV_FLOOR[@]}" \
     > "$WORK/lever_indoor_streets.train.out" 2>&1 &
   local b=$!
   wait $a; wait $b
@@ -276,7 +279,7 @@ indoor_real() {
   real_sets
   local data=(--data "$D/indoor_train;split=train" --data "$D/indoor_glass_train;split=train"
               --data "$D/indoor_furniture_train;split=train")
-  for _ in 1 2 3; do data+=(--data "$CAMVID;split=train;$CV_GROUND;horizon=0.45" --data "$CAMVID;split=val;$CV_GROUND;horizon=0.45"); done
+  for _ in 1 2 3; do data+=("${CV_FLOOR[@]}"); done
   local s2
   s2=$(indoor_stage2_onnx)
   finetune_indoor indoor_real "$s2" "${REAL_LR:-1e-3}" 50 4 "${REAL_STEPS:-1200}" "${data[@]}"
@@ -316,7 +319,7 @@ indoor_balanced() {
   local data=(--data "$D/indoor_train;split=train" --data "$D/indoor_train;split=train"
               --data "$D/indoor_glass_train;split=train" --data "$D/indoor_glass_train;split=train"
               --data "$D/indoor_glass_train;split=train" --data "$D/indoor_furniture_train;split=train")
-  for _ in 1 2; do data+=(--data "$CAMVID;split=train;$CV_GROUND;horizon=0.45" --data "$CAMVID;split=val;$CV_GROUND;horizon=0.45"); done
+  for _ in 1 2; do data+=("${CV_FLOOR[@]}"); done
   finetune_indoor indoor_balanced "$WORK/indoor_real/last.pt" "${BALANCED_LR:-3e-4}" 20 6 "${BALANCED_STEPS:-500}" "${data[@]}"
 }
 
@@ -328,7 +331,7 @@ indoor_glass_weighted() {
   real_sets
   local data=(--data "$D/indoor_train;split=train" --data "$D/indoor_furniture_train;split=train")
   for _ in 1 2 3 4; do data+=(--data "$D/indoor_glass_train;split=train"); done
-  data+=(--data "$CAMVID;split=train;$CV_GROUND;horizon=0.45" --data "$CAMVID;split=val;$CV_GROUND;horizon=0.45")
+  data+=("${CV_FLOOR[@]}")
   finetune_indoor indoor_glass_weighted "$WORK/indoor_balanced/last.pt" "${GLASS_LR:-2e-4}" 20 7 "${GLASS_STEPS:-300}" "${data[@]}"
 }
 
