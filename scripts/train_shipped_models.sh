@@ -2,7 +2,7 @@
 # Reproduces the shipped models/footpath_{outdoor,indoor}.onnx and every number of models/README.md:
 # the synthetic data sets, training, export (with its parity gate) and evaluation.
 #
-#   bash scripts/train_shipped_models.sh [datasets|real|recipes|indoor_levers|indoor_real|indoor_balanced|indoor_glass_weighted|photo_lever|train|finetune|stage3|export|evaluate|sizes|all] [outdoor|indoor|both]
+#   bash scripts/train_shipped_models.sh [datasets|real|recipes|indoor_levers|indoor_real|indoor_balanced|indoor_glass_weighted|photo_lever|viewpoint_lever|train|finetune|stage3|export|evaluate|sizes|all] [outdoor|indoor|both]
 #
 # Work goes to $WORK (default output/shipped_models); models/ is written only by `export`.
 # Training is CPU-bound and long on 2 cores (about an hour per model): it runs at nice 10 with one
@@ -362,6 +362,30 @@ photo_lever() {
     lever_outdoor_plain lever_outdoor_photo
 }
 
+# Does the low-camera warp help the outdoor model on real frames, and does it matter where the
+# warp puts the camera? photo_lever's plain run (the shipped outdoor model, outdoor_train + CamVid
+# without the held-out sequence, 200 steps in its recorded run) again with CamVid's frames warped
+# to a low camera half of the time: a random sideways step, or a step onto the pavement
+# (--viewpoint-aim-p 1). Scored on the held-out sequence, the real corridors (real
+# ground seen by a low camera) and the synthetic test sets.
+viewpoint_lever() {
+  outdoor_sets; real_sets
+  local common=(--init-from models/footpath_outdoor.onnx --height "$H" --width "$W" --decoder-channels "$DECODER"
+                --batch-size 8 --lr 5e-4 --warmup-steps 20 --dice-weight 1.0 --seed 5 --threads 1
+                --steps "${VIEW_STEPS:-200}" --ckpt-every 50 --no-progress --resume auto --time-limit "$TIME_LIMIT"
+                --val-data "$CV_HELDOUT" --data "$D/outdoor_train;split=train" --viewpoint-p 0.5)
+  for s in "${CV_TRAIN[@]}"; do common+=(--data "$s;horizon=0.45"); done
+  nice -n 10 scripts/train_segmentation "${common[@]}" \
+    --output "$WORK/lever_outdoor_view" > "$WORK/lever_outdoor_view.train.out" 2>&1 &
+  local a=$!
+  nice -n 10 scripts/train_segmentation "${common[@]}" --viewpoint-aim-p 1 \
+    --output "$WORK/lever_outdoor_aimed" > "$WORK/lever_outdoor_aimed.train.out" 2>&1 &
+  local b=$!
+  wait $a; wait $b
+  score_levers viewpoint_lever "$CV_HELDOUT" "$CV_HELDOUT $D/real_indoor $D/outdoor_test $D/outdoor_scenarios_test" \
+    lever_outdoor_view lever_outdoor_aimed
+}
+
 # A short name for a spec's result files: the folder, and for CamVid its part.
 spec_name() {
   case $1 in
@@ -427,6 +451,7 @@ case $STAGE in
   indoor_balanced) indoor_balanced;;
   indoor_glass_weighted) indoor_glass_weighted;;
   photo_lever) photo_lever;;
+  viewpoint_lever) viewpoint_lever;;
   all) datasets; train; finetune; stage3; indoor_last_stages; export_models; evaluate;;
-  *) echo "usage: $0 [datasets|real|recipes|indoor_levers|indoor_real|indoor_balanced|indoor_glass_weighted|photo_lever|train|finetune|stage3|export|evaluate|sizes|all] [outdoor|indoor|both]" >&2; exit 2;;
+  *) echo "usage: $0 [datasets|real|recipes|indoor_levers|indoor_real|indoor_balanced|indoor_glass_weighted|photo_lever|viewpoint_lever|train|finetune|stage3|export|evaluate|sizes|all] [outdoor|indoor|both]" >&2; exit 2;;
 esac

@@ -171,6 +171,40 @@ def test_viewpoint_warp_looks_down_from_a_low_camera():
     assert not np.array_equal(aug(img, target, D.sample_rng(0, 0, 0), horizon=0.45)[0], img)
 
 
+def test_aimed_viewpoint_puts_the_camera_on_the_pavement():
+    # pavement at both sides of a road: a random sideways step leaves the road under the camera;
+    # the aimed step brings pavement into the lower half's middle, as a robot on it sees it (the
+    # nearest rows have no source in a dashboard frame: IGNORE)
+    img, target, vh = street()
+
+    def centre_bottom(wt):
+        h, w = wt.shape
+        mid = wt[h // 2:, int(0.4 * w):int(0.6 * w)]
+        return mid[mid != IGNORE]
+    aimed, random_step = [], []
+    for i in range(30):
+        wi, wt = D.viewpoint(img, target, np.random.default_rng(i), 0.45, aim=True)
+        assert set(np.unique(wt)) <= {0, 1, IGNORE}
+        fp = wt == 1
+        assert fp.any() and (np.abs(wi[fp].astype(int) - (200, 170, 140)).sum(1) < 60).mean() > 0.9
+        aimed.append((centre_bottom(wt) == 1).mean())
+        random_step.append((centre_bottom(D.viewpoint(img, target, np.random.default_rng(i), 0.45)[1]) == 1).mean())
+    assert np.median(aimed) > 0.5 and np.median(random_step) < 0.1
+    # no footpath below the horizon: the random step
+    road = np.zeros_like(target)
+    a = D.viewpoint(img, road, np.random.default_rng(3), 0.45, aim=True)
+    b = D.viewpoint(img, road, np.random.default_rng(3), 0.45)
+    assert np.array_equal(a[0], b[0])
+    # the Augmenter aims only when asked, and then draws the same as without for unaimed recipes
+    plain = D.Augmenter(flip_p=0.0, photometric_p=0.0, shadow_p=0.0, crop_min_scale=1.0, viewpoint_p=1.0)
+    assert plain.viewpoint_aim_p == 0.0
+    aim = D.Augmenter(flip_p=0.0, photometric_p=0.0, shadow_p=0.0, crop_min_scale=1.0, viewpoint_p=1.0,
+                      viewpoint_aim_p=1.0)
+    pt = plain(img, target, D.sample_rng(0, 0, 1), horizon=0.45)[1]
+    at = aim(img, target, D.sample_rng(0, 0, 1), horizon=0.45)[1]
+    assert (centre_bottom(at) == 1).mean() > (centre_bottom(pt) == 1).mean()
+
+
 def test_camera_effects_keep_the_frame():
     img, target, _ = street()
     outs = [D.camera_effects(img, np.random.default_rng(i)) for i in range(20)]

@@ -320,13 +320,16 @@ def shadow(rgb, rng, min_factor=0.35, max_factor=0.75):
     return np.clip(rgb.astype(np.float32) * gain + 0.5, 0, 255).astype(np.uint8)
 
 
-def viewpoint(rgb, target, rng, horizon, max_shear=0.6, max_above=0.12):
+def viewpoint(rgb, target, rng, horizon, max_shear=0.6, max_above=0.12, aim=False, max_aim_shear=2.0):
     """A frame filmed from higher up and farther back (a car's dashboard) seen as from a low camera
     pitched down on the footpath itself. For the ground plane, moving the camera sideways by s is a
     shear about the horizon row (x += s/height * rows below it) and lowering and pitching it
     down brings the horizon up and the near ground closer: a crop from just above the horizon to
     the bottom, scaled up. One affine warp; pixels with no source become IGNORE in the target.
-    horizon: the horizon's row as a fraction of the height."""
+    horizon: the horizon's row as a fraction of the height. aim: move the camera onto the footpath
+    (a pavement strip beside the road then runs from the bottom of the view to the horizon, as seen
+    by a robot on it) instead of a random sideways step; frames without footpath below the horizon
+    get the random step."""
     h, w = target.shape
     vh = horizon * h
     k = rng.uniform(-max_shear, max_shear)
@@ -334,6 +337,16 @@ def viewpoint(rgb, target, rng, horizon, max_shear=0.6, max_above=0.12):
     ch = h - top
     cw = min(float(w), ch * (w / float(h)) * rng.uniform(0.8, 1.25))
     x0 = rng.uniform(0.0, w - cw)
+    if aim:
+        # a footpath pixel well below the horizon (rows near it would need an extreme shear)
+        ys, xs = np.nonzero(target[int(vh + 0.15 * h):] == 1)
+        if len(ys):
+            i = int(rng.integers(len(ys)))
+            r, c = ys[i] + int(vh + 0.15 * h), xs[i]
+            # the shear that brings column c of row r under the vanishing point (the image's centre
+            # column), the crop centred there give or take a sixth of its width
+            k = float(np.clip((w / 2.0 - c) / (r - vh), -max_aim_shear, max_aim_shear))
+            x0 = w / 2.0 - cw / 2.0 + rng.uniform(-1.0, 1.0) * cw / 6.0
     sx, sy = w / cw, h / ch
     m = np.array([[sx, sx * k, -sx * (k * vh + x0)], [0.0, sy, -sy * top]], np.float32)
     rgb = cv2.warpAffine(np.ascontiguousarray(rgb), m, (w, h), flags=cv2.INTER_LINEAR,
@@ -372,18 +385,21 @@ def camera_effects(rgb, rng):
 
 
 class Augmenter:
-    """viewpoint_p and camera_p are 0 by default, so that the earlier recipes draw the same numbers."""
+    """viewpoint_p, camera_p and viewpoint_aim_p are 0 by default, so that the earlier recipes draw
+    the same numbers."""
 
     def __init__(self, flip_p=0.5, photometric_p=0.8, shadow_p=0.4, crop_min_scale=0.75, strength=1.0,
-                 viewpoint_p=0.0, camera_p=0.0):
+                 viewpoint_p=0.0, camera_p=0.0, viewpoint_aim_p=0.0):
         self.flip_p, self.photometric_p, self.shadow_p = flip_p, photometric_p, shadow_p
         self.crop_min_scale, self.strength = crop_min_scale, strength
-        self.viewpoint_p, self.camera_p = viewpoint_p, camera_p
+        self.viewpoint_p, self.camera_p, self.viewpoint_aim_p = viewpoint_p, camera_p, viewpoint_aim_p
 
     def __call__(self, rgb, target, rng, horizon=None):
         warped = False
         if horizon is not None and self.viewpoint_p > 0 and rng.random() < self.viewpoint_p:
-            rgb, target = viewpoint(rgb, target, rng, horizon)
+            # the aim is drawn only when asked for, so that earlier recipes draw the same numbers
+            aim = self.viewpoint_aim_p > 0 and rng.random() < self.viewpoint_aim_p
+            rgb, target = viewpoint(rgb, target, rng, horizon, aim=aim)
             warped = True
         if not warped and rng.random() < 0.5:
             rgb, target = random_crop(rgb, target, rng, self.crop_min_scale)

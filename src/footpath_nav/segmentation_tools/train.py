@@ -76,6 +76,9 @@ def parse_args(argv):
     ap.add_argument("--crop-min-scale", type=float, default=0.75)
     ap.add_argument("--viewpoint-p", type=float, default=0.0,
                     help="probability of the low-camera viewpoint warp for frames of a spec with horizon=")
+    ap.add_argument("--viewpoint-aim-p", type=float, default=0.0,
+                    help="share of the viewpoint warps that put the camera on the footpath (a pavement "
+                         "strip beside the road seen from on it) rather than a random sideways step")
     ap.add_argument("--camera-p", type=float, default=0.0,
                     help="probability of camera effects (motion blur, vignetting, exposure, colour cast, JPEG)")
     ap.add_argument("--dice-per-image", action="store_true",
@@ -305,7 +308,8 @@ def main(argv=None):
 
     augment = None if args.no_augment else D.Augmenter(args.flip_p, args.photometric_p, args.shadow_p,
                                                        args.crop_min_scale, viewpoint_p=args.viewpoint_p,
-                                                       camera_p=args.camera_p)
+                                                       camera_p=args.camera_p,
+                                                       viewpoint_aim_p=args.viewpoint_aim_p)
 
     def checkpoint(path, epoch):
         atomic_save({"model": model.state_dict(), "optimizer": opt.state_dict(),
