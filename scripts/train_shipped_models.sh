@@ -2,7 +2,7 @@
 # Reproduces the shipped models/footpath_{outdoor,indoor}.onnx and every number of models/README.md:
 # the synthetic data sets, training, export (with its parity gate) and evaluation.
 #
-#   bash scripts/train_shipped_models.sh [datasets|real|recipes|indoor_levers|indoor_real|indoor_balanced|indoor_glass_weighted|photo_lever|viewpoint_lever|train|finetune|stage3|export|evaluate|sizes|all] [outdoor|indoor|both]
+#   bash scripts/train_shipped_models.sh [datasets|real|recipes|indoor_levers|indoor_real|indoor_balanced|indoor_glass_weighted|indoor_side_walls|photo_lever|viewpoint_lever|train|finetune|stage3|export|evaluate|sizes|all] [outdoor|indoor|both]
 #
 # Work goes to $WORK (default output/shipped_models); models/ is written only by `export`.
 # Training is CPU-bound and long on 2 cores (about an hour per model): it runs at nice 10 with one
@@ -335,6 +335,22 @@ indoor_glass_weighted() {
   finetune_indoor indoor_glass_weighted "$WORK/indoor_balanced/last.pt" "${GLASS_LR:-2e-4}" 20 7 "${GLASS_STEPS:-300}" "${data[@]}"
 }
 
+# Stage 5 labels more of the generated worlds' glass side walls footpath than stage 2 and touches
+# two of them in the closed loop (models/README.md): its last checkpoint fine-tuned 200 steps at
+# half its rate with the corridors (a fifth of their worlds have glass side walls) four times
+# over, the glass leaves twice, the furniture rooms and the streets once. Measured, not shipped.
+indoor_side_walls() {
+  real_sets
+  local data=()
+  for _ in 1 2 3 4; do data+=(--data "$D/indoor_train;split=train"); done
+  data+=(--data "$D/indoor_glass_train;split=train" --data "$D/indoor_glass_train;split=train"
+         --data "$D/indoor_furniture_train;split=train" "${CV_FLOOR[@]}")
+  finetune_indoor indoor_side_walls "$WORK/indoor_glass_weighted/last.pt" "${SIDE_LR:-1e-4}" 20 8 "${SIDE_STEPS:-200}" "${data[@]}"
+  for w in indoor_glass random_indoor_905 random_indoor_908 random_indoor_911 random_indoor_913 random_indoor_900; do
+    $PY scripts/check_glass_leaf --world "$w" --along-route 0.5 --model "$WORK/indoor_side_walls.onnx" | tail -n 1
+  done | tee "$WORK/indoor_side_walls_panes.txt"
+}
+
 # Does dressing the simulator in real photographs move the outdoor model on real streets? The
 # shipped outdoor model fine-tuned side by side (one thread each, the same steps and seed) on
 # outdoor_train + CamVid without the held-out sequence, or on the same worlds dressed in tiles cut
@@ -450,8 +466,9 @@ case $STAGE in
   indoor_real) indoor_real;;
   indoor_balanced) indoor_balanced;;
   indoor_glass_weighted) indoor_glass_weighted;;
+  indoor_side_walls) indoor_side_walls;;
   photo_lever) photo_lever;;
   viewpoint_lever) viewpoint_lever;;
   all) datasets; train; finetune; stage3; indoor_last_stages; export_models; evaluate;;
-  *) echo "usage: $0 [datasets|real|recipes|indoor_levers|indoor_real|indoor_balanced|indoor_glass_weighted|photo_lever|viewpoint_lever|train|finetune|stage3|export|evaluate|sizes|all] [outdoor|indoor|both]" >&2; exit 2;;
+  *) echo "usage: $0 [datasets|real|recipes|indoor_levers|indoor_real|indoor_balanced|indoor_glass_weighted|indoor_side_walls|photo_lever|viewpoint_lever|train|finetune|stage3|export|evaluate|sizes|all] [outdoor|indoor|both]" >&2; exit 2;;
 esac
