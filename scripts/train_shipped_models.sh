@@ -351,6 +351,15 @@ indoor_side_walls() {
   done | tee "$WORK/indoor_side_walls_panes.txt"
 }
 
+# outdoor_lever_args STEPS: into the caller's `common`, the training options the outdoor levers
+# share (the shipped outdoor model fine-tuned, one thread, seed 5, the held-out sequence as val).
+outdoor_lever_args() {
+  common=(--init-from models/footpath_outdoor.onnx --height "$H" --width "$W" --decoder-channels "$DECODER"
+          --batch-size 8 --lr 5e-4 --warmup-steps 20 --dice-weight 1.0 --seed 5 --threads 1
+          --steps "$1" --ckpt-every 50 --no-progress --resume auto --time-limit "$TIME_LIMIT"
+          --val-data "$CV_HELDOUT")
+}
+
 # Does dressing the simulator in real photographs move the outdoor model on real streets? The
 # shipped outdoor model fine-tuned side by side (one thread each, the same steps and seed) on
 # outdoor_train + CamVid without the held-out sequence, or on the same worlds dressed in tiles cut
@@ -362,10 +371,8 @@ photo_lever() {
       --data "$CAMVID;split=val" --out "$tiles"
   outdoor_sets
   mk outdoor_photo_train --kind outdoor --count 800 --seed 1 --val-fraction 0.1 --photo-textures "$tiles" --photo-p 0.7
-  local common=(--init-from models/footpath_outdoor.onnx --height "$H" --width "$W" --decoder-channels "$DECODER"
-                --batch-size 8 --lr 5e-4 --warmup-steps 20 --dice-weight 1.0 --seed 5 --threads 1
-                --steps "${PHOTO_STEPS:-400}" --ckpt-every 50 --no-progress --resume auto --time-limit "$TIME_LIMIT"
-                --val-data "$CV_HELDOUT")
+  local common
+  outdoor_lever_args "${PHOTO_STEPS:-400}"
   for s in "${CV_TRAIN[@]}"; do common+=(--data "$s"); done
   nice -n 10 scripts/train_segmentation "${common[@]}" --data "$D/outdoor_train;split=train" \
     --output "$WORK/lever_outdoor_plain" > "$WORK/lever_outdoor_plain.train.out" 2>&1 &
@@ -386,10 +393,9 @@ photo_lever() {
 # ground seen by a low camera) and the synthetic test sets.
 viewpoint_lever() {
   outdoor_sets; real_sets
-  local common=(--init-from models/footpath_outdoor.onnx --height "$H" --width "$W" --decoder-channels "$DECODER"
-                --batch-size 8 --lr 5e-4 --warmup-steps 20 --dice-weight 1.0 --seed 5 --threads 1
-                --steps "${VIEW_STEPS:-200}" --ckpt-every 50 --no-progress --resume auto --time-limit "$TIME_LIMIT"
-                --val-data "$CV_HELDOUT" --data "$D/outdoor_train;split=train" --viewpoint-p 0.5)
+  local common
+  outdoor_lever_args "${VIEW_STEPS:-200}"
+  common+=(--data "$D/outdoor_train;split=train" --viewpoint-p 0.5)
   for s in "${CV_TRAIN[@]}"; do common+=(--data "$s;horizon=0.45"); done
   nice -n 10 scripts/train_segmentation "${common[@]}" \
     --output "$WORK/lever_outdoor_view" > "$WORK/lever_outdoor_view.train.out" 2>&1 &

@@ -339,10 +339,11 @@ def viewpoint(rgb, target, rng, horizon, max_shear=0.6, max_above=0.12, aim=Fals
     x0 = rng.uniform(0.0, w - cw)
     if aim:
         # a footpath pixel well below the horizon (rows near it would need an extreme shear)
-        ys, xs = np.nonzero(target[int(vh + 0.15 * h):] == 1)
+        first = int(vh + 0.15 * h)
+        ys, xs = np.nonzero(target[first:] == 1)
         if len(ys):
             i = int(rng.integers(len(ys)))
-            r, c = ys[i] + int(vh + 0.15 * h), xs[i]
+            r, c = ys[i] + first, xs[i]
             # the shear that brings column c of row r under the vanishing point (the image's centre
             # column), the crop centred there give or take a sixth of its width
             k = float(np.clip((w / 2.0 - c) / (r - vh), -max_aim_shear, max_aim_shear))
