@@ -9,9 +9,8 @@ void ConfigErrorReminder::report(ros::NodeHandle& nh, const std::string& logger,
   logger_ = logger;
   text_ = text;
   ROS_FATAL_NAMED(logger_, "%s", text_.c_str());
-  timer_ = nh.createWallTimer(ros::WallDuration(period_s), [this](const ros::WallTimerEvent&) {
-    if (!ros::isShuttingDown()) ROS_ERROR_NAMED(logger_, "%s", text_.c_str());
-  });
+  timer_ = nh.createWallTimer(ros::WallDuration(period_s),
+                              [this](const ros::WallTimerEvent&) { ROS_ERROR_NAMED(logger_, "%s", text_.c_str()); });
 }
 
 }  // namespace footpath_nav

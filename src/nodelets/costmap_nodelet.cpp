@@ -374,7 +374,6 @@ class CostmapNodelet : public nodelet::Nodelet {
   }
 
   void update(const ros::TimerEvent&) {
-    if (ros::isShuttingDown()) return;  // roscpp is tearing down its rosout and topics: log nothing
     geometry_msgs::TransformStamped robot;
     try {
       robot = tf_->lookupTransform(global_frame_, robot_frame_, ros::Time(0), ros::Duration(0.0));

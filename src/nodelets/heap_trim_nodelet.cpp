@@ -53,7 +53,6 @@ class HeapTrimNodelet : public nodelet::Nodelet {
   }
 
   void trim(const ros::WallTimerEvent&) {
-    if (ros::isShuttingDown()) return;  // roscpp is tearing down its rosout and topics: log nothing
     const ros::WallTime t0 = ros::WallTime::now();
     const HeapTrimResult r = trimHeap();
     NODELET_DEBUG("HeapTrim: resident %.1f -> %.1f MB in %.1f ms", r.resident_before / 1048576.0,

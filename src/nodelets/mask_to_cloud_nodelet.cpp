@@ -280,7 +280,6 @@ class MaskToCloudNodelet : public nodelet::Nodelet {
   bool pairedLately() const { return (ros::WallTime::now() - last_pair_wall_).toSec() < unmatched_warning_time_; }
 
   void checkPairing(const ros::WallTimerEvent&) {
-    if (ros::isShuttingDown()) return;  // roscpp is tearing down its rosout and topics: log nothing
     publishStatus();
     if (!subscribed_ || (masks_ == 0 && clouds_ == 0)) return;
     if (pairedLately()) return;

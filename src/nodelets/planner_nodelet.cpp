@@ -314,7 +314,6 @@ class PlannerNodelet : public nodelet::Nodelet {
 
   // ---- the control cycle
   void control(const ros::TimerEvent&) {
-    if (ros::isShuttingDown()) return;  // roscpp is tearing down its rosout and topics: log nothing
     std::lock_guard<std::mutex> lock(mutex_);
     if (!supervisor_->active()) return;
     const ros::Time now = ros::Time::now();
