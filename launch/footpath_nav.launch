@@ -55,7 +55,7 @@
        own: without it glibc keeps tens of MB of freed cloud buffers mapped, rising and falling
        with fragmentation. -->
   <node if="$(eval arg('heap_trim_period') > 0)" pkg="nodelet" type="nodelet" name="heap_trim"
-        args="load footpath_nav/HeapTrim $(arg manager)">
+        args="load footpath_nav/HeapTrim $(arg manager) --no-bond">
     <param name="period" value="$(arg heap_trim_period)"/>
     <param name="mmap_threshold" value="$(arg heap_mmap_threshold)"/>
   </node>

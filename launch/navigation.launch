@@ -26,7 +26,7 @@
   <!-- The Velodyne as a 360 deg scan of its 0.1..1.0 m band in base_link (as a Jackal's
        pointcloud_to_laserscan would make it), for users whose costmaps take scans only. -->
   <node if="$(eval arg('velodyne_as_scan') and arg('mode') != 'ss_only')" pkg="nodelet" type="nodelet"
-        name="velodyne_to_scan" args="load footpath_nav/CloudToScan $(arg manager_name)" output="screen">
+        name="velodyne_to_scan" args="load footpath_nav/CloudToScan $(arg manager_name) --no-bond" output="screen">
     <remap from="cloud_in" to="$(arg velodyne_points)"/>
     <remap from="scan" to="/velodyne/scan"/>
     <param name="target_frame" value="base_link"/>
@@ -42,7 +42,7 @@
     <param name="use_inf" value="true"/>
   </node>
 
-  <node pkg="nodelet" type="nodelet" name="costmap" args="load footpath_nav/Costmap $(arg manager_name)"
+  <node pkg="nodelet" type="nodelet" name="costmap" args="load footpath_nav/Costmap $(arg manager_name) --no-bond"
         output="screen">
     <rosparam command="load" file="$(find footpath_nav)/config/costmap.yaml"/>
     <rosparam command="load" file="$(find footpath_nav)/config/footprint.yaml"/>
@@ -61,7 +61,7 @@
   <!-- After the node, not inside it: roslaunch sets a node's <param>s after its <rosparam>s. -->
   <rosparam if="$(eval arg('costmap_params') != '')" ns="costmap" command="load" file="$(arg costmap_params)"/>
 
-  <node pkg="nodelet" type="nodelet" name="planner" args="load footpath_nav/Planner $(arg manager_name)"
+  <node pkg="nodelet" type="nodelet" name="planner" args="load footpath_nav/Planner $(arg manager_name) --no-bond"
         output="screen">
     <rosparam command="load" file="$(find footpath_nav)/config/planner.yaml"/>
     <rosparam command="load" file="$(find footpath_nav)/config/footprint.yaml"/>

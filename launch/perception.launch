@@ -38,7 +38,7 @@
   <group ns="footpath">
     <node pkg="$(eval 'footpath_nav' if arg('standalone') else 'nodelet')" name="segmentation"
           type="$(eval 'segmentation_node' if arg('standalone') else 'nodelet')"
-          args="$(eval '' if arg('standalone') else 'load footpath_nav/Segmentation ' + arg('manager_name'))" output="screen">
+          args="$(eval '' if arg('standalone') else 'load footpath_nav/Segmentation ' + arg('manager_name') + ' --no-bond')" output="screen">
       <remap from="image" to="$(arg image)"/>
       <rosparam command="load" file="$(find footpath_nav)/config/segmentation.yaml"/>
       <param name="model" value="$(arg model)"/>
@@ -53,7 +53,7 @@
 
     <node pkg="$(eval 'footpath_nav' if arg('standalone') else 'nodelet')" name="mask_to_cloud"
           type="$(eval 'mask_to_cloud_node' if arg('standalone') else 'nodelet')"
-          args="$(eval '' if arg('standalone') else 'load footpath_nav/MaskToCloud ' + arg('manager_name'))" output="screen">
+          args="$(eval '' if arg('standalone') else 'load footpath_nav/MaskToCloud ' + arg('manager_name') + ' --no-bond')" output="screen">
       <remap from="points" to="$(arg points)"/>
       <remap from="camera_info" to="$(arg camera_info)"/>
       <param name="approximate_sync" value="$(arg approximate_sync)"/>
@@ -65,7 +65,7 @@
 
     <node pkg="$(eval 'footpath_nav' if arg('standalone') else 'nodelet')" name="cloud_to_scan"
           type="$(eval 'cloud_to_scan_node' if arg('standalone') else 'nodelet')"
-          args="$(eval '' if arg('standalone') else 'load footpath_nav/CloudToScan ' + arg('manager_name'))" output="screen">
+          args="$(eval '' if arg('standalone') else 'load footpath_nav/CloudToScan ' + arg('manager_name') + ' --no-bond')" output="screen">
       <remap from="cloud_in" to="obstacle_points"/>
       <rosparam command="load" file="$(find footpath_nav)/config/cloud_to_scan.yaml"/>
       <param name="target_frame" value="$(arg scan_frame)"/>

@@ -30,7 +30,7 @@ class MoveBaseConfig(unittest.TestCase):
     def test_move_base_node_and_perception(self):
         types = {(n.package, n.type) for n in self.config.nodes}
         self.assertIn(('move_base', 'move_base'), types)
-        self.assertIn('load footpath_nav/CloudToScan /perception_manager',
+        self.assertIn('load footpath_nav/CloudToScan /perception_manager --no-bond',
                       [n.args for n in self.config.nodes if n.type == 'nodelet'])
 
     def test_layers_and_recoveries(self):
@@ -87,6 +87,17 @@ class MoveBaseConfig(unittest.TestCase):
         for costmap in ('local_costmap', 'global_costmap'):
             self.assertEqual(self.p('/move_base/%s/footprint' % costmap), self.footprint['footprint'])
             self.assertEqual(self.p('/move_base/%s/footprint_padding' % costmap), self.footprint['footprint_padding'])
+
+    def test_shipped_nodelets_load_without_a_bond(self):
+        # A bonded nodelet is unloaded by its bond's callback while the manager's Loader is being
+        # destroyed at exit, and the manager aborts on a destroyed mutex (docs/design.md).
+        for name in ('footpath_nav.launch', 'navigation.launch', 'perception.launch', 'move_base.launch'):
+            config = roslaunch.config.load_config_default([os.path.join(SOURCE, 'launch', name)], None,
+                                                          verbose=False)
+            loads = [n.args.split() for n in config.nodes if n.type == 'nodelet' and n.args.startswith('load ')]
+            self.assertTrue(loads, name)
+            for args in loads:
+                self.assertIn('--no-bond', args, '%s: %s' % (name, ' '.join(args)))
 
     def test_velodyne_topic_arg(self):
         launch = os.path.join(SOURCE, 'launch', 'move_base.launch')
