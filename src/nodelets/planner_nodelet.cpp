@@ -356,8 +356,8 @@ class PlannerNodelet : public nodelet::Nodelet {
         if (in.command.body_only)
           NODELET_WARN_THROTTLE(5.0,
                                 "Planner: wedged inside footprint_padding (an obstacle within it where the robot "
-                                "stands); moving with %.0f %% of it until clear: %s",
-                                100.0 * in.command.padding_kept, planning::statusName(in.command.status));
+                                "stands); moving with the robot's body footprint until clear: %s",
+                                planning::statusName(in.command.status));
       }
     }
     const Decision d = supervisor_->step(in);

@@ -312,28 +312,10 @@ Command TrajectoryRollout::computePreferringPadding(const costmap::CostmapGrid& 
   Command command = compute(costs, padded, pose, current_velocity, global_path, walkers);
   // Only once the padding is already broken where the robot stands: ahead of a narrowing (a glass
   // door's leaf) the robot stops and recovers rather than creeps past nearer than the padding.
-  if (command.status != Command::Status::kNoValidTrajectory || trajectoryCost(costs, padded, {pose}) >= 0.0)
-    return command;
-  // Wedged: the widest part of the padding still clear where it stands first, narrower ones only
-  // when none of its samples drives, so that creeping out brings the body no nearer the obstacle
-  // than it must (with the body alone, a turn in place beside a footpath's edge swept the corners
-  // over it).
-  if (padded.size() == body.size()) {
-    for (double kept : {0.75, 0.5, 0.25}) {
-      costmap::Polygon between(body.size());
-      for (std::size_t i = 0; i < body.size(); ++i)
-        between[i] = {body[i].x + kept * (padded[i].x - body[i].x), body[i].y + kept * (padded[i].y - body[i].y)};
-      if (trajectoryCost(costs, between, {pose}) < 0.0) continue;
-      command = compute(costs, between, pose, current_velocity, global_path, walkers);
-      if (command.status == Command::Status::kNoValidTrajectory) continue;
-      command.body_only = true;
-      command.padding_kept = kept;
-      return command;
-    }
+  if (command.status == Command::Status::kNoValidTrajectory && trajectoryCost(costs, padded, {pose}) < 0.0) {
+    command = compute(costs, body, pose, current_velocity, global_path, walkers);
+    command.body_only = true;
   }
-  command = compute(costs, body, pose, current_velocity, global_path, walkers);
-  command.body_only = true;
-  command.padding_kept = 0.0;
   return command;
 }
 

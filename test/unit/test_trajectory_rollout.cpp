@@ -1142,38 +1142,6 @@ TEST(TrajectoryRollout, CrossesAPacersBeatWithTheShippedFootprint) {
   EXPECT_LT(run(false, &old_worst), 8) << "before, it could not (the test can fail)";
 }
 
-// random_outdoor_915: an evasion left the robot's side within the padding of the footpath's edge,
-// and with the body alone it drove on nearer still, its corners over the edge. Wedged, it keeps
-// the widest share of the padding that is clear where it stands: here 3/4 of it, 0.075 m.
-TEST(TrajectoryRollout, WedgedItKeepsWhatPaddingItHas) {
-  CostmapGrid g = freeWindow();
-  // The edge: lethal cells from y = 0.30 on (a footprint covers the cells whose centres lie in it
-  // or within half a cell of it).
-  addObstacle(g, [](double, double y) { return y > 0.3; });
-  const Polygon body = shippedBody(), padded = cv::padFootprint(body, 0.1);
-  const Path path = polyline({{0, 0}, {0.8, 0.1}, {3.0, 0.1}});  // the plan runs nearer the edge
-  TrajectoryRollout rollout;
-  const Pose2 start{0.0, 0.0, 0.0};  // the body's side at 0.215 m: 0.085 m from the edge
-  ASSERT_LT(rollout.trajectoryCost(g, padded, {start}), 0.0) << "the padding must be broken where it stands";
-
-  const auto least_gap = [&](const Path& trajectory) {
-    double gap = 1e9;
-    for (const Pose2& p : trajectory)
-      for (const auto& corner : cv::placeFootprint(body, p.x, p.y, p.yaw)) gap = std::min(gap, 0.3 - corner.y);
-    return gap;
-  };
-  const Command wedged = rollout.computePreferringPadding(g, padded, body, start, {0.2, 0.0}, path);
-  ASSERT_TRUE(wedged.moving()) << statusName(wedged.status);
-  EXPECT_TRUE(wedged.body_only);
-  EXPECT_DOUBLE_EQ(wedged.padding_kept, 0.75);
-  EXPECT_GT(wedged.velocity.linear, 0.0);
-  EXPECT_GE(least_gap(wedged.trajectory), 0.07) << "the body went nearer the edge than the padding it kept";
-
-  const Command body_only = rollout.compute(g, body, start, {0.2, 0.0}, path);
-  ASSERT_TRUE(body_only.moving()) << statusName(body_only.status);
-  EXPECT_LT(least_gap(body_only.trajectory), 0.07) << "the body alone would go nearer (the test can fail)";
-}
-
 // indoor_glass seed 0 with pedestrians, after evading the pacer: the robot faces back along the
 // right wall (its 0.15 m thick face at y = -1.325, lethal from the cells at 1.3), the goal
 // behind it. With the shipped footprint and padding the padded corners cannot sweep a turn in

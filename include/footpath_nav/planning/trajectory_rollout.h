@@ -144,8 +144,7 @@ struct Command {
   Path trajectory;  // the chosen trajectory's poses, from the current pose (for ~local_plan)
   double score = 0.0;  // its cost (lower is better); for turns in place, the heading error (rad) left
                        // at its end; 0 when stopped
-  bool body_only = false;  // computePreferringPadding: the padding was broken, a narrower footprint drove
-  double padding_kept = 1.0;  // computePreferringPadding: the share of the padding that footprint kept
+  bool body_only = false;  // computePreferringPadding: the padding was broken, the body's footprint drove
 
   bool moving() const {
     return status == Status::kFollowing || status == Status::kEvading || status == Status::kRotatingToPath ||
@@ -171,10 +170,8 @@ class TrajectoryRollout {
   // compute() with `padded`, the footprint kept clear while there is a choice; when no sample of
   // it is valid and the padded footprint already lies on a lethal cell where the robot stands
   // (wedged inside the padding beside a pole or in a corner; it reverses only away from
-  // walkers), compute() with the widest of 3/4, 1/2 and 1/4 of the padding (`body` padded the
-  // way `padded` is) that is clear there and has a valid sample, else with `body`, the robot
-  // itself, so that it creeps out rather than stands for good, no nearer the obstacle than it
-  // must.
+  // walkers), compute() with `body`, the robot itself, so that it creeps out rather than stands
+  // for good.
   // With the padding still clear where it stands, the robot stops (and recovers) instead: a body
   // allowed to drive whenever no padded sample is valid passes a glass door's leaf nearer than
   // the 0.1 m a trial allows. Command::body_only says when the body drove.
