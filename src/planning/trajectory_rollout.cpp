@@ -428,18 +428,36 @@ Command TrajectoryRollout::compute(const costmap::CostmapGrid& costs, const cost
   double best_rank = std::numeric_limits<double>::infinity();  // headingRank of the best
   double best_turn_score = std::numeric_limits<double>::infinity();  // turns in place, alignment included
   Twist2 best_turn;
-  // Reversing is checked on a copy of the costs in which the cells the robot stands on count as
-  // seen (it is on them; the camera's blind zone under its front would block every reverse).
-  costmap::CostmapGrid seen_behind;
+  // Reversing and evading are checked on a copy of the costs in which the cells the robot stands
+  // on count as seen (it is on them; the camera's blind zone under its front would block every
+  // reverse), made when first needed.
+  costmap::CostmapGrid seen_here;
+  bool seen_here_made = false;
+  auto seenHere = [&]() -> const costmap::CostmapGrid& {
+    if (!seen_here_made) {
+      seen_here = costs;
+      for (const auto& cell :
+           costmap::footprintCells(costs, costmap::placeFootprint(footprint, pose.x, pose.y, pose.yaw)))
+        if (costs.cost(cell.first, cell.second) == costmap::NO_INFORMATION)
+          seen_here.setCost(cell.first, cell.second, costmap::FREE_SPACE);
+      seen_here_made = true;
+    }
+    return seen_here;
+  };
   auto consider = [&](double speed, double turn) {
     // Standing still or turning in place too slowly to move the base is no trajectory.
     if (std::abs(speed) < 1e-9 && std::abs(turn) < std::max(config_.min_in_place_vel_theta, 1e-9)) return;
     const bool backing = speed < 0.0;
     Path trajectory = simulate(pose, {speed, turn});
-    const double occupancy = trajectoryCost(backing ? seen_behind : costs, footprint, trajectory, backing);
+    const double occupancy = trajectoryCost(backing ? seenHere() : costs, footprint, trajectory, backing);
     if (occupancy < 0.0) return;
     const WalkerPolicy::Clearance clearance = policy.clearance({speed, turn});
-    if (policy.vetoes(clearance, {speed, turn}, trajectory)) return;
+    // An evasion, as a reverse, goes over cells some sensor has seen: it is chosen for its
+    // clearance alone, and beside a footpath the cells nobody has seen are the lawn beyond its
+    // edge (random_outdoor_915 left the path so).
+    const bool may_evade = backing || clearance.allowed >= config_.walker_clearance ||
+                           trajectoryCost(seenHere(), footprint, trajectory, true) >= 0.0;
+    if (policy.vetoes(clearance, {speed, turn}, trajectory, may_evade)) return;
     const Candidate candidate{{speed, turn}, trajectory.back(), occupancy, clearance.comfort};
     const double score = critics.cost(candidate);
     if (std::abs(speed) < 1e-9 && score + aligned(candidate) < best_turn_score) {
@@ -462,14 +480,8 @@ Command TrajectoryRollout::compute(const costmap::CostmapGrid& costs, const cost
   // control period reaches from the current speed.
   if (config_.escape_vel < 0.0 && policy.walkerComing()) {
     const double back = window(current_velocity.linear, config_.acc_lim_x, dt, config_.escape_vel, 0.0).lo;
-    if (back < 0.0) {
-      seen_behind = costs;
-      for (const auto& cell :
-           costmap::footprintCells(costs, costmap::placeFootprint(footprint, pose.x, pose.y, pose.yaw)))
-        if (costs.cost(cell.first, cell.second) == costmap::NO_INFORMATION)
-          seen_behind.setCost(cell.first, cell.second, costmap::FREE_SPACE);
+    if (back < 0.0)
       for (double turn : turns) consider(back, turn);
-    }
   }
   // Ties go to standing: near a walker, waiting is the safe choice.
   if (policy.yields(best_score, stand_score)) {

@@ -62,11 +62,11 @@ WalkerPolicy::Clearance WalkerPolicy::clearance(const Twist2& v) const {
   return {clearance, allowed};
 }
 
-bool WalkerPolicy::vetoes(const Clearance& c, const Twist2& velocity, const Path& trajectory) {
+bool WalkerPolicy::vetoes(const Clearance& c, const Twist2& velocity, const Path& trajectory, bool may_evade) {
   if (walkers_.empty()) return false;
   if (c.allowed < config_.walker_comfort) in_the_way_ = true;
   if (c.allowed >= config_.walker_clearance) return false;
-  if (c.allowed > evade_clearance_) {
+  if (may_evade && c.allowed > evade_clearance_) {
     evade_clearance_ = c.allowed;
     evade_.status = Command::Status::kEvading;
     evade_.velocity = velocity;

@@ -720,6 +720,45 @@ TEST(TrajectoryRollout, BacksOutOfACrossingWalkersSweepOnlyOverSeenCells) {
   EXPECT_GT(walled.rearmost, -0.35 + 0.21) << "its rear never reached the line";
 }
 
+// random_outdoor_915: a walker comes head-on, a little to the robot's left, and every sample would
+// be walked into. The evasion keeping the most clearance swerves right; where the cells right of
+// the robot are unseen (the lawn beyond the footpath's edge, which the camera has not looked at),
+// the evasion stays on the seen cells.
+TEST(TrajectoryRollout, EvadesOnlyOverSeenCells) {
+  const Path path = polyline({{0, 0}, {2.5, 0}});
+  const MovingDisc walker{1.6, 0.1, -1.3, 0.0, 0.25, {}};
+  TrajectoryRollout rollout;
+  const auto reaches = [&](const Path& trajectory) {  // the least y of the footprint's corners
+    double least = 1e9;
+    for (const Pose2& p : trajectory)
+      for (const auto& corner : cv::placeFootprint(jackalFootprint(), p.x, p.y, p.yaw)) least = std::min(least, corner.y);
+    return least;
+  };
+  const CostmapGrid seen = freeWindow();
+  const Command free = rollout.compute(seen, jackalFootprint(), {0, 0, 0}, {0.3, 0.0}, path, {walker});
+  ASSERT_EQ(free.status, Command::Status::kEvading) << statusName(free.status);
+  EXPECT_LT(reaches(free.trajectory), -0.3) << "with everything seen it swerves right (the test can fail)";
+
+  CostmapGrid unseen = seen;
+  for (unsigned y = 0; y < unseen.sizeY(); ++y)
+    for (unsigned x = 0; x < unseen.sizeX(); ++x) {
+      double wx, wy;
+      unseen.mapToWorld(x, y, wx, wy);
+      if (wy < -0.3) unseen.setCost(x, y, cv::NO_INFORMATION);
+    }
+  const Command careful = rollout.compute(unseen, jackalFootprint(), {0, 0, 0}, {0.3, 0.0}, path, {walker});
+  ASSERT_TRUE(careful.status == Command::Status::kEvading || careful.status == Command::Status::kYielding)
+      << statusName(careful.status);
+  for (const Pose2& p : careful.trajectory)
+    for (const auto& cell : cv::footprintCells(unseen, cv::placeFootprint(jackalFootprint(), p.x, p.y, p.yaw)))
+      ASSERT_NE(unseen.cost(cell.first, cell.second), cv::NO_INFORMATION)
+          << statusName(careful.status) << " (" << careful.velocity.linear << ", " << careful.velocity.angular
+          << ") enters an unseen cell at (" << p.x << ", " << p.y << ")";
+  std::printf("evading: (%.2f m/s, %.2f rad/s) with all seen, %s (%.2f m/s, %.2f rad/s) with the right unseen\n",
+              free.velocity.linear, free.velocity.angular, statusName(careful.status), careful.velocity.linear,
+              careful.velocity.angular);
+}
+
 // indoor_glass: a blind walker paces across a 2.8 m corridor between y = -0.9 and 0.9 at 0.8 m/s,
 // leaving 0.25 m either side. Predicted straight on, it seemed to be leaving the robot's side each
 // time, and the robot drove into it as it came back; knowing where it turns (the tracker saw it),

@@ -80,7 +80,8 @@ struct TrajectoryRolloutConfig {
   // standing still becomes a candidate (yielding), taken only when some sample was dropped or
   // marked down for a walker and it scores no worse. When every sample, standing still included,
   // would be walked into, the one keeping the most clearance is taken (evading): a blind walker
-  // heading down the robot's lane walks into a robot that stops.
+  // heading down the robot's lane walks into a robot that stops. An evasion goes only over cells
+  // some sensor has seen (those under the robot count as seen), as backing away does.
   double dynamic_sim_time = 3.0;  // s
   double walker_clearance = 0.3;  // m between the footprint and a walker's disc
   // Standard deviations of the walker's predicted place (MovingDisc's sigmas, growing with the

@@ -45,8 +45,8 @@ class WalkerPolicy {
   Clearance clearance(const Twist2& velocity) const;
 
   // Sees a valid sample's clearance; true when it may not be driven (the veto). Keeps the one
-  // keeping the most clearance, for evading.
-  bool vetoes(const Clearance& c, const Twist2& velocity, const Path& trajectory);
+  // keeping the most clearance of those that `may_evade`, for evading.
+  bool vetoes(const Clearance& c, const Twist2& velocity, const Path& trajectory, bool may_evade = true);
   // Some valid sample passed a walker nearer than walker_comfort.
   bool walkerInTheWay() const { return in_the_way_; }
 
