@@ -87,6 +87,19 @@ bool collides(const CostmapGrid& g, const Polygon& footprint, const Path& trajec
   return false;
 }
 
+// `g` with the cells whose centres satisfy `unseen` unknown (no sensor has seen them).
+template <class Inside>
+CostmapGrid withUnseen(const CostmapGrid& g, Inside unseen) {
+  CostmapGrid out = g;
+  for (unsigned y = 0; y < out.sizeY(); ++y)
+    for (unsigned x = 0; x < out.sizeX(); ++x) {
+      double wx, wy;
+      out.mapToWorld(x, y, wx, wy);
+      if (unseen(wx, wy)) out.setCost(x, y, cv::NO_INFORMATION);
+    }
+  return out;
+}
+
 // One control period of the commanded velocity, as the base would drive it.
 Pose2 drive(const Pose2& p, const Twist2& v, double dt) {
   const double yaw = p.yaw + v.angular * dt;
@@ -701,13 +714,7 @@ TEST(TrajectoryRollout, BacksOutOfACrossingWalkersSweepOnlyOverSeenCells) {
   EXPECT_LT(stood.least, 0.0) << "the walker's disc crossed the robot";
 
   // Unseen behind the robot (the cells it stands on excepted): it does not back into them.
-  CostmapGrid unseen = seen;
-  for (unsigned y = 0; y < unseen.sizeY(); ++y)
-    for (unsigned x = 0; x < unseen.sizeX(); ++x) {
-      double wx, wy;
-      unseen.mapToWorld(x, y, wx, wy);
-      if (wx < -0.25) unseen.setCost(x, y, cv::NO_INFORMATION);
-    }
+  const CostmapGrid unseen = withUnseen(seen, [](double x, double) { return x < -0.25; });
   const BackAway blind = crossedInFront(unseen, config);
   EXPECT_GT(blind.rearmost, -0.25 + 0.21) << "its rear never entered an unseen cell";
   EXPECT_LT(blind.least, backed.least);
@@ -731,7 +738,8 @@ TEST(TrajectoryRollout, EvadesOnlyOverSeenCells) {
   const auto reaches = [&](const Path& trajectory) {  // the least y of the footprint's corners
     double least = 1e9;
     for (const Pose2& p : trajectory)
-      for (const auto& corner : cv::placeFootprint(jackalFootprint(), p.x, p.y, p.yaw)) least = std::min(least, corner.y);
+      for (const auto& corner : cv::placeFootprint(jackalFootprint(), p.x, p.y, p.yaw))
+        least = std::min(least, corner.y);
     return least;
   };
   const CostmapGrid seen = freeWindow();
@@ -739,13 +747,7 @@ TEST(TrajectoryRollout, EvadesOnlyOverSeenCells) {
   ASSERT_EQ(free.status, Command::Status::kEvading) << statusName(free.status);
   EXPECT_LT(reaches(free.trajectory), -0.3) << "with everything seen it swerves right (the test can fail)";
 
-  CostmapGrid unseen = seen;
-  for (unsigned y = 0; y < unseen.sizeY(); ++y)
-    for (unsigned x = 0; x < unseen.sizeX(); ++x) {
-      double wx, wy;
-      unseen.mapToWorld(x, y, wx, wy);
-      if (wy < -0.3) unseen.setCost(x, y, cv::NO_INFORMATION);
-    }
+  const CostmapGrid unseen = withUnseen(seen, [](double, double y) { return y < -0.3; });
   const Command careful = rollout.compute(unseen, jackalFootprint(), {0, 0, 0}, {0.3, 0.0}, path, {walker});
   ASSERT_TRUE(careful.status == Command::Status::kEvading || careful.status == Command::Status::kYielding)
       << statusName(careful.status);
