@@ -42,10 +42,10 @@ TrajectoryPlannerROS:         # Jackal limits; rotation capped so the camera's v
   # stands or wedges among indoor_corners' chairs.
   walker_clearance: 0.45      # m, from the padded footprint (0.55 from the body's sides)
   walker_comfort: 0.95        # m, likewise
-  # Each walker's disc widened by this many standard deviations of its predicted place (the
-  # tracker's fit; growing with the horizon). 0: the disc alone. At 1.0 (it widens the veto too)
-  # the robot touched indoor_corridors' walker while evading (seed 2): off until shown to help.
-  walker_uncertainty: 0.0
+  # For walker_comfort, each walker's disc widened by this many standard deviations of its
+  # predicted place (the tracker's fit; growing with the horizon); the veto (walker_clearance)
+  # keeps the disc alone. 0: the disc alone.
+  walker_uncertainty: 1.0
   walker_lane_bias: 48.0      # following a walker: out of its lane (it may turn back unforeseen)
   walker_lane_range: 5.0
   # A walker walking away across the robot's way, no turn known ahead, may turn back now: samples

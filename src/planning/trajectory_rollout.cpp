@@ -253,9 +253,10 @@ Command rotateTowards(const TrajectoryRollout& rollout, const costmap::CostmapGr
 }  // namespace
 
 double TrajectoryRollout::walkerClearance(const costmap::Polygon& footprint, const Pose2& pose, const Twist2& velocity,
-                                          const std::vector<MovingDisc>& walkers, bool stop_after,
-                                          double horizon) const {
-  double least = std::numeric_limits<double>::infinity();
+                                          const std::vector<MovingDisc>& walkers, bool stop_after, double horizon,
+                                          double* widened) const {
+  double least = std::numeric_limits<double>::infinity(), least_widened = least;
+  if (widened) *widened = least;
   if (walkers.empty() || footprint.empty()) return least;
   // Where each walker will be, step by step: straight on, turning back where it turned before
   // (walker_motion.h). They are not turned back at lethal cells: the costmap's lethal cells
@@ -299,9 +300,12 @@ double TrajectoryRollout::walkerClearance(const costmap::Polygon& footprint, con
         const double u = len2 > 0 ? std::clamp(((lx - a.x) * ex + (ly - a.y) * ey) / len2, 0.0, 1.0) : 0.0;
         d = std::min(d, std::hypot(lx - (a.x + u * ex), ly - (a.y + u * ey)));
       }
-      least = std::min(least, (inside ? 0.0 : d) - walkers[wi].radius - config_.walker_uncertainty * o.sigma());
+      const double gap = (inside ? 0.0 : d) - walkers[wi].radius;
+      least = std::min(least, gap);
+      least_widened = std::min(least_widened, gap - config_.walker_uncertainty * o.sigma());
     }
   }
+  if (widened) *widened = least_widened;
   return least;
 }
 

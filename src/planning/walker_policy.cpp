@@ -42,7 +42,9 @@ WalkerPolicy::WalkerPolicy(const TrajectoryRollout& rollout, const costmap::Poly
 
 WalkerPolicy::Clearance WalkerPolicy::clearance(const Twist2& v) const {
   if (walkers_.empty()) return {};
-  double clearance = rollout_.walkerClearance(footprint_, pose_, v, walkers_);
+  // The comfort critic reads the discs widened by their uncertainty; the veto, the discs alone.
+  double widened = 0.0;
+  double clearance = rollout_.walkerClearance(footprint_, pose_, v, walkers_, false, -1.0, &widened);
   if (!turning_back_.empty() && clearance >= config_.walker_clearance)
     clearance = std::min(
         clearance, rollout_.walkerClearance(footprint_, pose_, v, turning_back_, false, config_.walker_turn_back_time));
@@ -59,7 +61,7 @@ WalkerPolicy::Clearance WalkerPolicy::clearance(const Twist2& v) const {
                                     : stopping);
     if (!(config_.pacer_sim_time > 0.0)) clearance = allowed;  // stopping only: costed too
   }
-  return {clearance, allowed};
+  return {std::min(clearance, widened), allowed};
 }
 
 bool WalkerPolicy::vetoes(const Clearance& c, const Twist2& velocity, const Path& trajectory, bool may_evade) {

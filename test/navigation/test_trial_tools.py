@@ -214,7 +214,7 @@ def test_evaluate_navigation_runs_parameter_overrides_and_does_not_mix_results(t
 
     monkeypatch.setattr(ev, "run_trial", fake_run_trial)
     mine = tmp_path / "mine.yaml"
-    mine.write_text("TrajectoryPlannerROS:\n  walker_uncertainty: 1.0\n")
+    mine.write_text("TrajectoryPlannerROS:\n  walker_uncertainty: 0.0\n")
     base = ["evaluate_navigation", "--out", str(tmp_path / "eval"), "--worlds", "indoor_glass", "--modes", "fused",
             "--pedestrians", "no", "--trials", "1", "--no-plots"]
     monkeypatch.setattr("sys.argv", base)

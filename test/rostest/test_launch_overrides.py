@@ -20,7 +20,7 @@ class LaunchOverrides(unittest.TestCase):
     def test_override_files_are_loaded_last(self):
         self.assertAlmostEqual(rospy.get_param('/costmap/resolution'), 0.1)
         self.assertEqual(rospy.get_param('/costmap/unseen_footpath_cost'), 40)  # the launch file sets 100
-        self.assertAlmostEqual(rospy.get_param('/planner/TrajectoryPlannerROS/walker_uncertainty'), 1.0)
+        self.assertAlmostEqual(rospy.get_param('/planner/TrajectoryPlannerROS/walker_uncertainty'), 0.5)  # shipped 1.0
         self.assertEqual(rospy.get_param('/planner/GlobalPlanner/unknown_cost'), 77)  # the launch file sets 150
 
     def test_other_keys_stay_as_shipped(self):

@@ -575,26 +575,65 @@ TEST(TrajectoryRollout, WalkerClearanceFollowsTheWalker) {
   EXPECT_LT(stopping, 0.0);
 }
 
-// walker_uncertainty: the disc widened by its predicted place's standard deviation, which grows
-// with the horizon (walker_motion.h).
+// walker_uncertainty: for the comfort critic the disc is widened by its predicted place's
+// standard deviation, which grows with the horizon (walker_motion.h); the veto's clearance keeps
+// the disc alone.
 TEST(TrajectoryRollout, AnUncertainWalkerIsGivenRoomGrowingWithTheHorizon) {
   TrajectoryRolloutConfig one;
   one.walker_uncertainty = 1.0;
   const TrajectoryRollout rollout(one);  // dynamic_sim_time 3 s
   const Polygon fp = jackalFootprint();
+  auto widened = [&](const TrajectoryRollout& r, const Twist2& v, const MovingDisc& w) {
+    double out = 0.0;
+    r.walkerClearance(fp, {0, 0, 0}, v, {w}, false, -1.0, &out);
+    return out;
+  };
   MovingDisc still{1.0, 0.0, 0.0, 0.0, 0.25, {}};
   const double certain = rollout.walkerClearance(fp, {0, 0, 0}, {0.0, 0.0}, {still});
+  EXPECT_NEAR(widened(rollout, {0.0, 0.0}, still), certain, 1e-9);
   still.position_sigma = 0.1;
-  EXPECT_NEAR(rollout.walkerClearance(fp, {0, 0, 0}, {0.0, 0.0}, {still}), certain - 0.1, 1e-9);
+  EXPECT_NEAR(widened(rollout, {0.0, 0.0}, still), certain - 0.1, 1e-9);
   still.velocity_sigma = 0.1;  // 3 s on: hypot(0.1, 0.3)
-  EXPECT_NEAR(rollout.walkerClearance(fp, {0, 0, 0}, {0.0, 0.0}, {still}), certain - std::hypot(0.1, 0.3), 1e-9);
+  EXPECT_NEAR(widened(rollout, {0.0, 0.0}, still), certain - std::hypot(0.1, 0.3), 1e-9);
+  EXPECT_NEAR(rollout.walkerClearance(fp, {0, 0, 0}, {0.0, 0.0}, {still}), certain, 1e-9) << "the veto's: the disc";
   // Walking away: nearest now, where the prediction is surest.
   MovingDisc away{1.0, 0.0, 1.0, 0.0, 0.25, {}, 0.0, 0.0, 0.05, 0.5};
-  EXPECT_NEAR(rollout.walkerClearance(fp, {0, 0, 0}, {0.5, 0.0}, {away}), 0.54 - 0.05, 1e-9);
-  TrajectoryRolloutConfig off;  // the default: the disc alone
-  EXPECT_NEAR(TrajectoryRollout(off).walkerClearance(fp, {0, 0, 0}, {0.0, 0.0}, {still}), certain, 1e-9);
+  EXPECT_NEAR(widened(rollout, {0.5, 0.0}, away), 0.54 - 0.05, 1e-9);
+  TrajectoryRolloutConfig off;
+  off.walker_uncertainty = 0.0;  // the disc alone
+  EXPECT_NEAR(widened(TrajectoryRollout(off), {0.0, 0.0}, still), certain, 1e-9);
   off.walker_uncertainty = -1.0;
   EXPECT_THROW(TrajectoryRollout{off}, std::invalid_argument);
+}
+
+// A walker standing beside a narrow corridor, level with the robot's front, 0.1 m further from
+// its way than walker_clearance asks, its place uncertain (sigma 0.3 m): widened, its disc would
+// veto every way forward and the robot would stand; the veto keeps the disc alone, so the robot
+// drives on past it.
+TEST(TrajectoryRollout, TheVetoKeepsTheDiscAloneForAnUncertainWalker) {
+  CostmapGrid g(300, 120, kRes, -3.0, -3.0, cv::FREE_SPACE);
+  const Polygon fp = jackalFootprint();
+  const double half_width = 0.165;
+  for (unsigned y = 0; y < g.sizeY(); ++y)
+    for (unsigned x = 0; x < g.sizeX(); ++x) {
+      double wx, wy;
+      g.mapToWorld(x, y, wx, wy);
+      if (std::abs(wy) > half_width + 0.08) g.setCost(x, y, cv::LETHAL_OBSTACLE);
+    }
+  const Path path = polyline({{0, 0}, {10, 0}});
+  TrajectoryRolloutConfig one;
+  one.walker_uncertainty = 1.0;
+  const TrajectoryRollout rollout(one);
+  MovingDisc beside{0.5, 0.0, 0.0, 0.0, 0.25, {}};
+  beside.y = half_width + beside.radius + one.walker_clearance + 0.1;
+  beside.position_sigma = 0.3;
+  double widened = 0.0;
+  const double disc = rollout.walkerClearance(fp, {0, 0, 0}, {0.5, 0.0}, {beside}, false, -1.0, &widened);
+  ASSERT_GE(disc, one.walker_clearance);
+  ASSERT_LT(widened, one.walker_clearance) << "the widened disc would have vetoed it";
+  const Command c = rollout.compute(g, fp, {0, 0, 0}, {0.5, 0.0}, path, {beside});
+  EXPECT_EQ(c.status, Command::Status::kFollowing) << statusName(c.status);
+  EXPECT_GT(c.velocity.linear, 0.0);
 }
 
 // A walker crossing 1.4 m ahead at 1 m/s, its velocity known to +-0.3 m/s (a track that sways or

@@ -85,10 +85,11 @@ struct TrajectoryRolloutConfig {
   double dynamic_sim_time = 3.0;  // s
   double walker_clearance = 0.3;  // m between the footprint and a walker's disc
   // Standard deviations of the walker's predicted place (MovingDisc's sigmas, growing with the
-  // horizon) the disc is widened by: a walker whose track scatters, or far ahead in time, is
-  // given more room than one walking steadily now. 0 (the disc alone) until it is shown to help:
-  // at 1 it widens the veto too, and the robot touched indoor_corridors' walker while evading.
-  double walker_uncertainty = 0.0;
+  // horizon) the disc is widened by for the comfort critic: a walker whose track scatters, or far
+  // ahead in time, is given more room than one walking steadily now. The veto keeps the disc
+  // alone: widened there too, more samples were vetoed, the robot evaded more often, and it
+  // touched indoor_corridors' walker while evading. 0: the disc alone.
+  double walker_uncertainty = 1.0;
   // cost += walker_distance_bias * (m short of walker_comfort of the trajectory's clearance)
   double walker_comfort = 0.8;  // m
   double walker_distance_bias = 32.0;  // as path_distance_bias: a metre off the path per metre
@@ -183,9 +184,11 @@ class TrajectoryRollout {
   // The least distance (m) between the footprint and any walker's disc over dynamic_sim_time (or
   // `horizon` s, when > 0) from `pose`, (v, w) held for sim_time and then v straight on (or, with
   // stop_after, standing there), the walkers moving on as walker_motion.h predicts; +inf with no
-  // walkers.
+  // walkers. `widened`, when given, gets the same with each disc widened by walker_uncertainty
+  // standard deviations of its predicted place (the comfort critic's measure).
   double walkerClearance(const costmap::Polygon& footprint, const Pose2& pose, const Twist2& velocity,
-                         const std::vector<MovingDisc>& walkers, bool stop_after = false, double horizon = -1.0) const;
+                         const std::vector<MovingDisc>& walkers, bool stop_after = false, double horizon = -1.0,
+                         double* widened = nullptr) const;
 
   // Within xy_goal_tolerance of the goal, and within yaw_goal_tolerance of its yaw.
   bool goalReached(const Pose2& pose, const Pose2& goal) const;
