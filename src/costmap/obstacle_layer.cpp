@@ -37,8 +37,10 @@ void ObstacleLayer::update(const std::vector<Observation>& observations, double 
     ++pass_;  // rays from one origin to one cell are traced once per observation
     const auto& s = *obs.source;
     for (const auto& p : obs.points)
-      if (inHeightBand(p, s)) raytrace(obs.origin, p, s.raytrace_range, s.clear_endpoints, s.clears);
-    for (const auto& p : obs.clear_only) raytrace(obs.origin, p, s.raytrace_range, false, s.clears);
+      if (inHeightBand(p, s))
+        raytrace(obs.origin, p, s.raytrace_min_range, s.raytrace_range, s.clear_endpoints, s.clears);
+    for (const auto& p : obs.clear_only)
+      raytrace(obs.origin, p, s.raytrace_min_range, s.raytrace_range, false, s.clears);
   }
   const float stamp = float(now - time_base_);
   for (const auto& obs : observations) {
@@ -68,15 +70,17 @@ void ObstacleLayer::clearCell(std::size_t i, std::uint32_t clears) {
   cell = FREE_SPACE;
 }
 
-void ObstacleLayer::raytrace(const Eigen::Vector3f& origin, const Eigen::Vector3f& end, double range, bool clear_end,
-                             std::uint32_t clears) {
-  // In cells. The ray stops after `range` metres (costmap_2d's raytrace_range) and at the grid's
-  // edge; the end cell is left alone unless clear_end (it holds the obstacle that was seen).
+void ObstacleLayer::raytrace(const Eigen::Vector3f& origin, const Eigen::Vector3f& end, double min_range, double range,
+                             bool clear_end, std::uint32_t clears) {
+  // In cells. The ray starts clearing `min_range` metres out (Nav2's raytrace_min_range), stops
+  // after `range` metres (costmap_2d's raytrace_range) and at the grid's edge; the end cell is left
+  // alone unless clear_end (it holds the obstacle that was seen).
   double x0 = (origin.x() - grid_.originX()) / grid_.resolution(),
          y0 = (origin.y() - grid_.originY()) / grid_.resolution();
   double x1 = (end.x() - grid_.originX()) / grid_.resolution(), y1 = (end.y() - grid_.originY()) / grid_.resolution();
   if (!grid_.inside(int(std::floor(x0)), int(std::floor(y0)))) return;  // sensor outside the window
   const double length = std::hypot(x1 - x0, y1 - y0), max_cells = range / grid_.resolution();
+  const double min_cells = min_range / grid_.resolution();
   bool reaches_end = true;
   if (length > max_cells) {
     const double f = max_cells / length;
@@ -110,7 +114,8 @@ void ObstacleLayer::raytrace(const Eigen::Vector3f& origin, const Eigen::Vector3
   const int dx = std::abs(ex - cx), dy = std::abs(ey - cy), sx = ex > cx ? 1 : -1, sy = ey > cy ? 1 : -1;
   int err = dx - dy;
   while (cx != ex || cy != ey) {
-    clearCell(grid_.index(unsigned(cx), unsigned(cy)), clears);
+    if (min_cells <= 0.0 || std::hypot(cx + 0.5 - x0, cy + 0.5 - y0) >= min_cells)
+      clearCell(grid_.index(unsigned(cx), unsigned(cy)), clears);
     const int e2 = 2 * err;
     if (e2 > -dy) err -= dy, cx += sx;
     if (e2 < dx) err += dx, cy += sy;

@@ -187,6 +187,7 @@ class CostmapNodelet : public nodelet::Nodelet {
       snh.param("clearing", s->config.clearing, false);
       snh.param("obstacle_range", s->config.obstacle_range, 2.5);
       snh.param("raytrace_range", s->config.raytrace_range, 3.0);
+      snh.param("raytrace_min_range", s->config.raytrace_min_range, 0.0);
       snh.param("min_obstacle_height", s->config.min_obstacle_height, 0.0);
       snh.param("max_obstacle_height", s->config.max_obstacle_height, 2.0);
       snh.param("inf_is_valid", s->inf_is_valid, false);
@@ -196,6 +197,8 @@ class CostmapNodelet : public nodelet::Nodelet {
       snh.param("decay_time", s->config.decay_time, 0.0);
       snh.param<std::string>("cleared_by", s->cleared_by, "");
       snh.param("track_motion", s->track_motion, false);
+      if (!(s->config.raytrace_min_range >= 0.0 && s->config.raytrace_min_range < s->config.raytrace_range))
+        throw std::invalid_argument("source '" + name + "': raytrace_min_range must be >= 0 and < raytrace_range (m)");
       if (s->config.max_obstacle_height < s->config.min_obstacle_height)
         throw std::invalid_argument("source '" + name + "': max_obstacle_height < min_obstacle_height");
       if (!(s->expected_update_rate >= 0.0))

@@ -71,6 +71,29 @@ TEST(ObstacleLayer, ObstacleAndRaytraceRanges) {
   EXPECT_EQ(at(layer2, 3.0, 0.0), LETHAL_OBSTACLE) << "still within obstacle_range: marked";
 }
 
+// A camera's footpath scan sees no floor near the robot: facing a footpath edge 0.4 m ahead (marked
+// from afar), its first background point along the beam lies 1.0 m out. With raytrace_min_range
+// the beam clears from 0.85 m only, and the edge stays lethal.
+TEST(ObstacleLayer, RaytraceMinRangeKeepsMarksTheSensorCannotSee) {
+  auto s = lidar();
+  s.name = "footpath_scan", s.min_obstacle_height = -0.5;
+  for (double min_range : {0.0, 0.85}) {
+    s.raytrace_min_range = min_range;
+    auto layer = window();
+    layer.update({reading(s, {{0.42f, 0.02f, 0.0f}}, {0.02f, 0.02f, 0.0f})}, 1.0);
+    layer.update({reading(s, {{0.92f, 0.02f, 0.0f}}, {0.02f, 0.02f, 0.0f})}, 2.0);
+    layer.update({reading(s, {{1.02f, 0.02f, 0.0f}}, {0.02f, 0.02f, 0.0f})}, 3.0);
+    EXPECT_EQ(at(layer, 1.02, 0.02), LETHAL_OBSTACLE);
+    EXPECT_EQ(at(layer, 0.92, 0.02), FREE_SPACE) << "beyond raytrace_min_range: cleared";
+    if (min_range > 0.0) {
+      EXPECT_EQ(at(layer, 0.42, 0.02), LETHAL_OBSTACLE) << "the edge in the blind zone stays";
+      EXPECT_EQ(at(layer, 0.22, 0.02), NO_INFORMATION) << "no ray clears within 0.85 m";
+    } else {
+      EXPECT_EQ(at(layer, 0.42, 0.02), FREE_SPACE) << "costmap_2d's rule: the whole beam clears";
+    }
+  }
+}
+
 TEST(ObstacleLayer, HeightLimits) {
   auto layer = window();
   const auto s = lidar();  // 0.05 .. 1.0 m

@@ -47,8 +47,8 @@ class ObstacleLayer : public Layer {
   const std::vector<std::uint8_t>& footpathSeen() const { return footpath_seen_; }
 
  private:
-  void raytrace(const Eigen::Vector3f& origin, const Eigen::Vector3f& end, double range, bool clear_end,
-                std::uint32_t clears);
+  void raytrace(const Eigen::Vector3f& origin, const Eigen::Vector3f& end, double min_range, double range,
+                bool clear_end, std::uint32_t clears);
   void clearCell(std::size_t i, std::uint32_t clears);
 
   CostmapGrid grid_;  // FREE_SPACE, LETHAL_OBSTACLE or NO_INFORMATION
