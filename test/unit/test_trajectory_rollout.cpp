@@ -1262,3 +1262,45 @@ TEST(TrajectoryRollout, TurnsAroundBesideAWallItCannotTurnAgainst) {
   EXPECT_GT(least_x, -0.5) << "it drove away from the goal";
   EXPECT_GT(least_gap, 0.1) << "the body came within " << least_gap << " m of the wall";
 }
+
+// Facing a footpath's edge head-on, 0.1 m short of it with the shipped footprint and padding,
+// the path along the edge: its padded corners (0.475 m out) cannot turn in place towards the path
+// without sweeping over the edge, so the robot backs out at escape_vel until it can, then turns
+// and follows the path, its body touching nothing. With escape_vel 0 it stays stuck there.
+TEST(TrajectoryRollout, BacksOutFromAnEdgeWhereItCannotTurn) {
+  const Polygon body = cv::parseFootprint("[[-0.254, -0.215], [-0.254, 0.215], [0.254, 0.215], [0.254, -0.215]]");
+  const Polygon fp = cv::padFootprint(body, 0.1);
+  CostmapGrid g(120, 120, kRes, -3.0, -3.0, cv::FREE_SPACE);
+  for (unsigned y = 0; y < g.sizeY(); ++y)
+    for (unsigned x = 0; x < g.sizeX(); ++x) {
+      double wx, wy;
+      g.mapToWorld(x, y, wx, wy);
+      if (wy >= 0.46) g.setCost(x, y, cv::LETHAL_OBSTACLE);
+    }
+  const Path path = polyline({{0, -0.3}, {2.5, -0.3}});
+  const Pose2 start{0, 0, M_PI / 2};
+  ASSERT_GE(TrajectoryRollout().trajectoryCost(g, fp, {start}), 0.0) << "the padding clear where it stands";
+  const auto run = [&](const TrajectoryRolloutConfig& config, bool* backed) {
+    const TrajectoryRollout rollout(config);
+    Pose2 pose = start;
+    Twist2 v;
+    for (int step = 0; step < 300 && pose.x < 2.0; ++step) {
+      const Command c = rollout.compute(g, fp, pose, v, path);
+      if (c.status == Command::Status::kBackingOut) *backed = true;
+      v = c.velocity;
+      pose = drive(pose, v, 0.1);
+      EXPECT_GE(rollout.trajectoryCost(g, body, {pose}), 0.0) << "touched at step " << step;
+    }
+    return pose;
+  };
+  bool backed = false;
+  const Pose2 end = run(TrajectoryRolloutConfig{}, &backed);  // escape_vel -0.1
+  EXPECT_TRUE(backed);
+  EXPECT_GT(end.x, 2.0) << "on along the path: at " << end.x << ", " << end.y;
+  TrajectoryRolloutConfig never;
+  never.escape_vel = 0.0;
+  bool backed_never = false;
+  const Pose2 stuck = run(never, &backed_never);
+  EXPECT_FALSE(backed_never);
+  EXPECT_LT(stuck.x, 1.0) << "without backing out it is stuck at the edge";
+}
