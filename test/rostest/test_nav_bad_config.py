@@ -15,6 +15,7 @@ EXPECTED = {
     '/not_numbers/costmap': ['/not_numbers/costmap/footprint', 'point 1 is not numeric'],
     '/negative_radius/costmap': ['/negative_radius/costmap/robot_radius'],
     '/bad_type/costmap': ["source 'scan'", "data_type must be LaserScan or PointCloud2, not 'Laserscan'"],
+    '/min_range_past_range/costmap': ["source 'scan': raytrace_min_range must be >= 0 and < raytrace_range"],
     '/no_sources/costmap': ['observation_sources is empty'],
     '/negative_update_rate/costmap': ["source 'scan': expected_update_rate must be >= 0"],
     '/cleared_by_typo/costmap': ["source 'scan': cleared_by names 'lidr', which is no source under"],
