@@ -107,8 +107,6 @@ const char* statusName(Command::Status status) {
       return "turning in place towards the path";
     case Command::Status::kArcingToPath:
       return "arcing towards the path: no room to turn in place";
-    case Command::Status::kBackingOut:
-      return "backing out: no room to turn in place towards the path";
     case Command::Status::kRotatingToGoalYaw:
       return "turning in place to the goal's yaw";
     case Command::Status::kGoalReached:
@@ -474,27 +472,17 @@ Command TrajectoryRollout::compute(const costmap::CostmapGrid& costs, const cost
     if (rank < best_rank || (rank == best_rank && score < best_score)) {
       best_rank = rank;
       best_score = score;
-      result.status = !backing                ? Command::Status::kFollowing
-                      : policy.walkerComing() ? Command::Status::kEvading
-                                              : Command::Status::kBackingOut;
+      result.status = backing ? Command::Status::kEvading : Command::Status::kFollowing;
       result.velocity = {speed, turn};
       result.trajectory = std::move(trajectory);
       result.score = score;
     }
   };
-  // Once backing out where it cannot turn towards the path, the robot backs on until it can:
-  // arcs forward and reverses scored afresh each period took turns, and it rocked in place.
-  const bool backing_out = turn_blocked && config_.escape_vel < 0.0 && current_velocity.linear < 0.0;
-  if (!backing_out)
-    for (int i = 0; i < config_.vx_samples; ++i)
-      for (double turn : turns) consider(sample(v, i, config_.vx_samples), turn);
+  for (int i = 0; i < config_.vx_samples; ++i)
+    for (double turn : turns) consider(sample(v, i, config_.vx_samples), turn);
   // Backing away, while standing would be walked into: at escape_vel, or as near it as one
   // control period reaches from the current speed.
-  // And where the robot cannot turn in place towards the path (turn_blocked: it arcs, ranked by
-  // how far each sample turns towards it; facing an edge close up): backing out, over seen cells,
-  // competes with the arcs. Not ahead of a narrowing with the path straight on: there it stops
-  // (computePreferringPadding).
-  if (config_.escape_vel < 0.0 && (policy.walkerComing() || turn_blocked)) {
+  if (config_.escape_vel < 0.0 && policy.walkerComing()) {
     const double back = window(current_velocity.linear, config_.acc_lim_x, dt, config_.escape_vel, 0.0).lo;
     if (back < 0.0)
       for (double turn : turns) consider(back, turn);

@@ -87,8 +87,8 @@ struct TrajectoryRolloutConfig {
   // Standard deviations of the walker's predicted place (MovingDisc's sigmas, growing with the
   // horizon) the disc is widened by for the comfort critic: a walker whose track scatters, or far
   // ahead in time, is given more room than one walking steadily now. The veto keeps the disc
-  // alone: widened there too, it vetoes more samples, and the robot touched indoor_corridors'
-  // walker while evading (which it does when every sample is vetoed). 0: the disc alone.
+  // alone: widened there too, more samples were vetoed, the robot evaded more often, and it
+  // touched indoor_corridors' walker while evading. 0: the disc alone.
   double walker_uncertainty = 1.0;
   // cost += walker_distance_bias * (m short of walker_comfort of the trajectory's clearance)
   double walker_comfort = 0.8;  // m
@@ -125,10 +125,7 @@ struct TrajectoryRolloutConfig {
   // footprint crosses has been seen (the 360 degree LiDAR's and the camera's rays freed it) and
   // none is lethal. Forward samples keep their place; reversing wins only on the critics' sum
   // (it ends further from the goal), so it is taken when every way forward is vetoed or closer
-  // to a walker. The same samples are tried where the robot cannot turn in place towards the path
-  // (base_local_planner's escape): facing a footpath's edge with no room to turn, the robot backs
-  // out (kBackingOut), on until it can turn, rather than stand at the edge. 0 disables (the robot
-  // only stands, steps aside or evades forward, and waits for recovery where it cannot turn).
+  // to a walker. 0 disables (the robot only stands, steps aside or evades forward).
   double escape_vel = -0.1;  // m/s
 };
 
@@ -139,7 +136,6 @@ struct Command {
     kEvading,  // leaving a walker's way (every sample would meet it; this one least), or backing away from it
     kRotatingToPath,  // turning in place towards the path's heading
     kArcingToPath,  // the path far aside and no room to turn in place: arcing towards it
-    kBackingOut,  // no room to turn in place towards the path: reversing at escape_vel over seen cells
     kRotatingToGoalYaw,  // at the goal position, turning to the goal's yaw
     kGoalReached,  // at the path's end (xy_goal_tolerance), the goal or as near it as the plan got: zero velocity
     kNoValidTrajectory,  // every sample collides or leaves the costmap: the velocity is zero
@@ -154,7 +150,7 @@ struct Command {
 
   bool moving() const {
     return status == Status::kFollowing || status == Status::kEvading || status == Status::kRotatingToPath ||
-           status == Status::kArcingToPath || status == Status::kBackingOut || status == Status::kRotatingToGoalYaw;
+           status == Status::kArcingToPath || status == Status::kRotatingToGoalYaw;
   }
 };
 
