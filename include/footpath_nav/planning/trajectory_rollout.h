@@ -87,8 +87,8 @@ struct TrajectoryRolloutConfig {
   // Standard deviations of the walker's predicted place (MovingDisc's sigmas, growing with the
   // horizon) the disc is widened by for the comfort critic: a walker whose track scatters, or far
   // ahead in time, is given more room than one walking steadily now. The veto keeps the disc
-  // alone: widened there too, more samples were vetoed, the robot evaded more often, and it
-  // touched indoor_corridors' walker while evading. 0: the disc alone.
+  // alone: widened there too, it vetoes more samples, and the robot touched indoor_corridors'
+  // walker while evading (which it does when every sample is vetoed). 0: the disc alone.
   double walker_uncertainty = 1.0;
   // cost += walker_distance_bias * (m short of walker_comfort of the trajectory's clearance)
   double walker_comfort = 0.8;  // m
