@@ -32,9 +32,10 @@ obstacles:
     obstacle_range: 5.0
     raytrace_range: 6.0
     # The camera (0.4 m up at x = 0.2 m, pitched 15 degrees down, 42 degrees of vertical view) sees
-    # no floor within 0.75-0.84 m of base_link: a beam clears from there out (but for what it saw
-    # standing there), so the edges seen from further off stay marked close up (docs/design.md).
-    raytrace_min_range: 0.85
+    # no floor within 0.75-0.84 m of base_link, and a beam's clearing erases an edge the robot
+    # faces close up. 0.85 kept those edges but left the robot facing them with no room to turn
+    # (docs/design.md): 0 (costmap_2d's rule) until the planner can back out of that.
+    raytrace_min_range: 0.0
     min_obstacle_height: -0.5  # the scan lies in base_link's z = 0 plane
     max_obstacle_height: 1.0
     expected_update_rate: 0.5  # s
@@ -49,9 +50,6 @@ obstacles:
     clearing: true
     clear_endpoints: true
     raytrace_range: 6.0
-    # From the camera: its rays pass over the blind zone (within 0.55-0.64 m of it on the floor)
-    # without seeing it; only where they meet the floor is seen.
-    raytrace_min_range: 0.65
     min_obstacle_height: -0.5
     max_obstacle_height: 0.3
 

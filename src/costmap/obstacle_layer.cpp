@@ -28,7 +28,7 @@ ObstacleLayer::ObstacleLayer(unsigned size_x, unsigned size_y, double resolution
     : grid_(size_x, size_y, resolution, origin_x, origin_y, NO_INFORMATION),
       mark_time_(std::size_t(size_x) * size_y, 0.f), mark_decay_(std::size_t(size_x) * size_y, 0.f),
       footpath_seen_(std::size_t(size_x) * size_y, 0u), marked_by_(std::size_t(size_x) * size_y, 0u),
-      marked_near_(std::size_t(size_x) * size_y, 0u), seen_(std::size_t(size_x) * size_y, 0u) {}
+      seen_(std::size_t(size_x) * size_y, 0u) {}
 
 void ObstacleLayer::update(const std::vector<Observation>& observations, double now) {
   if (time_base_ == 0.0) time_base_ = now;
@@ -55,10 +55,6 @@ void ObstacleLayer::update(const std::vector<Observation>& observations, double 
       grid_.cells()[i] = LETHAL_OBSTACLE;
       footpath_seen_[i] = 0;
       marked_by_[i] |= s.bit;
-      // Seen from within raytrace_min_range, where the source does see something (what stands
-      // there): its rays may clear it there too (a walker that stood close by and walked off).
-      if (std::hypot(p.x() - obs.origin.x(), p.y() - obs.origin.y()) < s.raytrace_min_range) marked_near_[i] |= s.bit;
-      else marked_near_[i] &= ~s.bit;
       mark_time_[i] = stamp;
       mark_decay_[i] = float(s.decay_time);
     }
@@ -118,10 +114,8 @@ void ObstacleLayer::raytrace(const Eigen::Vector3f& origin, const Eigen::Vector3
   const int dx = std::abs(ex - cx), dy = std::abs(ey - cy), sx = ex > cx ? 1 : -1, sy = ey > cy ? 1 : -1;
   int err = dx - dy;
   while (cx != ex || cy != ey) {
-    const std::size_t i = grid_.index(unsigned(cx), unsigned(cy));
-    if (min_cells <= 0.0 || std::hypot(cx + 0.5 - x0, cy + 0.5 - y0) >= min_cells) clearCell(i, clears);
-    else if (clears & marked_near_[i])  // within min_range: only the marks seen from there
-      clearCell(i, clears & marked_near_[i]);
+    if (min_cells <= 0.0 || std::hypot(cx + 0.5 - x0, cy + 0.5 - y0) >= min_cells)
+      clearCell(grid_.index(unsigned(cx), unsigned(cy)), clears);
     const int e2 = 2 * err;
     if (e2 > -dy) err -= dy, cx += sx;
     if (e2 < dx) err += dx, cy += sy;
@@ -151,14 +145,12 @@ void ObstacleLayer::roll(double origin_x, double origin_y) {
   rollCells(mark_time_, int(grid_.sizeX()), int(grid_.sizeY()), dx, dy, 0.f);
   rollCells(mark_decay_, int(grid_.sizeX()), int(grid_.sizeY()), dx, dy, 0.f);
   rollCells(marked_by_, int(grid_.sizeX()), int(grid_.sizeY()), dx, dy, 0u);
-  rollCells(marked_near_, int(grid_.sizeX()), int(grid_.sizeY()), dx, dy, 0u);
   rollCells(footpath_seen_, int(grid_.sizeX()), int(grid_.sizeY()), dx, dy, std::uint8_t(0));
 }
 
 void ObstacleLayer::reset() {
   grid_.reset();
   std::fill(marked_by_.begin(), marked_by_.end(), 0u);
-  std::fill(marked_near_.begin(), marked_near_.end(), 0u);
   std::fill(footpath_seen_.begin(), footpath_seen_.end(), std::uint8_t(0));
 }
 

@@ -355,9 +355,8 @@ class PlannerNodelet : public nodelet::Nodelet {
             rollout_->computePreferringPadding(costs_, footprint_, body_, in.pose, velocity(), path_, walkers(now));
         if (in.command.body_only)
           NODELET_WARN_THROTTLE(5.0,
-                                "Planner: moving with the robot's body footprint, inside footprint_padding (an "
-                                "obstacle within the padding where it stands, or a turn in place only the body "
-                                "clears): %s",
+                                "Planner: wedged inside footprint_padding (an obstacle within it where the robot "
+                                "stands); moving with the robot's body footprint until clear: %s",
                                 planning::statusName(in.command.status));
       }
     }

@@ -313,7 +313,7 @@ Command TrajectoryRollout::computePreferringPadding(const costmap::CostmapGrid& 
                                                     const costmap::Polygon& body, const Pose2& pose,
                                                     const Twist2& current_velocity, const Path& global_path,
                                                     const std::vector<MovingDisc>& walkers) const {
-  Command command = compute(costs, padded, pose, current_velocity, global_path, walkers, &body);
+  Command command = compute(costs, padded, pose, current_velocity, global_path, walkers);
   // Only once the padding is already broken where the robot stands: ahead of a narrowing (a glass
   // door's leaf) the robot stops and recovers rather than creeps past nearer than the padding.
   if (command.status == Command::Status::kNoValidTrajectory && trajectoryCost(costs, padded, {pose}) < 0.0) {
@@ -325,7 +325,7 @@ Command TrajectoryRollout::computePreferringPadding(const costmap::CostmapGrid& 
 
 Command TrajectoryRollout::compute(const costmap::CostmapGrid& costs, const costmap::Polygon& footprint,
                                    const Pose2& pose, const Twist2& current_velocity, const Path& global_path,
-                                   const std::vector<MovingDisc>& walkers, const costmap::Polygon* turn_body) const {
+                                   const std::vector<MovingDisc>& walkers) const {
   Command result;
   if (global_path.empty()) return result;  // kEmptyPath
 
@@ -362,11 +362,10 @@ Command TrajectoryRollout::compute(const costmap::CostmapGrid& costs, const cost
          std::hypot(global_path[ahead].x - pose.x, global_path[ahead].y - pose.y) < config_.heading_lookahead)
     ++ahead;
   const double path_heading = std::atan2(global_path[ahead].y - pose.y, global_path[ahead].x - pose.x);
-  const double heading_error = std::abs(normalizeAngle(path_heading - pose.yaw));
   WalkerPolicy policy(*this, footprint, pose, walkers);
   // A turn in place stands in a walker's way as standing still does: not while one is coming.
   bool turn_blocked = false;
-  if (heading_error > config_.rotate_to_path_angle && !policy.walkerComing()) {
+  if (std::abs(normalizeAngle(path_heading - pose.yaw)) > config_.rotate_to_path_angle && !policy.walkerComing()) {
     Command turn =
         rotateTowards(*this, costs, footprint, pose, current_velocity, path_heading, Command::Status::kRotatingToPath);
     if (turn.status != Command::Status::kNoValidTrajectory) return turn;
@@ -454,13 +453,6 @@ Command TrajectoryRollout::compute(const costmap::CostmapGrid& costs, const cost
     if (std::abs(speed) < 1e-9 && std::abs(turn) < std::max(config_.min_in_place_vel_theta, 1e-9)) return;
     const bool backing = speed < 0.0;
     Path trajectory = simulate(pose, {speed, turn});
-    // Reversing a turn in place, to end beyond rotate_to_path_angle and further off the path
-    // than now, gains nothing: the next cycle turns back (random_outdoor_937 swung to and fro
-    // so for 20 s, facing a footpath's edge close up).
-    if (std::abs(speed) < 1e-9 && std::abs(current_velocity.linear) < 1e-9 && turn * current_velocity.angular < 0.0) {
-      const double end_error = std::abs(normalizeAngle(path_heading - trajectory.back().yaw));
-      if (end_error > config_.rotate_to_path_angle && end_error > heading_error) return;
-    }
     const double occupancy = trajectoryCost(backing ? seenHere() : costs, footprint, trajectory, backing);
     if (occupancy < 0.0) return;
     const WalkerPolicy::Clearance clearance = policy.clearance({speed, turn});
@@ -517,21 +509,7 @@ Command TrajectoryRollout::compute(const costmap::CostmapGrid& costs, const cost
     result.trajectory = simulate(pose, best_turn);
     result.score = best_turn_score;
   }
-  if (result.status == Command::Status::kNoValidTrajectory) {
-    Command none = policy.whenNoneMayBeDriven(pose);
-    // The last resort where the path lies aside: a turn in place keeps the centre where it is, so
-    // the body, not the padding, must clear its sweep (as the supervisor's rotate recovery checks).
-    // Facing a footpath's edge close up, the padded corners cross it and nothing else is valid.
-    if (none.status == Command::Status::kNoValidTrajectory && turn_blocked && turn_body) {
-      Command turn = rotateTowards(*this, costs, *turn_body, pose, current_velocity, path_heading,
-                                   Command::Status::kRotatingToPath);
-      if (turn.status != Command::Status::kNoValidTrajectory) {
-        turn.body_only = true;
-        return turn;
-      }
-    }
-    return none;
-  }
+  if (result.status == Command::Status::kNoValidTrajectory) return policy.whenNoneMayBeDriven(pose);
   if (turn_blocked && result.status == Command::Status::kFollowing) result.status = Command::Status::kArcingToPath;
   return result;
 }

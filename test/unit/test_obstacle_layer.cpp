@@ -80,9 +80,7 @@ TEST(ObstacleLayer, RaytraceMinRangeKeepsMarksTheSensorCannotSee) {
   for (double min_range : {0.0, 0.85}) {
     s.raytrace_min_range = min_range;
     auto layer = window();
-    // The edge at 0.42 m, marked from 1.0 m back (the camera sees no floor nearer than 0.75 m);
-    // then the robot stands 0.4 m from it and its beams end on the lawn beyond.
-    layer.update({reading(s, {{0.42f, 0.02f, 0.0f}}, {-0.58f, 0.02f, 0.0f})}, 1.0);
+    layer.update({reading(s, {{0.42f, 0.02f, 0.0f}}, {0.02f, 0.02f, 0.0f})}, 1.0);
     layer.update({reading(s, {{0.92f, 0.02f, 0.0f}}, {0.02f, 0.02f, 0.0f})}, 2.0);
     layer.update({reading(s, {{1.02f, 0.02f, 0.0f}}, {0.02f, 0.02f, 0.0f})}, 3.0);
     EXPECT_EQ(at(layer, 1.02, 0.02), LETHAL_OBSTACLE);
@@ -94,26 +92,6 @@ TEST(ObstacleLayer, RaytraceMinRangeKeepsMarksTheSensorCannotSee) {
       EXPECT_EQ(at(layer, 0.42, 0.02), FREE_SPACE) << "costmap_2d's rule: the whole beam clears";
     }
   }
-}
-
-TEST(ObstacleLayer, RaytraceMinRangeClearsWhatWasSeenWithinIt) {
-  // A walker 0.4 m in front of the camera is seen there (its body, not the floor), so its going
-  // is seen too: a later beam past it clears it, though within raytrace_min_range.
-  auto s = lidar();
-  s.name = "footpath_scan", s.min_obstacle_height = -0.5, s.raytrace_min_range = 0.85;
-  s.bit = 1u;  // as the nodelet numbers its sources
-  auto layer = window();
-  layer.update({reading(s, {{0.42f, 0.02f, 0.0f}, {0.42f, 0.52f, 0.0f}}, {0.02f, 0.02f, 0.0f})}, 1.0);
-  ASSERT_EQ(at(layer, 0.42, 0.02), LETHAL_OBSTACLE);
-  layer.update({reading(s, {{1.52f, 0.02f, 0.0f}}, {0.02f, 0.02f, 0.0f})}, 2.0);
-  EXPECT_EQ(at(layer, 0.42, 0.02), FREE_SPACE) << "the walker walked off";
-  EXPECT_EQ(at(layer, 0.42, 0.52), LETHAL_OBSTACLE) << "no beam passed this one";
-  EXPECT_EQ(at(layer, 0.22, 0.02), NO_INFORMATION) << "never marked: still unseen within 0.85 m";
-  EXPECT_EQ(at(layer, 1.02, 0.02), FREE_SPACE);
-  // Marked again from afar (the floor's edge), the same cell is kept from near beams.
-  layer.update({reading(s, {{0.42f, 0.02f, 0.0f}}, {-0.58f, 0.02f, 0.0f})}, 3.0);
-  layer.update({reading(s, {{1.52f, 0.02f, 0.0f}}, {0.02f, 0.02f, 0.0f})}, 4.0);
-  EXPECT_EQ(at(layer, 0.42, 0.02), LETHAL_OBSTACLE);
 }
 
 TEST(ObstacleLayer, HeightLimits) {

@@ -1048,32 +1048,6 @@ TEST(TrajectoryRollout, ThePaddingIsAPreferenceTheBodyTheLimit) {
   EXPECT_FALSE(collides(g, padded, free.trajectory));
 }
 
-TEST(TrajectoryRollout, FacingAnEdgeCloseUpTheBodyTurnsTowardsThePath) {
-  // A lawn's edge 0.35 m ahead (the camera's blind zone kept its marks), the path off to the left.
-  // Every padded sample crosses it: driving on, and turning, whose padded corners sweep 0.41 m out.
-  // The body's corners sweep 0.27 m: it turns in place towards the path rather than stand for good.
-  CostmapGrid g = freeWindow();
-  addObstacle(g, [](double x, double) { return x > 0.33 && x < 0.6; });
-  const Polygon body = jackalFootprint(), padded = cv::padFootprint(body, 0.1);
-  const Path path = polyline({{0, 0}, {0, 2.0}});
-  TrajectoryRollout rollout;
-  ASSERT_GE(rollout.trajectoryCost(g, padded, {{0, 0, 0}}), 0.0) << "the padding must be clear where it stands";
-  ASSERT_EQ(rollout.compute(g, padded, {0, 0, 0}, {0, 0}, path).status, Command::Status::kNoValidTrajectory);
-
-  const Command turn = rollout.computePreferringPadding(g, padded, body, {0, 0, 0}, {0, 0}, path);
-  EXPECT_EQ(turn.status, Command::Status::kRotatingToPath) << statusName(turn.status);
-  EXPECT_TRUE(turn.body_only);
-  EXPECT_DOUBLE_EQ(turn.velocity.linear, 0.0);
-  EXPECT_GT(turn.velocity.angular, 0.0);  // to the left, where the path is
-  EXPECT_FALSE(collides(g, body, turn.trajectory));
-  EXPECT_TRUE(collides(g, padded, turn.trajectory));
-
-  // With the path straight on there is nothing to turn to: it stops, as with padding alone.
-  const Command ahead =
-      rollout.computePreferringPadding(g, padded, body, {0, 0, 0}, {0, 0}, polyline({{0, 0}, {2, 0}}));
-  EXPECT_EQ(ahead.status, Command::Status::kNoValidTrajectory) << statusName(ahead.status);
-}
-
 TEST(TrajectoryRollout, DoesNotStandForAWalkerThatIsNotInTheWay) {
   // indoor_corners, recorded (a fresh-clone evaluation, seed 0 with pedestrians): the robot beside
   // a chair, its padded footprint over the chair's inflation, the path squeezing past the chair's
@@ -1287,35 +1261,4 @@ TEST(TrajectoryRollout, TurnsAroundBesideAWallItCannotTurnAgainst) {
                             << ")";
   EXPECT_GT(least_x, -0.5) << "it drove away from the goal";
   EXPECT_GT(least_gap, 0.1) << "the body came within " << least_gap << " m of the wall";
-}
-
-TEST(TrajectoryRollout, DoesNotTurnInPlaceAwayFromThePath) {
-  // The robot has just turned in place to bring the path 0.95 rad to its left, inside
-  // rotate_to_path_angle; a wall ahead bars every forward sample; a costly (not lethal) patch on
-  // the left makes turning on dearer. Turning back right ends beyond rotate_to_path_angle, whence
-  // the next cycle turns left again: the robot would swing to and fro for good
-  // (random_outdoor_937 did so for 20 s facing a footpath's edge).
-  const double yaw = -0.95;
-  auto ahead = [yaw](double x, double y) { return x * std::cos(yaw) + y * std::sin(yaw); };
-  auto left = [yaw](double x, double y) { return -x * std::sin(yaw) + y * std::cos(yaw); };
-  CostmapGrid g = freeWindow();
-  addObstacle(
-      g, [&](double x, double y) { return ahead(x, y) > 0.45 && ahead(x, y) < 0.7; }, 0.165, 50.0);
-  for (unsigned my = 0; my < g.sizeY(); ++my)
-    for (unsigned mx = 0; mx < g.sizeX(); ++mx) {
-      double wx, wy;
-      g.mapToWorld(mx, my, wx, wy);
-      if (left(wx, wy) > 0.18 && left(wx, wy) < 0.5 && std::abs(ahead(wx, wy)) < 0.4 && g.cost(mx, my) == 0)
-        g.setCost(mx, my, 200);
-    }
-  const Polygon padded = cv::padFootprint(jackalFootprint(), 0.1);
-  const Path path = polyline({{0, 0}, {3.0, 0}});
-  TrajectoryRollout rollout;
-  const Command c = rollout.compute(g, padded, {0, 0, yaw}, {0, 0.79}, path);
-  ASSERT_FALSE(c.trajectory.empty()) << statusName(c.status);
-  const double end_error = std::abs(std::remainder(0.0 - c.trajectory.back().yaw, 2 * M_PI));
-  EXPECT_LE(end_error, rollout.config().rotate_to_path_angle)
-      << statusName(c.status) << " v " << c.velocity.linear << " w " << c.velocity.angular;
-  EXPECT_GT(c.velocity.angular, 0.0) << "it turns towards the path, the dearer way: " << statusName(c.status);
-  EXPECT_FALSE(collides(g, padded, c.trajectory));
 }

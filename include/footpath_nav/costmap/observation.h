@@ -18,8 +18,7 @@ struct ObservationSourceConfig {
   double obstacle_range = 2.5;  // m from the sensor; farther points do not mark
   double raytrace_range = 3.0;  // m; clearing rays stop here
   // m (Nav2's): clearing rays start this far from the sensor. A camera sees no ground nearer than
-  // where its view's lower edge meets the floor, so its rays say nothing of the cells before that,
-  // but for the marks a source made from within it (what stood there): those its rays clear.
+  // where its view's lower edge meets the floor, so its rays say nothing of the cells before that.
   double raytrace_min_range = 0.0;
   double min_obstacle_height = 0.0;  // m in the global frame; points outside neither mark nor clear
   double max_obstacle_height = 2.0;

@@ -56,7 +56,6 @@ class ObstacleLayer : public Layer {
   std::vector<float> mark_decay_;  // per cell, the decay_time of the source that marked it
   std::vector<std::uint8_t> footpath_seen_;
   std::vector<std::uint32_t> marked_by_;  // per cell, the bits of the sources whose marks it holds
-  std::vector<std::uint32_t> marked_near_;  // of those, the sources that marked it within raytrace_min_range
   std::vector<unsigned> seen_;  // per cell, the pass that last raytraced to it (dedups rays)
   unsigned pass_ = 0;
   double time_base_ = 0.0;  // mark times are stored as float seconds since this

@@ -146,8 +146,7 @@ struct Command {
   Path trajectory;  // the chosen trajectory's poses, from the current pose (for ~local_plan)
   double score = 0.0;  // its cost (lower is better); for turns in place, the heading error (rad) left
                        // at its end; 0 when stopped
-  bool body_only = false;  // computePreferringPadding: the body's footprint drove (padding broken, or a
-                           // turn in place only the body clears)
+  bool body_only = false;  // computePreferringPadding: the padding was broken, the body's footprint drove
 
   bool moving() const {
     return status == Status::kFollowing || status == Status::kEvading || status == Status::kRotatingToPath ||
@@ -166,12 +165,9 @@ class TrajectoryRollout {
 
   // The velocity to command now. `global_path` is in the costmap's frame; the part used runs from
   // the point nearest the robot to the last point before it leaves the costmap (the local goal).
-  // `turn_body`, when given, is the footprint a turn in place towards the path must clear as the
-  // last resort: when the path lies aside, `footprint` can neither turn nor arc, and no walker
-  // policy applies (the command then has body_only set).
   Command compute(const costmap::CostmapGrid& costs, const costmap::Polygon& footprint, const Pose2& pose,
-                  const Twist2& current_velocity, const Path& global_path, const std::vector<MovingDisc>& walkers = {},
-                  const costmap::Polygon* turn_body = nullptr) const;
+                  const Twist2& current_velocity, const Path& global_path,
+                  const std::vector<MovingDisc>& walkers = {}) const;
 
   // compute() with `padded`, the footprint kept clear while there is a choice; when no sample of
   // it is valid and the padded footprint already lies on a lethal cell where the robot stands
@@ -180,9 +176,7 @@ class TrajectoryRollout {
   // for good.
   // With the padding still clear where it stands, the robot stops (and recovers) instead: a body
   // allowed to drive whenever no padded sample is valid passes a glass door's leaf nearer than
-  // the 0.1 m a trial allows. Only a turn in place towards a path aside, which keeps the centre
-  // where it is, may then clear the body alone (compute()'s turn_body): facing a footpath's edge
-  // close up, the padded corners sweep over it. Command::body_only says when the body drove.
+  // the 0.1 m a trial allows. Command::body_only says when the body drove.
   Command computePreferringPadding(const costmap::CostmapGrid& costs, const costmap::Polygon& padded,
                                    const costmap::Polygon& body, const Pose2& pose, const Twist2& current_velocity,
                                    const Path& global_path, const std::vector<MovingDisc>& walkers = {}) const;
