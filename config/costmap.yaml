@@ -34,7 +34,7 @@ obstacles:
     # The camera (0.4 m up at x = 0.2 m, pitched 15 degrees down, 42 degrees of vertical view) sees
     # no floor within 0.75-0.84 m of base_link, and a beam's clearing erases an edge the robot
     # faces close up. 0.85 kept those edges but left the robot facing them with no room to turn
-    # (docs/design.md): 0 (costmap_2d's rule) until the planner can back out of that.
+    # (docs/design.md): 0 (costmap_2d's rule) until the planner has a way out of that.
     raytrace_min_range: 0.0
     min_obstacle_height: -0.5  # the scan lies in base_link's z = 0 plane
     max_obstacle_height: 1.0
