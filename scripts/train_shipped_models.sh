@@ -2,7 +2,7 @@
 # Reproduces the shipped models/footpath_{outdoor,indoor}.onnx and every number of models/README.md:
 # the synthetic data sets, training, export (with its parity gate) and evaluation.
 #
-#   bash scripts/train_shipped_models.sh [datasets|real|recipes|indoor_levers|indoor_real|indoor_balanced|indoor_glass_weighted|indoor_side_walls|photo_lever|viewpoint_lever|train|finetune|stage3|export|evaluate|sizes|all] [outdoor|indoor|both]
+#   bash scripts/train_shipped_models.sh [datasets|real|recipes|indoor_levers|indoor_real|indoor_balanced|indoor_glass_weighted|indoor_side_walls|photo_lever|viewpoint_lever|grounds_lever|train|finetune|stage3|export|evaluate|sizes|all] [outdoor|indoor|both]
 #
 # Work goes to $WORK (default output/shipped_models); models/ is written only by `export`.
 # Training is CPU-bound and long on 2 cores (about an hour per model): it runs at nice 10 with one
@@ -408,6 +408,42 @@ viewpoint_lever() {
     lever_outdoor_view lever_outdoor_aimed
 }
 
+# The generated worlds of the navigation's generalisation runs (evaluate_navigation --random-worlds),
+# ten views each: random_outdoor_920-939 (whose closed-loop failures 931 and 938 are soil and mulch
+# taken for footpath) and 940-979 (not looked at before they were scored).
+nav_world_sets() {
+  local w1 w2
+  w1=$(seq -s, -f 'random_outdoor_%g' 920 939)
+  w2=$(seq -s, -f 'random_outdoor_%g' 940 979)
+  mk outdoor_nav_worlds_920 --kind scenarios --scenarios "$w1" --count 200 --seed 301 --val-fraction 0
+  mk outdoor_nav_worlds_940 --kind scenarios --scenarios "$w2" --count 400 --seed 302 --val-fraction 0
+}
+
+# Do more worlds on bare ground (soil, mulch: the grounds whose colours brick, paving and asphalt
+# paths share) fix the grounds taken for footpath? The shipped outdoor model fine-tuned with stage
+# 3's data plus 160 such worlds (seed 6), 600 steps at lr 3e-4, two threads, scored on the
+# navigation's worlds, held-out bare-ground worlds (seed 103) and the usual test sets.
+grounds_lever() {
+  outdoor_sets; real_sets; nav_world_sets
+  mk outdoor_extra --kind outdoor --count 3200 --seed 5 --val-fraction 0.05
+  mk outdoor_bare_ground_train --kind outdoor --grounds soil,mulch --count 1600 --seed 6 --val-fraction 0.05
+  mk outdoor_bare_ground_test --kind outdoor --grounds soil,mulch --count 240 --seed 103 --val-fraction 0
+  local cv=()
+  for _ in 1 2 3 4 5; do cv+=(--data "$CAMVID;split=train;$CV"); done
+  nice -n 10 scripts/train_segmentation --init-from models/footpath_outdoor.onnx \
+    --data "$D/outdoor_train;split=train" --data "$D/outdoor_extra;split=train" \
+    --data "$D/outdoor_bare_ground_train;split=train" "${cv[@]}" \
+    --val-data "$D/outdoor_bare_ground_train;split=val" --val-data "$CAMVID;split=val;$CV" \
+    --output "$WORK/outdoor_grounds" --height "$H" --width "$W" --decoder-channels "$DECODER" --batch-size 8 \
+    --steps "${GROUNDS_STEPS:-600}" --lr 3e-4 --warmup-steps 20 --dice-weight 1.0 --seed 8 --threads 2 \
+    --time-limit "$TIME_LIMIT" --ckpt-every 50 --no-progress --resume auto > "$WORK/outdoor_grounds.train.out" 2>&1
+  local specs="$D/outdoor_nav_worlds_920 $D/outdoor_nav_worlds_940 $D/outdoor_bare_ground_test $(test_specs outdoor)"
+  score_levers grounds_lever "$CAMVID;split=val;$CV" "$specs" outdoor_grounds
+  for spec in $specs; do
+    echo "shipped $(spec_name "$spec"): $(scripts/evaluate_segmentation --model models/footpath_outdoor.onnx --data "$spec" --quiet | grep '^overall')"
+  done | tee -a "$WORK/grounds_lever.txt"
+}
+
 # A short name for a spec's result files: the folder, and for CamVid its part.
 spec_name() {
   case $1 in
@@ -475,6 +511,7 @@ case $STAGE in
   indoor_side_walls) indoor_side_walls;;
   photo_lever) photo_lever;;
   viewpoint_lever) viewpoint_lever;;
+  grounds_lever) grounds_lever;;
   all) datasets; train; finetune; stage3; indoor_last_stages; export_models; evaluate;;
-  *) echo "usage: $0 [datasets|real|recipes|indoor_levers|indoor_real|indoor_balanced|indoor_glass_weighted|indoor_side_walls|photo_lever|viewpoint_lever|train|finetune|stage3|export|evaluate|sizes|all] [outdoor|indoor|both]" >&2; exit 2;;
+  *) echo "usage: $0 [datasets|real|recipes|indoor_levers|indoor_real|indoor_balanced|indoor_glass_weighted|indoor_side_walls|photo_lever|viewpoint_lever|grounds_lever|train|finetune|stage3|export|evaluate|sizes|all] [outdoor|indoor|both]" >&2; exit 2;;
 esac

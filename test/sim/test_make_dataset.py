@@ -26,6 +26,11 @@ def test_scenario_filter_by_kind_and_name():
     assert md.select_scenarios(known, "indoor_glass") == ["indoor_glass"]
     with pytest.raises(SystemExit, match="unknown scenario.*nope.*known: indoor_glass"):
         md.select_scenarios(known, "outdoor_grass,nope")
+    # Generated evaluation worlds (evaluate_navigation --random-worlds) by name, for test sets of
+    # the places the navigation is measured in.
+    assert md.select_scenarios(known, "random_outdoor_938,indoor_glass") == ["random_outdoor_938", "indoor_glass"]
+    with pytest.raises(SystemExit, match="unknown scenario.*random_street_3"):
+        md.select_scenarios(known, "random_street_3")
 
 
 def run(out, *args):
@@ -51,6 +56,26 @@ def test_pairs_masks_splits_and_determinism(tmp_path):
         assert set(np.unique(mask)) <= {0, 255} and (mask == 255).any()  # the robot stands on the path
         assert (cv2.imread(str(tmp_path / "b" / "images" / n)) == img).all()
         assert (cv2.imread(str(tmp_path / "b" / "masks" / n), cv2.IMREAD_UNCHANGED) == mask).all()
+
+
+def test_grounds_keep_only_worlds_of_those_grounds(tmp_path):
+    """--grounds soil,mulch: every image comes from a random outdoor world of that ground (the
+    seeds of the others skipped, so the worlds kept are those of the same seeds without the
+    option); an unknown material or --kind scenarios is refused with the known names."""
+    run(tmp_path / "a", "--kind", "outdoor", "--grounds", "soil,mulch", "--count", "6", "--per-world", "1",
+        "--seed", "9")
+    from footpath_nav.sim.world import random_world
+    worlds = [line.split()[1] for line in (tmp_path / "a" / "sources.txt").read_text().split("\n")[:-1]]
+    assert len(worlds) == 6 and len(set(worlds)) == 6
+    grounds = [random_world("outdoor", int(w.rsplit("_", 1)[1]))["ground"] for w in worlds]
+    assert set(grounds) <= {"soil", "mulch"}
+    skipped = [s for s in range(9 * 100003, max(int(w.rsplit("_", 1)[1]) for w in worlds))
+               if "random_outdoor_%d" % s not in worlds]
+    assert skipped and all(random_world("outdoor", s)["ground"] not in ("soil", "mulch") for s in skipped)
+    for bad, msg in ((("--grounds", "sand"), "--grounds: unknown material(s) sand; known: asphalt"),
+                     (("--grounds", "soil", "--kind", "scenarios"), "does not apply to --kind scenarios")):
+        r = subprocess.run([sys.executable, SCRIPT, "--out", str(tmp_path / "c"), *bad], capture_output=True, text=True)
+        assert r.returncode == 2 and msg in r.stderr, r.stderr
 
 
 def test_near_obstacle_views_of_furniture_and_panes(tmp_path):
