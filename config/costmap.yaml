@@ -43,6 +43,21 @@ obstacles:
     # Only the camera may clear the camera's edges: the Velodyne cannot tell lawn from footpath,
     # and its rays to a tree across the lawn would erase the edge they pass over.
     cleared_by: footpath_scan footpath_points
+  footpath_obstacles:     # the obstacle cloud the footpath scan is flattened from (MaskToCloud)
+    topic: footpath/obstacle_points
+    data_type: PointCloud2
+    # The scan keeps the nearest background point per bearing only, so lawn behind a nearer edge
+    # is never marked: a bend's inner corner, seen across the first leg's edge, is unmarked when
+    # the robot turns round it, too close for the camera to see. Every background point marks.
+    # A source of fused mode outdoors only (navigation.launch's mark_obstacle_cloud): indoors,
+    # floor seen through a glass pane is background too.
+    marking: true
+    clearing: false
+    obstacle_range: 5.0
+    min_obstacle_height: -0.2  # the scan's height band (perception.launch)
+    max_obstacle_height: 1.0
+    expected_update_rate: 0.5  # s
+    cleared_by: footpath_scan footpath_points
   footpath_points:        # camera rays through footpath pixels clear what they cross and hit
     topic: footpath/footpath_points
     data_type: PointCloud2

@@ -28,7 +28,9 @@
   <arg name="fps" default="15"/>
 
   <!-- segmentation -->
-  <arg name="environment" default="outdoor" doc="outdoor | indoor: which shipped model (models/README.md)"/>
+  <arg name="environment" default="outdoor" doc="outdoor | indoor: which shipped model (models/README.md), and mark_obstacle_cloud's default"/>
+  <arg name="mark_obstacle_cloud" default="$(eval arg('environment') == 'outdoor')"
+       doc="fused: every obstacle-cloud point marks (navigation.launch); default: outdoors only"/>
   <arg name="model" default="$(find footpath_nav)/models/footpath_$(arg environment).onnx"
        doc="ONNX segmentation model; input_width/height must be its export size"/>
   <arg name="input_width" default="224" doc="the shipped models' export size"/>
@@ -90,6 +92,8 @@
   <include file="$(find footpath_nav)/launch/navigation.launch">
     <arg name="manager" value="/$(arg manager)"/>
     <arg name="mode" value="$(arg mode)"/>
+    <arg name="environment" value="$(arg environment)"/>
+    <arg name="mark_obstacle_cloud" value="$(arg mark_obstacle_cloud)"/>
     <arg name="velodyne_points" value="$(arg velodyne_points)"/>
     <arg name="velodyne_as_scan" value="$(arg velodyne_as_scan)"/>
     <arg name="odom" value="$(arg odom)"/>

@@ -1,5 +1,6 @@
 <!-- The local costmap (and planner) in a nodelet manager, in one of the paper's three modes:
-     fused = Velodyne + footpath scan (+ footpath points clearing), the paper's method;
+     fused = Velodyne + footpath scan (+ footpath points clearing), the paper's method, outdoors with
+     every point of the obstacle cloud marking too;
      lidar_only = Velodyne only; ss_only = footpath scan (+ footpath points) only. -->
 <launch>
   <arg name="mode" default="fused" doc="fused | lidar_only | ss_only"/>
@@ -9,12 +10,18 @@
        doc="flatten the Velodyne cloud into a LaserScan (a second CloudToScan) instead of marking its points"/>
   <arg name="footpath_scan" default="/footpath/scan"/>
   <arg name="footpath_points" default="/footpath/footpath_points"/>
+  <arg name="footpath_obstacles" default="/footpath/obstacle_points"
+       doc="the camera's obstacle cloud, for mark_obstacle_cloud"/>
+  <arg name="environment" default="outdoor" doc="outdoor | indoor: sets mark_obstacle_cloud's default"/>
+  <arg name="mark_obstacle_cloud" default="$(eval arg('environment') == 'outdoor')"
+       doc="fused: every point of the camera's obstacle cloud marks, not only the footpath scan's nearest per
+            bearing (outdoors the background is lawn; indoors floor seen through a glass pane is background too)"/>
   <arg name="odom" default="/odom" doc="nav_msgs/Odometry for the current velocity (Jackal: /odometry/filtered)"/>
   <arg name="cmd_vel" default="/cmd_vel" doc="Jackal: /cmd_vel (twist_mux) or /jackal_velocity_controller/cmd_vel"/>
   <arg name="costmap_params" default="" doc="a YAML file loaded into the costmap last: overrides of config/costmap.yaml"/>
   <arg name="planner_params" default="" doc="a YAML file loaded into the planner last: overrides of config/planner.yaml"/>
 
-  <arg name="sources" value="$(eval {'fused': 'velodyne footpath_scan footpath_points',
+  <arg name="sources" value="$(eval {'fused': 'velodyne footpath_scan footpath_points' + (' footpath_obstacles' if arg('mark_obstacle_cloud') else ''),
                                       'lidar_only': 'velodyne',
                                       'ss_only': 'footpath_scan footpath_points'}[arg('mode')])"/>
   <arg name="own_manager" value="$(eval arg('manager') == '')"/>
@@ -57,6 +64,7 @@
     <param if="$(arg velodyne_as_scan)" name="obstacles/velodyne/inf_is_valid" value="true"/>
     <param name="obstacles/footpath_scan/topic" value="$(arg footpath_scan)"/>
     <param name="obstacles/footpath_points/topic" value="$(arg footpath_points)"/>
+    <param name="obstacles/footpath_obstacles/topic" value="$(arg footpath_obstacles)"/>
   </node>
   <!-- After the node, not inside it: roslaunch sets a node's <param>s after its <rosparam>s. -->
   <rosparam if="$(eval arg('costmap_params') != '')" ns="costmap" command="load" file="$(arg costmap_params)"/>

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """The Costmap nodelet on synthetic sensor data: the lethal cells sit where the geometry puts
 them, in fused mode a footpath edge seen only by the camera is lethal while in lidar_only mode it
-is not, empty camera rays clear, and bad input is reported without stopping the costmap."""
+is not, so is the lawn behind it that the scan cannot show, empty camera rays clear, and bad input
+is reported without stopping the costmap."""
 import math
 import sys
 import unittest
@@ -40,6 +41,21 @@ def footpath_scan(stamp, frame='base_link', edge=EDGE, nan_beams=False):
     return scan
 
 
+def obstacle_cloud(stamp, frame='base_link', edge=EDGE):
+    """What MaskToCloud gives with that scan (CloudToScan's input): a 0.3 m band of lawn beyond
+    each edge on the ground (z = 0), 1-4 m ahead (the walker tests' lawn stays clear), and the pole."""
+    pts = [(x * 0.05, side * (edge + k * 0.05), 0.0) for x in range(20, 81) for side in (1, -1)
+           for k in range(7)]
+    pts += [(POLE[0], POLE[1], z) for z in (0.2, 0.5, 0.8)]
+    return point_cloud2.create_cloud_xyz32(Header(stamp=stamp, frame_id=frame), pts)
+
+
+def footpath_points(stamp, frame='base_link', edge=EDGE):
+    """MaskToCloud's footpath points: the ground between the edges, 1-4 m ahead, every 5 cm."""
+    pts = [(x * 0.05, y * 0.05, 0.0) for x in range(20, 81) for y in range(-int(edge / 0.05) + 1, int(edge / 0.05))]
+    return point_cloud2.create_cloud_xyz32(Header(stamp=stamp, frame_id=frame), pts)
+
+
 def velodyne_cloud(stamp, frame='velodyne', walker=None):
     """The pole as LiDAR points (the sensor 0.4 m up), plus ground returns the height band drops;
     with walker=(x, y), the near half of a person (radius 0.25 m) there too."""
@@ -62,14 +78,24 @@ class CostmapTest(unittest.TestCase):
         cls.status = tools.Collector('/costmap/status', DiagnosticStatus)
         cls.moving = tools.Collector('/costmap/moving_obstacles', MarkerArray)
         cls.scan_pub = rospy.Publisher('/footpath/scan', LaserScan, queue_size=5)
+        cls.obstacle_pub = rospy.Publisher('/footpath/obstacle_points', PointCloud2, queue_size=5)
+        cls.footpath_pub = rospy.Publisher('/footpath/footpath_points', PointCloud2, queue_size=5)
         cls.cloud_pub = rospy.Publisher('/velodyne_points', PointCloud2, queue_size=5)
         tools.wait_for(lambda: cls.grids.count() > 0, 60, 'the costmap')
+
+    def camera(self, stamp, edge=EDGE, footpath=False, **scan_args):
+        """The camera's scan and the obstacle cloud it was flattened from; with footpath, its
+        footpath points too."""
+        self.scan_pub.publish(footpath_scan(stamp, edge=edge, **scan_args))
+        self.obstacle_pub.publish(obstacle_cloud(stamp, edge=edge))
+        if footpath:
+            self.footpath_pub.publish(footpath_points(stamp, edge=edge))
 
     def feed(self, seconds=1.5, **scan_args):
         end = rospy.Time.now() + rospy.Duration(seconds)
         while rospy.Time.now() < end:
             stamp = rospy.Time.now()
-            self.scan_pub.publish(footpath_scan(stamp, **scan_args))
+            self.camera(stamp, **scan_args)
             self.cloud_pub.publish(velodyne_cloud(stamp))
             rospy.sleep(0.1)
         n = self.grids.count()
@@ -139,12 +165,24 @@ class CostmapTest(unittest.TestCase):
         centre = self.cell(grid, 3.0, 0.2)
         self.assertIn(centre, (39,) if MODE != 'lidar_only' else (0, -1))
 
+    def test_b2_lawn_behind_the_edge_is_lethal_in_fused_mode_only(self):
+        # The scan holds the nearest background per bearing: the edge. The lawn 0.2 m beyond it
+        # (a bend's inner corner, seen across the first leg's edge) is in the obstacle cloud only.
+        grid = self.feed()
+        behind = [self.cell(grid, x, side * (EDGE + 0.2)) for x in (2.0, 3.0) for side in (1, -1)]
+        if MODE == 'fused':
+            self.assertTrue(all(c == 100 for c in behind), behind)
+        else:  # lidar_only: no camera; ss_only: the paper's camera-only system, the scan alone
+            self.assertTrue(all(c < 100 for c in behind), behind)
+
     def test_c_empty_rays_clear_and_clear_service(self):
         if MODE == 'lidar_only':
             self.skipTest('no camera scan in lidar_only')
         self.feed()
-        # The edge moves out (a wider path): rays with no return now clear the old edge cells.
-        grid = self.feed(edge=1.5)
+        # The edge moves out (a wider path): rays with no return and the footpath seen there now
+        # clear the old edge cells and the lawn behind them (where no beam passes, the footpath
+        # points do: the obstacle cloud marked every lawn cell in view).
+        grid = self.feed(edge=1.5, footpath=True)
         self.assertLess(self.near(grid, 2.5, EDGE), 99)
         self.assertEqual(self.near(grid, 2.5, 1.5), 100)
         rospy.ServiceProxy('/costmap/clear', Empty)()
@@ -163,7 +201,7 @@ class CostmapTest(unittest.TestCase):
         self.feed(0.5)
         t0 = rospy.Time.now()
         while (rospy.Time.now() - t0).to_sec() < 1.0:
-            self.scan_pub.publish(footpath_scan(rospy.Time.now()))
+            self.camera(rospy.Time.now())
             rospy.sleep(0.1)
         self.assertEqual(self.status.messages[-1].level, DiagnosticStatus.ERROR, self.status.messages[-1].message)
         self.assertIn('velodyne', self.status.messages[-1].message)
@@ -199,7 +237,7 @@ class CostmapTest(unittest.TestCase):
             self.assertLess((rospy.Time.now() - t0).to_sec(), 4.0, 'no moving obstacle and a costmap after it in 4 s')
             stamp = rospy.Time.now()
             self.cloud_pub.publish(velodyne_cloud(stamp, walker=(2.5, walker_y(stamp))))
-            self.scan_pub.publish(footpath_scan(stamp))
+            self.camera(stamp)
             rospy.sleep(0.1)
             if found is None and (rospy.Time.now() - t0).to_sec() >= 1.4 and self.moving.count() and arrows():
                 found = arrows()
@@ -231,7 +269,7 @@ class CostmapTest(unittest.TestCase):
         while (rospy.Time.now() - t0).to_sec() < seconds:
             stamp = rospy.Time.now()
             self.cloud_pub.publish(velodyne_cloud(stamp))
-            self.scan_pub.publish(footpath_scan(stamp))
+            self.camera(stamp)
             rospy.sleep(0.1)
 
     def test_g_a_pacing_walker_is_predicted_to_turn_back(self):
@@ -258,7 +296,7 @@ class CostmapTest(unittest.TestCase):
         while not found and (rospy.Time.now() - t0).to_sec() < 12.0:  # turns at 2, 4, 6... s
             stamp = rospy.Time.now()
             self.cloud_pub.publish(velodyne_cloud(stamp, walker=(2.5, pacer_y(stamp))))
-            self.scan_pub.publish(footpath_scan(stamp))
+            self.camera(stamp)
             rospy.sleep(0.1)
             found = turns()
         self.assertTrue(found, "no walker_turns marker with both ends beside the pacer's arrow in 12 s")
@@ -300,7 +338,7 @@ class CostmapTest(unittest.TestCase):
         while (rospy.Time.now() - t0).to_sec() < 24.0:  # stands 2-6, 8-12, 14-18 and 20-24 s
             stamp = rospy.Time.now()
             self.cloud_pub.publish(velodyne_cloud(stamp, walker=(2.5, pacer_y(stamp))))
-            self.scan_pub.publish(footpath_scan(stamp))
+            self.camera(stamp)
             rospy.sleep(0.1)
             if self.moving.count():
                 msg = self.moving.messages[-1]
