@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """rosbags/sim_outdoor_grass.bag (the simulator: the Jackal driving along a 1.6 m concrete path
 bordered by lawn, worlds/outdoor_grass.yaml) through the perception and navigation nodelets:
-cells along both lawn edges ahead are lethal, the path between them is not."""
+cells along both lawn edges ahead are lethal, so is the pedestrian crossing the path, and the path
+short of it is not."""
 import unittest
 
 import numpy as np
@@ -45,8 +46,12 @@ class SimBagCostmap(unittest.TestCase):
         for side in (1, -1):
             found = [grid.lethal_near(x, side * HALF_WIDTH, 0.1) for x in xs]
             self.assertGreater(np.mean(found), 0.8, 'edge at y = %+.1f: %s' % (side * HALF_WIDTH, found))
-        # The path's middle third is never lethal (inflated near the edges, but no marks).
-        for x in xs:
+        # The pedestrian crossing at world x = 8 m (odom x = 6.0: the bag starts at x = 2) is on the
+        # path by the end (y = -5 + 1.1 (t - 2) = -0.3..-0.05 m at 6.25-6.5 s): lethal, its body
+        # marked by the Velodyne and the camera's obstacle cloud.
+        self.assertTrue(grid.lethal_near(5.9, -0.15, 0.35), 'the crossing pedestrian at x = 6.0')
+        # Short of it, the path's middle third is never lethal (inflated near the edges, no marks).
+        for x in xs[xs < 5.5]:
             i, j = grid.index(x, 0.0)
             self.assertFalse((grid.cells[j - 5:j + 6, i] == 100).any(), 'a mark on the path at x = %.2f' % x)
 
